@@ -1,0 +1,1 @@
+# perigee-cli (see the CLI work)

@@ -1,0 +1,1 @@
+# perigee GUI (see the GUI work)

@@ -1,0 +1,19 @@
+#pragma once
+
+#include <string>
+
+namespace perigee {
+
+// Status of an expected outcome (odeint / LabPlot style): the computation ran, and this is
+// what it found. Ok means the attached value is valid; anything else carries a reason.
+enum class Status {
+    Ok,
+    OutOfRange,   // the request lies outside what this N-burn family can reach
+    Infeasible,   // a schedule exists but breaks a constraint (short-burn, escape)
+    NoSolution,   // the recursion cannot produce a schedule here (negative radicand, ...)
+    NotConverged, // an iteration stopped before meeting its tolerance
+};
+
+const char* toString(Status status);
+
+} // namespace perigee

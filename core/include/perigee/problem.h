@@ -1,0 +1,58 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace perigee {
+
+// The escape problem of Singleton (1971) ch. 2: a circular parking orbit of radius R about a
+// central body of gravitational parameter mu, and a constant-thrust engine. All SI.
+struct EscapeProblem {
+    double gravitationalParameter = 0.0; // mu, m^3/s^2
+    double parkingRadius = 0.0;          // R, m (from the body's centre)
+    double thrustToWeight = 0.0;         // F / (m0 g0), dimensionless, g0 = standard gravity
+    double specificImpulse = 0.0;        // Isp, s
+
+    // Throws perigee::Error naming the first parameter out of its valid range.
+    void validate() const;
+
+    double exhaustVelocity() const;        // c = Isp g0, m/s
+    double initialAcceleration() const;    // F/m0 = (F/W) g0, m/s^2
+    double circularSpeed() const;          // V0 = sqrt(mu/R), m/s            Singleton (2.2-6)
+    double escapeSpeed() const;            // VE = sqrt(2) V0, m/s            Singleton (2.2-5)
+    double circularPeriod() const;         // T0 = 2 pi sqrt(R^3/mu), s
+    double maxBurnTime() const;            // Tb_max = sqrt(R^3/mu), s        Singleton (2.2-3)
+};
+
+// Valid ranges, used by validate() and quoted in messages (SI).
+namespace limits {
+inline constexpr double minGravitationalParameter = 1.0e6;   // m^3/s^2 (a small asteroid)
+inline constexpr double maxGravitationalParameter = 1.0e21;  // m^3/s^2 (past the Sun, 1.327e20)
+inline constexpr double minParkingRadius = 1.0e3;            // m
+inline constexpr double maxParkingRadius = 1.0e10;           // m
+inline constexpr double minThrustToWeight = 1.0e-5;
+inline constexpr double maxThrustToWeight = 100.0;
+inline constexpr double minSpecificImpulse = 1.0;            // s
+inline constexpr double maxSpecificImpulse = 1.0e5;          // s
+inline constexpr double maxVinfOverEscapeSpeed = 10.0;       // V_inf <= 10 VE
+inline constexpr int maxBurns = 200;
+} // namespace limits
+
+// A central body preset. Constants cite their sources in bodies.cpp.
+struct CentralBody {
+    std::string key;                     // "earth", "moon", ... (CLI --body)
+    std::string name;                    // "Earth"
+    double gravitationalParameter = 0.0; // m^3/s^2
+    double radius = 0.0;                 // m, used to turn an altitude into a radius
+    double defaultAltitude = 0.0;        // m
+    std::string source;
+};
+
+const std::vector<CentralBody>& centralBodies();
+// Returns nullptr when no preset has this key (case-insensitive).
+const CentralBody* findBody(const std::string& key);
+
+// The thesis's Appendix B case: mu = 1.4076e16 ft^3/s^2, R = 4063.2 mi, F/W = 0.1, Isp = 800 s.
+EscapeProblem appendixBProblem();
+
+} // namespace perigee

@@ -1,0 +1,59 @@
+#pragma once
+
+#include "perigee/solver.h"
+
+#include <vector>
+
+// Transfer time against gravity loss for a required V_inf: Singleton (1971) figures 4.7,
+// 4.9, 4.10 and section 4.3. All SI.
+namespace perigee {
+
+struct TradeoffPoint {
+    double lambda = 0.0;           // m
+    double firstImpulse = 0.0;     // m/s
+    double transferTime = 0.0;     // s
+    double gravityLoss = 0.0;      // m/s
+    double longestBurnTime = 0.0;  // s
+    bool shortBurnOk = false;
+    bool onEnvelope = false;       // on the lower envelope across N (least loss for its T_s)
+};
+
+struct TradeoffCurve {
+    int burns = 0;
+    Status status = Status::NoSolution;
+    std::string reason;
+    std::vector<TradeoffPoint> points; // ordered by increasing transfer time
+};
+
+struct TradeoffFamily {
+    double vinf = 0.0;             // m/s
+    std::vector<TradeoffCurve> curves;
+};
+
+// One curve per N in [minBurns, maxBurns], `pointsPerCurve` points each, traced continuously
+// through any fold of the lambda parametrisation; points outside the short-burn limit are
+// kept and flagged. Marks the lower envelope.
+TradeoffFamily traceTradeoff(const EscapeProblem& problem, double vinf, int minBurns, int maxBurns, int pointsPerCurve);
+
+struct BestCandidate {
+    int burns = 0;
+    Status status = Status::NoSolution;
+    std::string reason;            // why this N has no (valid) schedule
+    double gravityLoss = 0.0;      // m/s, when Ok
+    double lambda = 0.0;           // m, when Ok
+};
+
+struct BestResult {
+    Status status = Status::NoSolution;
+    std::string reason;
+    int burns = 0;                 // the best N, when Ok
+    ScheduleResult best;
+    std::vector<BestCandidate> candidates;
+    bool ok() const { return status == Status::Ok; }
+};
+
+// Least-loss schedule over N in [minBurns, maxBurns] meeting vinf [m/s] and transferTime [s]
+// with every burn short: the answer Singleton section 4.3 reads off the curves by eye.
+BestResult bestForTransferTime(const EscapeProblem& problem, double vinf, double transferTime, int minBurns = 1, int maxBurns = 40);
+
+} // namespace perigee

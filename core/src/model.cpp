@@ -1,0 +1,178 @@
+#include "perigee/model.h"
+
+#include "perigee/constants.h"
+
+#include <cmath>
+#include <numeric>
+
+namespace perigee {
+
+double requiredImpulse(const EscapeProblem& problem, double vinf)
+{
+    const double ve = problem.escapeSpeed();
+    return std::sqrt(ve * ve + vinf * vinf) - problem.circularSpeed(); // Singleton (2.3-4)
+}
+
+double vinfFromTotalImpulse(const EscapeProblem& problem, double totalImpulse)
+{
+    const double vp = problem.circularSpeed() + totalImpulse;
+    const double ve = problem.escapeSpeed();
+    return vp > ve ? std::sqrt((vp - ve) * (vp + ve)) : 0.0; // Singleton (3.2-14)
+}
+
+double correctionFactor(double impulse, double exhaustVelocity)
+{
+    // Singleton (2.1-3): f = (6/u)(coth(u/2) - 2/u), u = dV/c. Series from coth's Laurent
+    // expansion: f = 1 - u^2/60 + u^4/2520 - u^6/100800 + O(u^8 2.5e-7); below u = 0.1 the
+    // truncation error is < 3e-15 while the closed form loses ~1e-13 to cancellation.
+    const double u = impulse / exhaustVelocity;
+    if (std::abs(u) < 0.1) {
+        const double u2 = u * u;
+        return 1.0 - u2 / 60.0 + u2 * u2 / 2520.0 - u2 * u2 * u2 / 100800.0;
+    }
+    return (6.0 / u) * (1.0 / std::tanh(0.5 * u) - 2.0 / u);
+}
+
+double primerRate(const EscapeProblem& problem, double vinf)
+{
+    const double mu = problem.gravitationalParameter;
+    const double r = problem.parkingRadius;
+    const double ve = problem.escapeSpeed();
+    return mu / (r * r * std::sqrt(vinf * vinf + ve * ve)); // Singleton (2.3-7/8)
+}
+
+double gravityLossCoefficient(const EscapeProblem& problem, double vinf)
+{
+    const double mu = problem.gravitationalParameter;
+    const double r = problem.parkingRadius;
+    const double v2r = vinf * vinf * r;
+    return mu / (24.0 * r * r * r) * (v2r + mu) / (v2r + 2.0 * mu); // Singleton (3.1-3)
+}
+
+double burnDuration(const EscapeProblem& problem, double impulseBefore, double impulse)
+{
+    const double c = problem.exhaustVelocity();
+    // Singleton (3.1-6): Tb = (m0 c/F) e^{-x/c} (1 - e^{-dV/c}); expm1 keeps small dV exact.
+    return c / problem.initialAcceleration() * std::exp(-impulseBefore / c) * -std::expm1(-impulse / c);
+}
+
+namespace {
+// R / (2 mu - R v^2) for the coast with perigee speed v at R: a / mu.
+double semiMajorAxisOverMu(const EscapeProblem& problem, double totalImpulse)
+{
+    const double v = problem.circularSpeed() + totalImpulse;
+    const double r = problem.parkingRadius;
+    return r / (2.0 * problem.gravitationalParameter - r * v * v);
+}
+} // namespace
+
+double coastSemiMajorAxis(const EscapeProblem& problem, double totalImpulse)
+{
+    return problem.gravitationalParameter * semiMajorAxisOverMu(problem, totalImpulse);
+}
+
+double coastPeriod(const EscapeProblem& problem, double totalImpulse)
+{
+    const double q = semiMajorAxisOverMu(problem, totalImpulse);
+    return 2.0 * constants::pi * problem.gravitationalParameter * q * std::sqrt(q); // Singleton (3.2-7)
+}
+
+double coastPeriodDerivative(const EscapeProblem& problem, double totalImpulse)
+{
+    const double q = semiMajorAxisOverMu(problem, totalImpulse);
+    const double v = problem.circularSpeed() + totalImpulse;
+    return 6.0 * constants::pi * problem.gravitationalParameter * v * q * q * std::sqrt(q); // Singleton (3.2-20)
+}
+
+Schedule evaluateSchedule(const EscapeProblem& problem, std::span<const double> impulses, double lambda)
+{
+    Schedule s;
+    s.lambda = lambda;
+    s.totalImpulse = std::accumulate(impulses.begin(), impulses.end(), 0.0);
+    s.vinf = vinfFromTotalImpulse(problem, s.totalImpulse);
+    s.maxBurnTime = problem.maxBurnTime();
+    const double c = problem.exhaustVelocity();
+    const double lossCoefficient = gravityLossCoefficient(problem, s.vinf);
+    const double rate = primerRate(problem, s.vinf);
+    const double ve = problem.escapeSpeed();
+    const double v0 = problem.circularSpeed();
+
+    s.burns.reserve(impulses.size());
+    s.coasts.reserve(impulses.empty() ? 0 : impulses.size() - 1);
+    double before = 0.0;
+    s.shortBurnOk = true;
+    s.escapeConstraintOk = true;
+    for (std::size_t i = 0; i < impulses.size(); ++i) {
+        Burn b;
+        b.index = static_cast<int>(i) + 1;
+        b.impulse = impulses[i];
+        b.impulseBefore = before;
+        b.burnTime = burnDuration(problem, before, b.impulse);
+        b.startMassFraction = std::exp(-before / c);                       // Singleton (3.1-7)
+        b.correctionFactor = correctionFactor(b.impulse, c);
+        b.secondMoment = b.impulse * b.burnTime * b.burnTime * b.correctionFactor / 12.0; // (2.1-2)
+        b.radialDisplacement = rate * b.secondMoment;                        // (2.1-4)
+        b.gravityLoss = lossCoefficient * b.impulse * b.correctionFactor * b.burnTime * b.burnTime; // (3.1-2)
+        b.shortBurnOk = b.burnTime < s.maxBurnTime;                          // (3.1-11)
+        s.shortBurnOk = s.shortBurnOk && b.shortBurnOk;
+        s.gravityLoss += b.gravityLoss;
+        s.longestBurnTime = std::max(s.longestBurnTime, b.burnTime);
+        before += b.impulse;
+        s.burns.push_back(b);
+        if (i + 1 < impulses.size()) {
+            if (v0 + before >= ve) {
+                s.escapeConstraintOk = false; // (3.1-12): escaped before the last burn
+                continue;
+            }
+            Coast coast;
+            coast.index = b.index;
+            coast.perigeeSpeed = v0 + before;
+            coast.semiMajorAxis = coastSemiMajorAxis(problem, before);
+            coast.period = coastPeriod(problem, before);
+            s.transferTime += coast.period;
+            s.coasts.push_back(coast);
+        }
+    }
+    return s;
+}
+
+double recursionRadicand(const EscapeProblem& problem, double lambda, double previousImpulse, double totalImpulse)
+{
+    const double c = problem.exhaustVelocity();
+    const double r = std::exp(previousImpulse / c);                     // m_{k-1}/m_k
+    const double accel = problem.initialAcceleration() * std::exp(totalImpulse / c); // F/m_k
+    double radicand = (r * r + 2.0 * r) / 3.0 * previousImpulse * previousImpulse; // Singleton (3.2-19)
+    if (lambda != 0.0)
+        radicand += lambda / 3.0 * accel * accel * coastPeriodDerivative(problem, totalImpulse);
+    return radicand;
+}
+
+RecursionResult runRecursion(const EscapeProblem& problem, double firstImpulse, double lambda, int maxBurns)
+{
+    RecursionResult result;
+    const double gap = problem.escapeSpeed() - problem.circularSpeed(); // V0 + x > VE  <=>  x > gap
+    result.impulses.reserve(16);
+    double impulse = firstImpulse;
+    double total = 0.0;
+    for (int k = 1; k <= maxBurns; ++k) {
+        result.impulses.push_back(impulse);
+        total += impulse;
+        if (total > gap) {
+            result.stop = RecursionStop::Escaped;
+            result.vinf = vinfFromTotalImpulse(problem, total);
+            return result;
+        }
+        if (k == maxBurns)
+            break;
+        const double radicand = recursionRadicand(problem, lambda, impulse, total);
+        if (!(radicand > 0.0)) {
+            result.stop = RecursionStop::NegativeRadicand;
+            return result;
+        }
+        impulse = std::sqrt(radicand);
+    }
+    result.stop = RecursionStop::BurnLimit;
+    return result;
+}
+
+} // namespace perigee

@@ -1,0 +1,1 @@
+#include "perigee/optimum.h"

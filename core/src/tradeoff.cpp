@@ -1,0 +1,1 @@
+#include "perigee/tradeoff.h"

@@ -1,0 +1,1 @@
+// report.cpp: JSON / CSV / table rendering of core results (owned by the CLI work).

@@ -1,0 +1,1 @@
+// session.cpp: .perigee session files (owned by the GUI work).

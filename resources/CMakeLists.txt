@@ -1,0 +1,1 @@
+# Icons, presets, the .desktop file and the qrc (see the GUI work).

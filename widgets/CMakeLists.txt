@@ -1,0 +1,1 @@
+# perigee::widgets (see the GUI work)
