@@ -1,0 +1,38 @@
+#pragma once
+
+#include <QString>
+
+#include <optional>
+
+class QCustomPlot;
+
+namespace perigee::widgets {
+
+enum class FigureFormat { Png, Pdf, Svg };
+
+// "png" | "pdf" | "svg"
+QString toString(FigureFormat format);
+// From a file suffix or format name, case-insensitive; empty for anything else.
+std::optional<FigureFormat> figureFormatFromString(const QString& text);
+
+struct FigureExportOptions {
+    int width = 0;            // logical pixels (PDF/SVG: points at 96 dpi); 0 = the plot's size
+    int height = 0;           // likewise
+    double resolution = 96.0; // dots per inch; PNG renders width*resolution/96 pixels wide
+};
+
+// Limits checked by exportFigure (the message quotes them).
+inline constexpr int maxFigureSize = 20000;    // px
+inline constexpr double minFigureResolution = 24.0;  // dpi
+inline constexpr double maxFigureResolution = 1200.0;// dpi
+
+// Writes `plot` to `path` atomically: PNG and PDF are rendered by QCustomPlot::savePng /
+// savePdf into a temporary file and then committed through QSaveFile; SVG is painted by
+// QCustomPlot::toPainter into a QSvgGenerator writing to a QSaveFile. Returns an empty string
+// on success, otherwise a message saying what failed (the target file is then untouched).
+QString exportFigure(QCustomPlot* plot, const QString& path, FigureFormat format,
+                     const FigureExportOptions& options = {});
+QString exportFigure(QCustomPlot* plot, const QString& path, FigureFormat format, int width,
+                     int height, double resolution = 96.0);
+
+} // namespace perigee::widgets

@@ -1,0 +1,74 @@
+#pragma once
+
+#include "perigee/model.h"
+#include "perigee/problem.h"
+#include "perigee/propagation.h"
+#include "perigee/widgets/plotbase.h"
+
+#include <QRectF>
+#include <qcustomplot.h>
+
+#include <vector>
+
+class QCustomPlot;
+class QCPCurve;
+
+namespace perigee::widgets {
+
+// The flight path in the style of Singleton Figure 1.1, at equal aspect (one km is as long on
+// both axes, kept on every resize and export): the parking circle, the N-1 coast ellipses
+// (coaxial, perigee on +x, motion counter-clockwise) and the departure hyperbola from the
+// analytic schedule; the burn arcs of an integrated trajectory drawn over them in another
+// colour. Drag to pan, wheel to zoom: the perigee drift of each burn shows when zoomed in.
+class OrbitView : public PlotBase {
+    Q_OBJECT
+public:
+    explicit OrbitView(QWidget* parent = nullptr);
+
+    using QWidget::setGeometry;
+    // Same as setOrbits (the name the workbench brief uses).
+    void setGeometry(const EscapeProblem& problem, const Schedule& schedule, UnitSystem units);
+    void setOrbits(const EscapeProblem& problem, const Schedule& schedule, UnitSystem units);
+    // Integrated trajectory (perigee::verifySchedule's observer samples); burn arcs are the
+    // runs of samples with thrusting = true. An empty vector removes the arcs.
+    void setTrajectory(const std::vector<TrajectorySample>& samples);
+    void clear();
+    // Frames every curve again (after the user zoomed or panned).
+    void resetView();
+
+    QCustomPlot* plot() const { return m_plot; }
+    QList<QCustomPlot*> plots() const override { return {m_plot}; }
+    QStringList plotNames() const override { return {QStringLiteral("orbit")}; }
+
+    QCPCurve* parkingCurve() const { return m_parking; }
+    QList<QCPCurve*> coastCurves() const { return m_coasts; }
+    QCPCurve* hyperbolaCurve() const { return m_hyperbola; }
+    QList<QCPCurve*> burnArcCurves() const { return m_arcs; }
+    QCPCurve* coastPathCurve() const { return m_coastPath; }
+    // Display distance per pixel on x and on y (equal when the aspect is kept).
+    double xScale() const;
+    double yScale() const;
+
+protected:
+    void rebuild() override;
+
+private:
+    void keepEqualAspect();
+    void frameAll();
+
+    QCustomPlot* m_plot = nullptr;
+    EscapeProblem m_problem;
+    Schedule m_schedule;
+    bool m_hasSchedule = false;
+    std::vector<TrajectorySample> m_samples;
+    QCPCurve* m_parking = nullptr;
+    QList<QCPCurve*> m_coasts;
+    QCPCurve* m_hyperbola = nullptr;
+    QList<QCPCurve*> m_arcs;
+    QCPCurve* m_coastPath = nullptr;
+    QRectF m_box;                  // the region that must stay visible, display units
+    QCPRange m_lastX, m_lastY;     // ranges as last set by keepEqualAspect
+    bool m_reframe = true;         // next rebuild frames every curve
+};
+
+} // namespace perigee::widgets

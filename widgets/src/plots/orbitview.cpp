@@ -1,0 +1,285 @@
+#include "perigee/widgets/orbitview.h"
+
+#include "perigee/widgets/plotstyle.h"
+
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace perigee::widgets {
+
+namespace {
+// Fixed margins make the axis rect's size known before layout, so equal aspect can be set in
+// beforeReplot for any viewport (widget resize, savePng/savePdf/toPainter at another size).
+const QMargins plotMargins(78, 12, 16, 48);
+constexpr int conicPoints = 721;
+const double nan = std::numeric_limits<double>::quiet_NaN();
+
+QCPCurve* makeCurve(QCustomPlot* plot, const QPen& pen, const QString& name)
+{
+    auto* curve = new QCPCurve(plot->xAxis, plot->yAxis);
+    curve->setPen(pen);
+    curve->setName(name);
+    curve->setSelectable(QCP::stNone);
+    return curve;
+}
+
+// Conic with focus at the origin, perigee on +x: r = p / (1 + e cos(theta)), Singleton Fig. 1.1.
+void fillConic(QCPCurve* curve, double p, double e, double thetaFrom, double thetaTo, double scale)
+{
+    QVector<double> t(conicPoints), x(conicPoints), y(conicPoints);
+    for (int i = 0; i < conicPoints; ++i) {
+        const double theta = thetaFrom + (thetaTo - thetaFrom) * i / (conicPoints - 1);
+        const double r = p / (1.0 + e * std::cos(theta));
+        t[i] = i;
+        x[i] = r * std::cos(theta) / scale;
+        y[i] = r * std::sin(theta) / scale;
+    }
+    curve->setData(t, x, y, true);
+}
+} // namespace
+
+OrbitView::OrbitView(QWidget* parent) : PlotBase(parent), m_plot(new QCustomPlot(this))
+{
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(m_plot);
+    m_plot->setObjectName(QStringLiteral("orbitPlot"));
+    m_plot->setMinimumSize(300, 260);
+    plotstyle::applyBaseStyle(m_plot);
+    m_plot->axisRect()->setAutoMargins(QCP::msNone);
+    m_plot->axisRect()->setMargins(plotMargins);
+    m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    m_plot->legend->setVisible(true);
+    m_plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+    connect(m_plot, &QCustomPlot::beforeReplot, this, &OrbitView::keepEqualAspect);
+    rebuild();
+}
+
+void OrbitView::setGeometry(const EscapeProblem& problem, const Schedule& schedule, UnitSystem units)
+{
+    setOrbits(problem, schedule, units);
+}
+
+void OrbitView::setOrbits(const EscapeProblem& problem, const Schedule& schedule, UnitSystem units)
+{
+    m_problem = problem;
+    m_schedule = schedule;
+    m_hasSchedule = true;
+    m_units = units;
+    refresh();
+}
+
+void OrbitView::setTrajectory(const std::vector<TrajectorySample>& samples)
+{
+    m_samples = samples;
+    m_reframe = false; // keep the user's zoom: the arcs belong to the geometry already framed
+    refresh();
+}
+
+void OrbitView::clear()
+{
+    m_hasSchedule = false;
+    m_samples.clear();
+    refresh();
+}
+
+void OrbitView::resetView()
+{
+    frameAll();
+    queueReplot();
+}
+
+double OrbitView::xScale() const
+{
+    const int w = m_plot->viewport().width() - plotMargins.left() - plotMargins.right();
+    return w > 0 ? m_plot->xAxis->range().size() / w : 0.0;
+}
+
+double OrbitView::yScale() const
+{
+    const int h = m_plot->viewport().height() - plotMargins.top() - plotMargins.bottom();
+    return h > 0 ? m_plot->yAxis->range().size() / h : 0.0;
+}
+
+void OrbitView::keepEqualAspect()
+{
+    QCPAxis* x = m_plot->xAxis;
+    QCPAxis* y = m_plot->yAxis;
+    // A range changed since we last set it: the user panned or zoomed; keep what they see.
+    if (x->range() != m_lastX || y->range() != m_lastY)
+        m_box = QRectF(x->range().lower, y->range().lower, x->range().size(), y->range().size());
+    const double w = m_plot->viewport().width() - plotMargins.left() - plotMargins.right();
+    const double h = m_plot->viewport().height() - plotMargins.top() - plotMargins.bottom();
+    if (w <= 0 || h <= 0 || m_box.width() <= 0 || m_box.height() <= 0)
+        return;
+    const double perPixel = std::max(m_box.width() / w, m_box.height() / h);
+    const QPointF centre = m_box.center();
+    x->setRange(centre.x() - 0.5 * perPixel * w, centre.x() + 0.5 * perPixel * w);
+    y->setRange(centre.y() - 0.5 * perPixel * h, centre.y() + 0.5 * perPixel * h);
+    m_lastX = x->range();
+    m_lastY = y->range();
+}
+
+void OrbitView::frameAll()
+{
+    double xMin = std::numeric_limits<double>::infinity(), xMax = -xMin, yMin = xMin, yMax = -xMin;
+    for (int i = 0; i < m_plot->plottableCount(); ++i) {
+        auto* curve = qobject_cast<QCPCurve*>(m_plot->plottable(i));
+        if (!curve)
+            continue;
+        for (auto it = curve->data()->constBegin(); it != curve->data()->constEnd(); ++it) {
+            if (std::isnan(it->key) || std::isnan(it->value))
+                continue;
+            xMin = std::min(xMin, it->key);
+            xMax = std::max(xMax, it->key);
+            yMin = std::min(yMin, it->value);
+            yMax = std::max(yMax, it->value);
+        }
+    }
+    if (!(xMax > xMin) || !(yMax > yMin)) {
+        xMin = yMin = -1.0;
+        xMax = yMax = 1.0;
+    }
+    const double padX = 0.06 * (xMax - xMin), padY = 0.06 * (yMax - yMin);
+    m_box = QRectF(xMin - padX, yMin - padY, xMax - xMin + 2 * padX, yMax - yMin + 2 * padY);
+    // Make the next keepEqualAspect apply m_box rather than read the ranges back.
+    m_plot->xAxis->setRange(m_box.left(), m_box.right());
+    m_plot->yAxis->setRange(m_box.top(), m_box.bottom());
+    m_lastX = m_plot->xAxis->range();
+    m_lastY = m_plot->yAxis->range();
+}
+
+void OrbitView::rebuild()
+{
+    m_plot->clearPlottables();
+    m_parking = nullptr;
+    m_hyperbola = nullptr;
+    m_coastPath = nullptr;
+    m_coasts.clear();
+    m_arcs.clear();
+    const UnitSystem u = m_units;
+    const double scale = unitFactor(u, Quantity::Distance);
+    m_plot->xAxis->setLabel(plotstyle::axisLabel(QStringLiteral("x"), u, Quantity::Distance));
+    m_plot->yAxis->setLabel(plotstyle::axisLabel(QStringLiteral("y"), u, Quantity::Distance));
+
+    if (m_hasSchedule) {
+        const double mu = m_problem.gravitationalParameter;
+        const double radius = m_problem.parkingRadius;
+        m_parking = makeCurve(m_plot, QPen(QColor(60, 60, 60), 1.6),
+                              tr("Parking orbit, R = %1").arg(plotstyle::quantity(radius, u, Quantity::Distance, 0)));
+        fillConic(m_parking, radius, 0.0, 0.0, 2.0 * std::numbers::pi, scale);
+        m_parking->setBrush(QColor(230, 236, 245));
+
+        const int coastCount = static_cast<int>(m_schedule.coasts.size());
+        for (int k = 0; k < coastCount; ++k) {
+            const Coast& c = m_schedule.coasts[static_cast<std::size_t>(k)];
+            // Perigee at R: e = 1 - R/a, p = a (1 - e^2).
+            const double e = 1.0 - radius / c.semiMajorAxis;
+            const double p = c.semiMajorAxis * (1.0 - e * e);
+            const QString name = coastCount <= 8
+                ? tr("Coast %1: a = %2, T = %3 h").arg(c.index).arg(plotstyle::quantity(c.semiMajorAxis, u, Quantity::Distance, 0),
+                                                                      plotstyle::number(c.period / 3600.0, 2))
+                : tr("Coast %1").arg(c.index);
+            auto* curve = makeCurve(m_plot, QPen(plotstyle::seriesColor(k), 1.4), name);
+            fillConic(curve, p, e, 0.0, 2.0 * std::numbers::pi, scale);
+            if (coastCount > 8 && k > 0 && k < coastCount - 1)
+                curve->removeFromLegend();
+            m_coasts.append(curve);
+        }
+
+        // Departure hyperbola (parabola at V_inf = 0) with perigee at R, drawn out to the
+        // largest apogee (or 3 R): e = 1 + R V_inf^2 / mu, p = R (1 + e).
+        const double vinf = std::max(m_schedule.vinf, 0.0);
+        const double e = 1.0 + radius * vinf * vinf / mu;
+        const double p = radius * (1.0 + e);
+        double reach = 3.0 * radius;
+        for (const Coast& c : m_schedule.coasts)
+            reach = std::max(reach, (2.0 * c.semiMajorAxis - radius) * 1.05); // apogee 2a - R
+        const double cosEnd = std::clamp((p / reach - 1.0) / e, -1.0, 1.0);
+        m_hyperbola = makeCurve(m_plot, QPen(QColor(0, 0, 0), 2.0, Qt::DashLine),
+                                tr("Departure, V∞ = %1").arg(plotstyle::quantity(vinf, u, Quantity::Speed, 0)));
+        fillConic(m_hyperbola, p, e, 0.0, std::acos(cosEnd), scale);
+    }
+
+    if (!m_samples.empty()) {
+        // Rotate the integrated path so that the thrust-acceleration centroid of burn 1
+        // (weights F/m ~ 1/massFraction, Singleton A-20) lies on +x, the analytic perigee.
+        double angle = 0.0;
+        {
+            double sw = 0.0, stw = 0.0;
+            double tc = 0.0;
+            for (std::size_t i = 1; i < m_samples.size() && m_samples[i - 1].thrusting; ++i) {
+                const TrajectorySample& a = m_samples[i - 1];
+                const TrajectorySample& b = m_samples[i];
+                const double dt = b.time - a.time;
+                const double wa = 1.0 / a.massFraction, wb = 1.0 / b.massFraction;
+                sw += 0.5 * (wa + wb) * dt;
+                stw += 0.5 * (wa * a.time + wb * b.time) * dt;
+            }
+            if (sw > 0) {
+                tc = stw / sw;
+                for (std::size_t i = 1; i < m_samples.size(); ++i) {
+                    if (m_samples[i].time >= tc) {
+                        const TrajectorySample& a = m_samples[i - 1];
+                        const TrajectorySample& b = m_samples[i];
+                        const double s = b.time > a.time ? (tc - a.time) / (b.time - a.time) : 0.0;
+                        const Eigen::Vector3d r = a.position + s * (b.position - a.position);
+                        angle = std::atan2(r.y(), r.x());
+                        break;
+                    }
+                }
+            } else {
+                angle = 0.0;
+            }
+        }
+        const double ca = std::cos(-angle), sa = std::sin(-angle);
+        auto rotatedX = [&](const TrajectorySample& s) { return (ca * s.position.x() - sa * s.position.y()) / scale; };
+        auto rotatedY = [&](const TrajectorySample& s) { return (sa * s.position.x() + ca * s.position.y()) / scale; };
+
+        QVector<double> ct, cx, cy;
+        QVector<double> at, ax, ay;
+        int burnNumber = 0;
+        auto flushArc = [&]() {
+            if (at.size() < 2) {
+                at.clear(); ax.clear(); ay.clear();
+                return;
+            }
+            ++burnNumber;
+            auto* arc = makeCurve(m_plot, QPen(QColor(214, 39, 40), 3.2), tr("Integrated burn arcs"));
+            arc->setData(at, ax, ay, true);
+            if (burnNumber > 1)
+                arc->removeFromLegend();
+            m_arcs.append(arc);
+            at.clear(); ax.clear(); ay.clear();
+        };
+        for (std::size_t i = 0; i < m_samples.size(); ++i) {
+            const TrajectorySample& s = m_samples[i];
+            const double t = static_cast<double>(i);
+            if (s.thrusting) {
+                at.append(t); ax.append(rotatedX(s)); ay.append(rotatedY(s));
+                if (!ct.isEmpty() && !std::isnan(cx.back())) {
+                    ct.append(t - 0.5); cx.append(nan); cy.append(nan);
+                }
+            } else {
+                flushArc();
+                ct.append(t); cx.append(rotatedX(s)); cy.append(rotatedY(s));
+            }
+        }
+        flushArc();
+        if (ct.size() >= 2) {
+            m_coastPath = makeCurve(m_plot, QPen(QColor(120, 120, 120), 1.0, Qt::DotLine), tr("Integrated coasts"));
+            m_coastPath->setData(ct, cx, cy, true);
+        }
+    }
+
+    m_plot->legend->setVisible(m_plot->plottableCount() > 0);
+    if (m_reframe || m_box.isEmpty())
+        frameAll();
+    m_reframe = true;
+}
+
+} // namespace perigee::widgets

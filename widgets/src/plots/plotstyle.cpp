@@ -1,0 +1,110 @@
+#include "perigee/widgets/plotstyle.h"
+
+#include <qcustomplot.h>
+
+#include <array>
+#include <cmath>
+
+namespace perigee::widgets::plotstyle {
+
+QColor seriesColor(int index)
+{
+    // Tableau 10 (Tableau Software, 2016 default palette).
+    static const std::array<QColor, 10> palette = {
+        QColor(0x4E, 0x79, 0xA7), QColor(0xF2, 0x8E, 0x2B), QColor(0xE1, 0x57, 0x59),
+        QColor(0x76, 0xB7, 0xB2), QColor(0x59, 0xA1, 0x4F), QColor(0xED, 0xC9, 0x48),
+        QColor(0xB0, 0x7A, 0xA1), QColor(0xFF, 0x9D, 0xA7), QColor(0x9C, 0x75, 0x5F),
+        QColor(0x79, 0x70, 0x6E)};
+    const int n = static_cast<int>(palette.size());
+    return palette[static_cast<std::size_t>(((index % n) + n) % n)];
+}
+
+QColor burnsColor(int burns) { return seriesColor(burns - 1); }
+
+QPen burnsPen(int burns, double width)
+{
+    QPen pen(burnsColor(burns), width);
+    const int cycle = burns >= 1 ? (burns - 1) / 10 : 0;
+    static const std::array<Qt::PenStyle, 4> styles = {Qt::SolidLine, Qt::DashLine, Qt::DotLine, Qt::DashDotLine};
+    pen.setStyle(styles[static_cast<std::size_t>(cycle % 4)]);
+    return pen;
+}
+
+QFont baseFont()
+{
+    QFont font(QStringLiteral("DejaVu Sans"));
+    font.setPointSizeF(9.0);
+    return font;
+}
+
+QFont labelFont()
+{
+    QFont font = baseFont();
+    font.setPointSizeF(10.0);
+    return font;
+}
+
+QFont titleFont()
+{
+    QFont font = baseFont();
+    font.setPointSizeF(11.0);
+    font.setBold(true);
+    return font;
+}
+
+QFont annotationFont()
+{
+    QFont font = baseFont();
+    font.setPointSizeF(8.5);
+    return font;
+}
+
+QString axisLabel(const QString& name, UnitSystem system, Quantity q)
+{
+    return QStringLiteral("%1 (%2)").arg(name, QString::fromUtf8(unitName(system, q)));
+}
+
+QString number(double value, int decimals)
+{
+    if (!std::isfinite(value))
+        return QStringLiteral("–");
+    return QString::number(value, 'f', decimals);
+}
+
+QString quantity(double si, UnitSystem system, Quantity q, int decimals)
+{
+    return number(toDisplay(system, q, si), decimals) + QLatin1Char(' ') + QString::fromUtf8(unitName(system, q));
+}
+
+void applyBaseStyle(QCustomPlot* plot)
+{
+    plot->setAntialiasedElements(QCP::aePlottables | QCP::aeItems | QCP::aeLegendItems);
+    plot->setNoAntialiasingOnDrag(true);
+    plot->setBackground(Qt::white);
+    plot->legend->setFont(baseFont());
+    plot->legend->setBrush(QColor(255, 255, 255, 230));
+    plot->legend->setBorderPen(QPen(QColor(180, 180, 180)));
+    for (QCPAxisRect* rect : plot->axisRects()) {
+        for (QCPAxis* axis : rect->axes()) {
+            axis->setTickLabelFont(baseFont());
+            axis->setLabelFont(labelFont());
+            axis->grid()->setPen(QPen(QColor(220, 220, 220), 0, Qt::DotLine));
+            axis->grid()->setSubGridVisible(false);
+        }
+    }
+}
+
+QCPTextElement* setTitle(QCustomPlot* plot, const QString& title)
+{
+    QCPLayoutGrid* layout = plot->plotLayout();
+    if (auto* existing = qobject_cast<QCPTextElement*>(layout->element(0, 0))) {
+        existing->setText(title);
+        return existing;
+    }
+    layout->insertRow(0);
+    auto* element = new QCPTextElement(plot, title, titleFont());
+    layout->addElement(0, 0, element);
+    return element;
+}
+
+} // namespace perigee::widgets::plotstyle
