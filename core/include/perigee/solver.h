@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 // Optimal N-burn schedules for a required excess speed: Singleton (1971) section 3.2 and
@@ -26,9 +27,40 @@ struct FamilyRange {
     // empty when no schedule of the family does.
     std::optional<double> minVinfShortBurn;
     std::optional<double> maxVinfShortBurn;
+    // For lambda > 0 the last impulse grows without bound as x_{N-1} -> VE - V0, and for N = 1
+    // d_1 is free: maxVinf is then capped at the V_inf input limit (limits::maxVinfOverEscapeSpeed VE).
+    bool maxVinfCapped = false;
+    // The first-impulse intervals of exactly N burns, m/s (one for lambda >= 0; the union of
+    // all pieces found for lambda < 0). firstImpulseMin/Max span them.
+    std::vector<std::pair<double, double>> firstImpulseIntervals;
 };
 
+// Scans the first-impulse axis and bisects the burn-count boundaries; no starting value.
+// Throws perigee::Error for an invalid problem, burns outside [1, limits::maxBurns] or a
+// non-finite lambda [m] (|lambda| <= limits::maxLambdaMagnitude).
 FamilyRange familyRange(const EscapeProblem& problem, int burns, double lambda = 0.0);
+
+// "V_inf from 0 to 1386.0 m/s (0 to 4547.3 ft/s)", the range in words (SI, with ft/s).
+std::string describeVinfRange(const FamilyRange& range);
+
+// The V_inf-constrained curve of Appendix C.4 at one point: the multiplier lambda [m] for
+// which the recursion from firstImpulse [m/s] escapes in exactly `burns` burns at vinf [m/s].
+// Empty when no lambda does. x_N increases with lambda at fixed d_1, so the root is unique.
+std::optional<double> lambdaForFirstImpulse(const EscapeProblem& problem, double vinf, int burns, double firstImpulse);
+
+// The transfer times reachable along the V_inf-constrained N-curve (d_1 from ~0 to its end,
+// where x_{N-1} -> VE - V0 and T_s -> infinity), and the part whose burns are all short.
+struct TransferTimeRange {
+    int burns = 0;
+    bool exists = false;
+    double firstImpulseMin = 0.0;   // m/s, the end of the curve traced (d_1 -> 0 limit)
+    double firstImpulseMax = 0.0;   // m/s, T_s -> infinity here
+    double minTransferTime = 0.0;   // s
+    std::optional<double> minTransferTimeShortBurn; // s
+    std::optional<double> maxTransferTimeShortBurn; // s; empty: unbounded when min is set
+};
+
+TransferTimeRange transferTimeRange(const EscapeProblem& problem, double vinf, int burns);
 
 // One schedule meeting the request, with why it was or was not the one returned.
 struct ScheduleCandidate {
@@ -51,12 +83,24 @@ struct ScheduleResult {
 
 // Time-open (lambda = 0) or fixed-lambda schedule of exactly `burns` burns reaching vinf
 // [m/s], Appendix C.3 made robust: brackets every root of V_inf(dV1) - vinf over the family's
-// first-impulse interval and refines each with Boost.Math TOMS 748.
+// first-impulse interval and refines each with Boost.Math TOMS 748. The equation solved is
+// x_N(d_1) = Delta-V_I(vinf) in total impulse, which is smooth where V_inf(d_1) has the
+// infinite slope at V_inf = 0 that stopped the thesis's Newton iteration (section 4.3).
+// Among several roots the least-loss one that respects the short-burn limit is returned.
+// Status: Ok; Infeasible (schedule attached, a burn over Tb_max); OutOfRange (reason states
+// the family's V_inf range). Throws perigee::Error for invalid input: vinf outside
+// [0, limits::maxVinfOverEscapeSpeed VE], burns outside [1, limits::maxBurns], lambda not finite.
 ScheduleResult solveForVinf(const EscapeProblem& problem, double vinf, int burns, double lambda = 0.0);
 
 // Time-fixed schedule reaching vinf [m/s] in `burns` burns with total coast time
 // transferTime [s], Appendix C.4 made robust: the V_inf-constrained curve is parametrised by
 // dV1 (monotone along the curve), and T_s(dV1) is solved by bracketing.
+// transferTime in (0, limits::maxTransferTime] s. OutOfRange reasons state the reachable T_s.
 ScheduleResult solveForTransferTime(const EscapeProblem& problem, double vinf, int burns, double transferTime);
+
+namespace limits {
+inline constexpr double maxLambdaMagnitude = 1.0e12; // m (the thesis's curves need |lambda| < 1e6 ft)
+inline constexpr double maxTransferTime = 1.0e9;     // s (about 32 years)
+} // namespace limits
 
 } // namespace perigee
