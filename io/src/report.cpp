@@ -82,6 +82,8 @@ class TextTable {
 public:
     explicit TextTable(QStringList headers) : m_headers(std::move(headers)) {}
     void addRow(QStringList cells) { m_rows.push_back(std::move(cells)); }
+    // Text columns (notes, reasons) read better left-aligned.
+    void setLeftAligned(qsizetype column) { m_left.push_back(column); }
     bool empty() const { return m_rows.empty(); }
     QString render(const QString& indent = QStringLiteral("  ")) const
     {
@@ -97,9 +99,14 @@ public:
             QStringList cells;
             for (qsizetype i = 0; i < m_headers.size(); ++i) {
                 const QString cell = i < row.size() ? row[i] : QString();
-                cells << cell.rightJustified(widths[static_cast<std::size_t>(i)]);
+                const auto width = widths[static_cast<std::size_t>(i)];
+                const bool left = std::find(m_left.begin(), m_left.end(), i) != m_left.end();
+                cells << (left ? cell.leftJustified(width) : cell.rightJustified(width));
             }
-            return indent + cells.join(QStringLiteral("  ")) + QLatin1Char('\n');
+            QString text = indent + cells.join(QStringLiteral("  "));
+            while (text.endsWith(QLatin1Char(' ')))
+                text.chop(1);
+            return text + QLatin1Char('\n');
         };
         QString text = line(m_headers);
         QStringList rules;
@@ -114,6 +121,7 @@ public:
 private:
     QStringList m_headers;
     std::vector<QStringList> m_rows;
+    std::vector<qsizetype> m_left;
 };
 
 QByteArray csvLine(const QStringList& fields)
@@ -415,6 +423,23 @@ QString scheduleTable(const EscapeProblem& problem, const Schedule& schedule, Un
 {
     const Display d{units};
     return scheduleSummary(problem, schedule, d) + QLatin1Char('\n') + scheduleBurnTable(schedule, d);
+}
+
+QString scheduleSolutionsTable(const ScheduleResult& result, UnitSystem units)
+{
+    if (result.candidates.size() < 2)
+        return {};
+    const Display d{units};
+    TextTable table({QStringLiteral("dV1 (%1)").arg(d.speedUnit()), QStringLiteral("loss (%1)").arg(d.speedUnit()),
+                     QStringLiteral("T_s (h)"), QStringLiteral("lambda (%1)").arg(d.lambdaUnit()), QStringLiteral("short"),
+                     QStringLiteral("returned"), QStringLiteral("note")});
+    for (const auto& candidate : result.candidates)
+        table.addRow({fixed(d.speed(candidate.firstImpulse), 2), fixed(d.speed(candidate.schedule.gravityLoss), 3),
+                      fixed(d.hours(candidate.schedule.transferTime), 3), fixed(d.lambda(candidate.schedule.lambda), 1),
+                      yesNo(candidate.schedule.shortBurnOk), candidate.chosen ? QStringLiteral("*") : QString(),
+                      QString::fromStdString(candidate.note)});
+    table.setLeftAligned(6);
+    return QStringLiteral("\n%1 solutions share this request:\n").arg(result.candidates.size()) + table.render();
 }
 
 // ---- limits -------------------------------------------------------------------------------
@@ -721,8 +746,7 @@ QString bestTable(const EscapeProblem& problem, const BestResult& result, double
         table.addRow({QString::number(candidate.burns), ok ? fixed(d.speed(candidate.gravityLoss), 2) : QStringLiteral("-"),
                       ok ? fixed(d.lambda(candidate.lambda), 1) : QStringLiteral("-"), note});
     }
-    // The note column reads better left-aligned; it is last, so right-alignment pads only
-    // its left side, which keeps the other columns aligned.
+    table.setLeftAligned(3);
     text += table.render();
     return text;
 }
@@ -814,6 +838,7 @@ QString optimumTable(const EscapeProblem& problem, const OptimumReport& report, 
     TextTable summary({QStringLiteral("solution"), QStringLiteral("status"), QStringLiteral("loss (%1)").arg(d.speedUnit()),
                        QStringLiteral("T_s (h)"), QStringLiteral("residual"), QStringLiteral("iterations"),
                        QStringLiteral("max |ddV| (%1)").arg(d.speedUnit()), QStringLiteral("d loss (%1)").arg(d.speedUnit())});
+    summary.setLeftAligned(0);
     summary.addRow({QStringLiteral("recursion (3.2-19)"), QStringLiteral("Ok"), fixed(d.speed(recursion.gravityLoss), 4),
                     fixed(d.hours(recursion.transferTime), 4), QStringLiteral("-"),
                     QString::number(report.recursion.iterations), QStringLiteral("-"), QStringLiteral("-")});
@@ -942,6 +967,7 @@ QString verifyTable(const EscapeProblem& problem, const Schedule& schedule,
     TextTable summary({QStringLiteral("steering"), QStringLiteral("status"), QStringLiteral("integrated loss (%1)").arg(d.speedUnit()),
                        QStringLiteral("predicted (%1)").arg(d.speedUnit()), QStringLiteral("final V_inf (%1)").arg(d.speedUnit()),
                        QStringLiteral("propellant"), QStringLiteral("RHS evals")});
+    summary.setLeftAligned(0);
     for (const auto& result : results)
         summary.addRow({QString::fromLatin1(toString(result.steering)), statusText(result.status),
                         fixed(d.speed(result.integratedLoss), 3), fixed(d.speed(result.predictedLoss), 3),
@@ -1060,6 +1086,7 @@ QString tgoTable(const CoppsInput& input, const CoppsEstimate& estimate, const C
         text += QStringLiteral("  integration did not complete: %1\n").arg(QString::fromStdString(integrated.reason));
     text += QLatin1Char('\n');
     TextTable table({QString(), QStringLiteral("burn time (s)"), QStringLiteral("delta-v (%1)").arg(d.speedUnit())});
+    table.setLeftAligned(0);
     table.addRow({QStringLiteral("estimate (Copps)"), estimate.usable ? fixed(estimate.burnTime, 3) : QStringLiteral("-"),
                   estimate.usable ? fixed(d.speed(estimate.deltaV), 3) : QStringLiteral("-")});
     table.addRow({QStringLiteral("integrated"), integrated.completed ? fixed(integrated.burnTime, 3) : QStringLiteral("-"),

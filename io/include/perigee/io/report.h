@@ -49,6 +49,9 @@ QByteArray scheduleCsvText(const EscapeProblem& problem, const Schedule& schedul
 QByteArray scheduleTsvText(const EscapeProblem& problem, const Schedule& schedule, UnitSystem units);
 // Aligned human-readable text, units in the headers (`schedule --format table`).
 QString scheduleTable(const EscapeProblem& problem, const Schedule& schedule, UnitSystem units);
+// Every solution the solver found for the request, the returned one marked, with its note;
+// empty when there was only one.
+QString scheduleSolutionsTable(const ScheduleResult& result, UnitSystem units);
 
 // ---- limits -------------------------------------------------------------------------------
 

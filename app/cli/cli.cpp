@@ -1,0 +1,823 @@
+#include "cli.h"
+
+#include "perigee/constants.h"
+#include "perigee/error.h"
+#include "perigee/io/report.h"
+
+#include <QCommandLineOption>
+#include <QCommandLineParser>
+#include <QRegularExpression>
+#include <QSaveFile>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+
+#ifndef PERIGEE_VERSION
+#define PERIGEE_VERSION "unknown"
+#endif
+
+namespace perigee::cli {
+
+namespace {
+
+constexpr auto kProgram = "perigee-cli";
+
+// A usage error (exit 2): the message names the option and its valid range.
+class UsageError : public std::runtime_error {
+public:
+    explicit UsageError(const QString& message) : std::runtime_error(message.toStdString()) {}
+};
+
+// Valid, but no answer exists (exit 3): the message says why.
+class NoAnswer : public std::runtime_error {
+public:
+    explicit NoAnswer(const QString& message) : std::runtime_error(message.toStdString()) {}
+};
+
+// An output file could not be written (exit 1).
+class OutputError : public std::runtime_error {
+public:
+    explicit OutputError(const QString& message) : std::runtime_error(message.toStdString()) {}
+};
+
+// CLI ranges not already fixed by core's perigee::limits (SI).
+constexpr double kMaxLambda = 1.0e9;          // m: |lambda|; the thesis's values are ~1e4 ft
+constexpr double kMaxTransferTimeHours = 1.0e5;
+constexpr int kMaxPoints = 10000;
+constexpr int kDefaultPoints = 100;
+constexpr double kMinTolerance = 1.0e-14;
+constexpr double kMaxTolerance = 1.0e-3;
+constexpr double kMaxCoppsSpeed = 1.0e6;      // m/s, |Vg|
+constexpr double kMaxCoppsAcceleration = 1.0e4; // m/s^2, |b| and a_T
+constexpr double kMaxTau = 1.0e7;             // s
+constexpr int kDefaultBestMaxBurns = 40;      // bestForTransferTime's default range 1..40
+
+QString num(double value) { return QString::number(value, 'g', 6); }
+
+// ---- the options ----------------------------------------------------------------------------
+
+QCommandLineOption valueOption(const QString& name, const QString& description, const QString& valueName)
+{
+    return QCommandLineOption(QStringList{name}, description, valueName);
+}
+
+QString bodyKeys()
+{
+    QStringList keys;
+    for (const auto& body : centralBodies())
+        keys << QString::fromStdString(body.key);
+    return keys.join(QStringLiteral(", "));
+}
+
+QList<QCommandLineOption> globalOptions()
+{
+    return {
+        valueOption(QStringLiteral("units"),
+                    QStringLiteral("Unit system: si (m/s, km, lambda in m; default) or thesis (ft/s, statute mi, lambda in ft). "
+                                   "Times are always s or h."),
+                    QStringLiteral("si|thesis")),
+        valueOption(QStringLiteral("format"), QStringLiteral("Output: table (default), json or csv."),
+                    QStringLiteral("table|json|csv")),
+        valueOption(QStringLiteral("body"),
+                    QStringLiteral("Central-body preset: %1. Default thesis-earth (Singleton Appendix B).").arg(bodyKeys()),
+                    QStringLiteral("NAME")),
+        valueOption(QStringLiteral("mu"),
+                    QStringLiteral("Gravitational parameter, m^3/s^2 (si) or ft^3/s^2 (thesis). Default: the body's."),
+                    QStringLiteral("X")),
+        valueOption(QStringLiteral("altitude"),
+                    QStringLiteral("Parking-orbit altitude above the body's radius, km (si) or mi (thesis). "
+                                   "Default: the body's preset (100 mi for thesis-earth)."),
+                    QStringLiteral("X")),
+        valueOption(QStringLiteral("radius"),
+                    QStringLiteral("Parking-orbit radius from the body's centre, km (si) or mi (thesis). "
+                                   "Excludes --altitude."),
+                    QStringLiteral("X")),
+        valueOption(QStringLiteral("fw"), QStringLiteral("Thrust-to-weight ratio F/W at ignition. Default 0.1."),
+                    QStringLiteral("X")),
+        valueOption(QStringLiteral("isp"), QStringLiteral("Specific impulse, s. Default 800."), QStringLiteral("X")),
+        QCommandLineOption(QStringList{QStringLiteral("h"), QStringLiteral("help")}, QStringLiteral("Show this help.")),
+        QCommandLineOption(QStringList{QStringLiteral("version")}, QStringLiteral("Show the version.")),
+    };
+}
+
+QCommandLineOption vinfOption()
+{
+    return valueOption(QStringLiteral("vinf"), QStringLiteral("Required hyperbolic excess speed V_inf, m/s (si) or ft/s (thesis)."),
+                       QStringLiteral("V"));
+}
+QCommandLineOption burnsOption()
+{
+    return valueOption(QStringLiteral("burns"), QStringLiteral("Number of burns N."), QStringLiteral("N"));
+}
+QCommandLineOption burnRangeOption(const QString& defaultText)
+{
+    return valueOption(QStringLiteral("burns"), QStringLiteral("Range of burn counts, A-B or N. Default: %1.").arg(defaultText),
+                       QStringLiteral("A-B"));
+}
+QCommandLineOption lambdaOption()
+{
+    return valueOption(QStringLiteral("lambda"),
+                       QStringLiteral("Time multiplier lambda of (3.2-19), m (si) or ft (thesis). Default 0: time-open."),
+                       QStringLiteral("L"));
+}
+QCommandLineOption transferTimeOption(const QString& description)
+{
+    return valueOption(QStringLiteral("transfer-time"), description, QStringLiteral("H"));
+}
+
+struct Command {
+    QString name;
+    QString summary;
+    QString description;
+    QList<QCommandLineOption> options;
+};
+
+const QList<Command>& commands()
+{
+    static const QList<Command> list = {
+        {QStringLiteral("schedule"), QStringLiteral("the optimal N-burn schedule for a required V_inf"),
+         QStringLiteral("The optimal N-burn schedule (Singleton 3.2-19) reaching V_inf: time-open, fixed lambda, or a "
+                        "required transfer time T_s (lambda solved).\nJSON keys: units, vinf, n_burns, lambda, dv1, "
+                        "total_impulse, gravity_loss, transfer_time_h, short_burn_ok, max_burn_time_s, burns[k, dv, "
+                        "burn_time_s, start_mass_fraction, correction_factor, radial_displacement], coasts[k, sma, period_h]."),
+         {vinfOption(), burnsOption(), lambdaOption(),
+          transferTimeOption(QStringLiteral("Required total coast time T_s, hours (excludes --lambda)."))}},
+        {QStringLiteral("limits"), QStringLiteral("short-burn and escape limits, Table 3.1, family ranges"),
+         QStringLiteral("Short-burn and escape limits for V_inf (Singleton 3.1): Tb_max, dV_Imax, V_inf,max, the approximate "
+                        "solution's N limits (Table 3.1), and for each N the V_inf range of the time-open family.\nJSON keys: "
+                        "tb_max_s, dv_imax, vinf_max_approx, approx_min_burns, approx_max_burns (null when unbounded), families."),
+         {vinfOption()}},
+        {QStringLiteral("tradeoff"), QStringLiteral("transfer time against gravity loss, one curve per N"),
+         QStringLiteral("Transfer time T_s against gravity loss for V_inf, one curve per N, with the lower envelope "
+                        "(Singleton figures 4.7, 4.9, 4.10).\nJSON: points[n, lambda, dv1, transfer_time_h, gravity_loss, "
+                        "short_burn_ok, on_envelope], curves[n, status, reason, points]."),
+         {vinfOption(), burnRangeOption(QStringLiteral("the approximate solution's smallest N and the six after it")),
+          valueOption(QStringLiteral("points"), QStringLiteral("Points per curve, 2 to %1. Default %2.").arg(kMaxPoints).arg(kDefaultPoints),
+                      QStringLiteral("P"))}},
+        {QStringLiteral("best"), QStringLiteral("the least-loss N for a required transfer time"),
+         QStringLiteral("The least-loss schedule over N for V_inf and a required transfer time T_s, every burn short "
+                        "(Singleton 4.3).\nJSON: the schedule keys of the best N, required_transfer_time_h, and "
+                        "candidates[n, status, gravity_loss, lambda, reason, best]."),
+         {vinfOption(), transferTimeOption(QStringLiteral("Required total coast time T_s, hours.")),
+          burnRangeOption(QStringLiteral("1-%1").arg(kDefaultBestMaxBurns))}},
+        {QStringLiteral("optimum"), QStringLiteral("the exact first-order conditions and the true optimum"),
+         QStringLiteral("The exact first-order conditions (3.2-13, Appendix C.5) and the true optimum of the exact cost, "
+                        "with their residuals and their difference from the recursion's schedule.\nJSON: vinf, n_burns, "
+                        "required_transfer_time_h, recursion, first_order, true_optimum."),
+         {vinfOption(), burnsOption(),
+          transferTimeOption(QStringLiteral("Required total coast time T_s, hours. Default: time-open."))}},
+        {QStringLiteral("verify"), QStringLiteral("integrate the finite-burn trajectory of a schedule"),
+         QStringLiteral("Integrates the finite-burn trajectory of the schedule and compares its gravity loss with "
+                        "Robbins' prediction, per burn and in total.\nJSON: predicted_loss, total_impulse, steering{law: "
+                        "integrated_loss, final_vinf, propellant_fraction, burns[k, burn_time_s, integrated_loss, "
+                        "predicted_loss, perigee_displacement], function_evaluations}."),
+         {vinfOption(), burnsOption(), lambdaOption(),
+          transferTimeOption(QStringLiteral("Required total coast time T_s, hours (excludes --lambda).")),
+          valueOption(QStringLiteral("steering"), QStringLiteral("Steering law: primer (default), tangent, inertial or all."),
+                      QStringLiteral("LAW")),
+          valueOption(QStringLiteral("tolerance"),
+                      QStringLiteral("Integrator relative tolerance, %1 to %2. Default 1e-10.").arg(num(kMinTolerance), num(kMaxTolerance)),
+                      QStringLiteral("X")),
+          valueOption(QStringLiteral("trajectory"),
+                      QStringLiteral("Write the sampled trajectory as CSV: steering, t, position, velocity, mass, "
+                                     "thrusting, in the chosen units."),
+                      QStringLiteral("FILE.csv"))}},
+        {QStringLiteral("tgo"), QStringLiteral("Copps's time-to-go and delta-v estimate"),
+         QStringLiteral("Copps (1965) time-to-go and delta-v estimate for one burn, against the integrated constant-thrust "
+                        "burn. Exits 3 when the data is not usable (no burn exists).\nJSON: burn_time_s, delta_v, usable, "
+                        "reason (when not usable), integrated{burn_time_s, delta_v}."),
+         {valueOption(QStringLiteral("vg"), QStringLiteral("Velocity to be gained at ignition, m/s (si) or ft/s (thesis)."),
+                      QStringLiteral("X,Y,Z")),
+          valueOption(QStringLiteral("b"),
+                      QStringLiteral("The b vector of dVg/dt = b - a_T u, m/s^2 (si) or ft/s^2 (thesis)."),
+                      QStringLiteral("X,Y,Z")),
+          valueOption(QStringLiteral("tau"), QStringLiteral("Mass time constant m/|dm/dt| at ignition, s."), QStringLiteral("S")),
+          valueOption(QStringLiteral("at"), QStringLiteral("Thrust acceleration at ignition, m/s^2 (si) or ft/s^2 (thesis)."),
+                      QStringLiteral("A")),
+          valueOption(QStringLiteral("meter"), QStringLiteral("Write the delta-v-remaining meter series as CSV."),
+                      QStringLiteral("FILE.csv"))}},
+    };
+    return list;
+}
+
+const Command* findCommand(const QString& name)
+{
+    for (const auto& command : commands())
+        if (command.name == name)
+            return &command;
+    return nullptr;
+}
+
+// "Usage: <argv0> ..." names the running binary (a test runner in-process): show our name.
+QString fixUsage(QString help, const QString& command = {})
+{
+    static const QRegularExpression usage(QStringLiteral("^Usage: \\S+"));
+    return help.replace(usage, QStringLiteral("Usage: %1%2").arg(QString::fromLatin1(kProgram),
+                                                                  command.isEmpty() ? QString() : QLatin1Char(' ') + command));
+}
+
+QString exitCodesText()
+{
+    return QStringLiteral("Exit codes: 0 success; 1 an output file could not be written; 2 usage error (bad or missing "
+                          "option); 3 no schedule (or no burn) exists for valid inputs, with the reason.\n");
+}
+
+QString topHelp()
+{
+    QString text = QStringLiteral("Usage: %1 [global options] COMMAND [options]\n\n").arg(QString::fromLatin1(kProgram));
+    text += QStringLiteral("Optimal N-burn perigee-propulsion escape (Singleton 1971) and Copps time-to-go (1965).\n"
+                           "All options are optional unless a command says so; the default case is Singleton's Appendix B "
+                           "in the chosen units.\n\nCommands:\n");
+    for (const auto& command : commands())
+        text += QStringLiteral("  %1  %2\n").arg(command.name.leftJustified(9), command.summary);
+    text += QStringLiteral("\nGlobal options:\n");
+    QCommandLineParser parser;
+    parser.addOptions(globalOptions());
+    QString options = parser.helpText();
+    const qsizetype at = options.indexOf(QStringLiteral("Options:\n"));
+    if (at >= 0)
+        options = options.mid(at + 9);
+    text += options;
+    text += QStringLiteral("\nRun '%1 COMMAND --help' for a command's options.\n").arg(QString::fromLatin1(kProgram));
+    text += exitCodesText();
+    return text;
+}
+
+// ---- option values --------------------------------------------------------------------------
+
+struct Context {
+    QCommandLineParser* parser = nullptr;
+    UnitSystem units = UnitSystem::SI;
+    io::ReportFormat format = io::ReportFormat::Table;
+    EscapeProblem problem;
+
+    bool has(const char* name) const { return parser->isSet(QString::fromLatin1(name)); }
+    QString text(const char* name) const { return parser->value(QString::fromLatin1(name)); }
+    QString unit(Quantity q) const { return QString::fromLatin1(unitName(units, q)); }
+};
+
+QString optionName(const char* name) { return QStringLiteral("--") + QString::fromLatin1(name); }
+
+double parseNumber(const Context& context, const char* name, const QString& rangeText)
+{
+    const QString value = context.text(name);
+    bool ok = false;
+    const double number = value.trimmed().toDouble(&ok);
+    if (!ok || !std::isfinite(number))
+        throw UsageError(QStringLiteral("%1 '%2' is not a finite number: %3").arg(optionName(name), value, rangeText));
+    return number;
+}
+
+// A value in display units, checked in SI against [lo, hi] (or (lo, hi] when openLow).
+// Returns SI.
+double parseQuantity(const Context& context, const char* name, const QString& what, Quantity quantity, double lo,
+                     double hi, bool openLow = false)
+{
+    const double factor = unitFactor(context.units, quantity);
+    const QString unit = context.unit(quantity);
+    const QString unitSuffix = quantity == Quantity::Time ? QStringLiteral(" s") : QLatin1Char(' ') + unit;
+    const QString rangeText = QStringLiteral("%1 must be in %2%3, %4]%5")
+                                  .arg(what, openLow ? QStringLiteral("(") : QStringLiteral("["), num(lo / factor),
+                                       num(hi / factor), unitSuffix);
+    const double shown = parseNumber(context, name, rangeText);
+    const double si = shown * factor;
+    if ((openLow ? si <= lo : si < lo) || si > hi)
+        throw UsageError(QStringLiteral("%1 %2%3 is out of range: %4").arg(optionName(name), context.text(name), unitSuffix, rangeText));
+    return si;
+}
+
+double parsePlain(const Context& context, const char* name, const QString& what, double lo, double hi, const QString& unit = {},
+                  bool openLow = false)
+{
+    const QString unitSuffix = unit.isEmpty() ? QString() : QLatin1Char(' ') + unit;
+    const QString rangeText = QStringLiteral("%1 must be in %2%3, %4]%5")
+                                  .arg(what, openLow ? QStringLiteral("(") : QStringLiteral("["), num(lo), num(hi), unitSuffix);
+    const double value = parseNumber(context, name, rangeText);
+    if ((openLow ? value <= lo : value < lo) || value > hi)
+        throw UsageError(QStringLiteral("%1 %2%3 is out of range: %4").arg(optionName(name), context.text(name), unitSuffix, rangeText));
+    return value;
+}
+
+int parseInteger(const Context& context, const char* name, const QString& what, int lo, int hi)
+{
+    const QString value = context.text(name);
+    const QString rangeText = QStringLiteral("%1 must be an integer in [%2, %3]").arg(what).arg(lo).arg(hi);
+    bool ok = false;
+    const int number = value.trimmed().toInt(&ok);
+    if (!ok)
+        throw UsageError(QStringLiteral("%1 '%2' is not an integer: %3").arg(optionName(name), value, rangeText));
+    if (number < lo || number > hi)
+        throw UsageError(QStringLiteral("%1 %2 is out of range: %3").arg(optionName(name), value, rangeText));
+    return number;
+}
+
+std::pair<int, int> parseBurnRange(const Context& context, int lo, int hi)
+{
+    const QString value = context.text("burns").trimmed();
+    const QString rangeText =
+        QStringLiteral("the burn range must be A-B or N with integers %1 <= A <= B <= %2").arg(lo).arg(hi);
+    static const QRegularExpression pattern(QStringLiteral("^(\\d+)(?:\\s*-\\s*(\\d+))?$"));
+    const auto match = pattern.match(value);
+    if (!match.hasMatch())
+        throw UsageError(QStringLiteral("--burns '%1' is not a burn range: %2").arg(value, rangeText));
+    bool okA = false;
+    bool okB = true;
+    const int a = match.captured(1).toInt(&okA);
+    const int b = match.captured(2).isEmpty() ? a : match.captured(2).toInt(&okB);
+    if (!okA || !okB || a < lo || b > hi || a > b)
+        throw UsageError(QStringLiteral("--burns %1 is out of range: %2").arg(value, rangeText));
+    return {a, b};
+}
+
+Eigen::Vector3d parseVector(const Context& context, const char* name, const QString& what, Quantity quantity)
+{
+    const QString value = context.text(name);
+    const QString rangeText = QStringLiteral("%1 must be three finite numbers X,Y,Z in %2").arg(what, context.unit(quantity));
+    const QStringList parts = value.split(QLatin1Char(','));
+    if (parts.size() != 3)
+        throw UsageError(QStringLiteral("%1 '%2' is not a vector: %3").arg(optionName(name), value, rangeText));
+    Eigen::Vector3d vector;
+    for (int i = 0; i < 3; ++i) {
+        bool ok = false;
+        const double component = parts[i].trimmed().toDouble(&ok);
+        if (!ok || !std::isfinite(component))
+            throw UsageError(QStringLiteral("%1 '%2' is not a vector: %3").arg(optionName(name), value, rangeText));
+        vector[i] = component * unitFactor(context.units, quantity);
+    }
+    return vector;
+}
+
+void requireOption(const Context& context, const char* name, const QString& command)
+{
+    if (!context.has(name))
+        throw UsageError(QStringLiteral("%1 needs %2 (see '%3 %1 --help')").arg(command, optionName(name), QString::fromLatin1(kProgram)));
+}
+
+void parseGlobals(Context& context)
+{
+    if (context.has("units")) {
+        const QString value = context.text("units");
+        if (value != QLatin1String("si") && value != QLatin1String("thesis"))
+            throw UsageError(QStringLiteral("--units '%1' is not a unit system: use si or thesis").arg(value));
+        context.units = unitSystemFromString(value.toStdString());
+    }
+    if (context.has("format")) {
+        const QString value = context.text("format");
+        const auto format = io::reportFormatFromString(value);
+        if (!format)
+            throw UsageError(QStringLiteral("--format '%1' is not a format: use table, json or csv").arg(value));
+        context.format = *format;
+    }
+
+    const CentralBody* body = findBody("thesis-earth");
+    if (context.has("body")) {
+        body = findBody(context.text("body").toStdString());
+        if (!body)
+            throw UsageError(QStringLiteral("--body '%1' is not a preset: use one of %2").arg(context.text("body"), bodyKeys()));
+    }
+    if (context.has("altitude") && context.has("radius"))
+        throw UsageError(QStringLiteral("--altitude and --radius exclude each other: give one"));
+
+    EscapeProblem problem;
+    problem.gravitationalParameter = body->gravitationalParameter;
+    if (context.has("mu"))
+        problem.gravitationalParameter =
+            parseQuantity(context, "mu", QStringLiteral("the gravitational parameter"), Quantity::GravitationalParameter,
+                          limits::minGravitationalParameter, limits::maxGravitationalParameter);
+
+    const bool bodyInUse = context.has("body") || !context.has("mu");
+    const QString bodyKey = QString::fromStdString(body->key);
+    if (context.has("radius")) {
+        const double lo = bodyInUse ? body->radius : limits::minParkingRadius;
+        const QString what = bodyInUse ? QStringLiteral("the parking radius, above the surface of %1,").arg(bodyKey)
+                                       : QStringLiteral("the parking radius");
+        problem.parkingRadius = parseQuantity(context, "radius", what, Quantity::Distance, lo, limits::maxParkingRadius, bodyInUse);
+    } else if (context.has("altitude")) {
+        const double altitude = parseQuantity(context, "altitude", QStringLiteral("the parking altitude above %1").arg(bodyKey),
+                                              Quantity::Distance, 0.0, limits::maxParkingRadius - body->radius, true);
+        problem.parkingRadius = body->radius + altitude;
+    } else {
+        problem.parkingRadius = body->radius + body->defaultAltitude;
+    }
+    problem.thrustToWeight = constants::appendixB::thrustToWeight;
+    if (context.has("fw"))
+        problem.thrustToWeight = parsePlain(context, "fw", QStringLiteral("the thrust-to-weight ratio F/W"),
+                                            limits::minThrustToWeight, limits::maxThrustToWeight);
+    problem.specificImpulse = constants::appendixB::specificImpulse;
+    if (context.has("isp"))
+        problem.specificImpulse = parsePlain(context, "isp", QStringLiteral("the specific impulse"), limits::minSpecificImpulse,
+                                             limits::maxSpecificImpulse, QStringLiteral("s"));
+    problem.validate();
+    context.problem = problem;
+}
+
+double parseVinf(const Context& context, const QString& command)
+{
+    requireOption(context, "vinf", command);
+    return parseQuantity(context, "vinf", QStringLiteral("V_inf (up to %1 escape speeds)").arg(limits::maxVinfOverEscapeSpeed),
+                         Quantity::Speed, 0.0, limits::maxVinfOverEscapeSpeed * context.problem.escapeSpeed());
+}
+
+int parseBurns(const Context& context, const QString& command)
+{
+    requireOption(context, "burns", command);
+    return parseInteger(context, "burns", QStringLiteral("the number of burns N"), 1, limits::maxBurns);
+}
+
+double parseTransferTime(const Context& context)
+{
+    return parseQuantity(context, "transfer-time", QStringLiteral("the transfer time T_s"), Quantity::Hours, 0.0,
+                         kMaxTransferTimeHours * constants::hour, true);
+}
+
+double parseLambda(const Context& context)
+{
+    return parseQuantity(context, "lambda", QStringLiteral("lambda"), Quantity::Lambda, -kMaxLambda, kMaxLambda);
+}
+
+// ---- output ---------------------------------------------------------------------------------
+
+void writeFile(const QString& path, const QByteArray& data, const char* what)
+{
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly) || file.write(data) != data.size() || !file.commit())
+        throw OutputError(QStringLiteral("cannot write the %1 file '%2': %3").arg(QString::fromLatin1(what), path, file.errorString()));
+}
+
+struct Renderers {
+    std::function<QByteArray()> json;
+    std::function<QByteArray()> csv;
+    std::function<QString()> table;
+};
+
+void print(const Context& context, QTextStream& out, const Renderers& renderers)
+{
+    switch (context.format) {
+    case io::ReportFormat::Json: out << QString::fromUtf8(renderers.json()); break;
+    case io::ReportFormat::Csv: out << QString::fromUtf8(renderers.csv()); break;
+    case io::ReportFormat::Table: out << renderers.table(); break;
+    }
+    out.flush();
+}
+
+QString statusWord(Status status)
+{
+    switch (status) {
+    case Status::OutOfRange: return QStringLiteral("out of range");
+    case Status::Infeasible: return QStringLiteral("infeasible");
+    case Status::NotConverged: return QStringLiteral("not converged");
+    case Status::NoSolution: return QStringLiteral("no solution");
+    case Status::Ok: return QStringLiteral("ok");
+    }
+    return {};
+}
+
+QString reasonText(Status status, const std::string& reason)
+{
+    return reason.empty() ? statusWord(status) : QString::fromStdString(reason);
+}
+
+// ---- commands -------------------------------------------------------------------------------
+
+// The schedule that schedule and verify act on.
+ScheduleResult solveSchedule(const Context& context, double vinf, int burns)
+{
+    if (context.has("lambda") && context.has("transfer-time"))
+        throw UsageError(QStringLiteral("--lambda and --transfer-time exclude each other: give one (neither: time-open)"));
+    ScheduleResult result = context.has("transfer-time")
+                                ? solveForTransferTime(context.problem, vinf, burns, parseTransferTime(context))
+                                : solveForVinf(context.problem, vinf, burns, context.has("lambda") ? parseLambda(context) : 0.0);
+    if (!result.ok() || !result.schedule)
+        throw NoAnswer(QStringLiteral("no %1-burn schedule: %2").arg(burns).arg(reasonText(result.status, result.reason)));
+    return result;
+}
+
+int runSchedule(const Context& context, QTextStream& out)
+{
+    const QString command = QStringLiteral("schedule");
+    const double vinf = parseVinf(context, command);
+    const int burns = parseBurns(context, command);
+    const ScheduleResult result = solveSchedule(context, vinf, burns);
+    const Schedule& schedule = *result.schedule;
+    print(context, out,
+         {[&] { return io::scheduleJsonText(context.problem, schedule, context.units); },
+          [&] { return io::scheduleCsvText(context.problem, schedule, context.units); },
+          [&] {
+              return io::scheduleTable(context.problem, schedule, context.units) +
+                     io::scheduleSolutionsTable(result, context.units);
+          }});
+    return ExitOk;
+}
+
+int runLimits(const Context& context, QTextStream& out)
+{
+    const double vinf = parseVinf(context, QStringLiteral("limits"));
+    io::LimitsReport report;
+    report.vinf = vinf;
+    report.approximate = approximateLimits(context.problem, vinf);
+    // N = 1 up to one past the approximate escape limit (or 40 when unbounded), and at least
+    // two past the short-burn limit.
+    int bound = report.approximate.maxBurns ? *report.approximate.maxBurns + 1 : 40;
+    if (report.approximate.minBurns)
+        bound = std::max(bound, *report.approximate.minBurns + 2);
+    bound = std::clamp(bound, 1, limits::maxBurns);
+    for (int n = 1; n <= bound; ++n)
+        report.families.push_back(familyRange(context.problem, n, 0.0));
+    print(context, out,
+         {[&] { return io::jsonText(io::limitsJson(context.problem, report, context.units)); },
+          [&] { return io::limitsCsvText(context.problem, report, context.units); },
+          [&] { return io::limitsTable(context.problem, report, context.units); }});
+    return ExitOk;
+}
+
+int runTradeoff(const Context& context, QTextStream& out)
+{
+    const double vinf = parseVinf(context, QStringLiteral("tradeoff"));
+    int minBurns = 0;
+    int maxBurns = 0;
+    if (context.has("burns")) {
+        std::tie(minBurns, maxBurns) = parseBurnRange(context, 1, limits::maxBurns);
+    } else {
+        const auto approximate = approximateLimits(context.problem, vinf);
+        minBurns = approximate.minBurns.value_or(1);
+        maxBurns = std::min(minBurns + 6, approximate.maxBurns.value_or(minBurns + 6));
+        maxBurns = std::clamp(maxBurns, minBurns, limits::maxBurns);
+    }
+    const int points = context.has("points")
+                           ? parseInteger(context, "points", QStringLiteral("the points per curve"), 2, kMaxPoints)
+                           : kDefaultPoints;
+    const TradeoffFamily family = traceTradeoff(context.problem, vinf, minBurns, maxBurns, points);
+    const bool any = std::any_of(family.curves.begin(), family.curves.end(), [](const TradeoffCurve& c) { return !c.points.empty(); });
+    if (!any) {
+        QStringList reasons;
+        for (const auto& curve : family.curves)
+            reasons << QStringLiteral("N = %1: %2").arg(curve.burns).arg(reasonText(curve.status, curve.reason));
+        throw NoAnswer(QStringLiteral("no tradeoff curve for N = %1-%2: %3").arg(minBurns).arg(maxBurns).arg(reasons.join(QStringLiteral("; "))));
+    }
+    print(context, out,
+         {[&] { return io::jsonText(io::tradeoffJson(context.problem, family, context.units)); },
+          [&] { return io::tradeoffCsvText(context.problem, family, context.units); },
+          [&] { return io::tradeoffTable(context.problem, family, context.units); }});
+    return ExitOk;
+}
+
+int runBest(const Context& context, QTextStream& out)
+{
+    const QString command = QStringLiteral("best");
+    const double vinf = parseVinf(context, command);
+    requireOption(context, "transfer-time", command);
+    const double transferTime = parseTransferTime(context);
+    int minBurns = 1;
+    int maxBurns = kDefaultBestMaxBurns;
+    if (context.has("burns"))
+        std::tie(minBurns, maxBurns) = parseBurnRange(context, 1, limits::maxBurns);
+    const BestResult result = bestForTransferTime(context.problem, vinf, transferTime, minBurns, maxBurns);
+    if (!result.ok() || !result.best.schedule) {
+        QStringList reasons;
+        for (const auto& candidate : result.candidates)
+            reasons << QStringLiteral("N = %1: %2").arg(candidate.burns).arg(reasonText(candidate.status, candidate.reason));
+        QString message = QStringLiteral("no schedule for T_s = %1 h: %2")
+                              .arg(num(transferTime / constants::hour), reasonText(result.status, result.reason));
+        if (!reasons.isEmpty())
+            message += QStringLiteral("\n  ") + reasons.join(QStringLiteral("\n  "));
+        throw NoAnswer(message);
+    }
+    print(context, out,
+         {[&] { return io::jsonText(io::bestJson(context.problem, result, transferTime, context.units)); },
+          [&] { return io::bestCsvText(context.problem, result, transferTime, context.units); },
+          [&] { return io::bestTable(context.problem, result, transferTime, context.units); }});
+    return ExitOk;
+}
+
+int runOptimum(const Context& context, QTextStream& out)
+{
+    const QString command = QStringLiteral("optimum");
+    const double vinf = parseVinf(context, command);
+    const int burns = parseBurns(context, command);
+    std::optional<double> transferTime;
+    if (context.has("transfer-time"))
+        transferTime = parseTransferTime(context);
+    const OptimumReport report = solveOptimum(context.problem, vinf, burns, transferTime);
+    if (!report.recursion.ok() || !report.recursion.schedule)
+        throw NoAnswer(QStringLiteral("no %1-burn schedule: %2").arg(burns).arg(reasonText(report.recursion.status, report.recursion.reason)));
+    print(context, out,
+         {[&] { return io::jsonText(io::optimumJson(context.problem, report, vinf, transferTime, context.units)); },
+          [&] { return io::optimumCsvText(context.problem, report, vinf, transferTime, context.units); },
+          [&] { return io::optimumTable(context.problem, report, vinf, transferTime, context.units); }});
+    return ExitOk;
+}
+
+int runVerify(const Context& context, QTextStream& out)
+{
+    const QString command = QStringLiteral("verify");
+    const double vinf = parseVinf(context, command);
+    const int burns = parseBurns(context, command);
+    std::vector<SteeringLaw> laws{SteeringLaw::Primer};
+    if (context.has("steering")) {
+        const QString value = context.text("steering");
+        if (value == QLatin1String("all"))
+            laws = {SteeringLaw::Primer, SteeringLaw::Tangent, SteeringLaw::Inertial};
+        else if (value == QLatin1String("primer") || value == QLatin1String("tangent") || value == QLatin1String("inertial"))
+            laws = {steeringLawFromString(value.toStdString())};
+        else
+            throw UsageError(QStringLiteral("--steering '%1' is not a steering law: use primer, tangent, inertial or all").arg(value));
+    }
+    PropagationOptions options;
+    if (context.has("tolerance"))
+        options.relativeTolerance =
+            parsePlain(context, "tolerance", QStringLiteral("the relative tolerance"), kMinTolerance, kMaxTolerance);
+    const bool wantTrajectory = context.has("trajectory");
+    if (wantTrajectory && context.text("trajectory").isEmpty())
+        throw UsageError(QStringLiteral("--trajectory needs a file name"));
+
+    const ScheduleResult scheduleResult = solveSchedule(context, vinf, burns);
+    const Schedule& schedule = *scheduleResult.schedule;
+
+    std::vector<VerificationResult> results;
+    QByteArray trajectory = io::trajectoryCsvHeader(context.units);
+    for (SteeringLaw law : laws) {
+        options.steering = law;
+        TrajectoryObserver observer;
+        if (wantTrajectory)
+            observer = [&trajectory, law, &context](const TrajectorySample& sample) {
+                trajectory += io::trajectoryCsvRow(law, sample, context.units);
+            };
+        results.push_back(verifySchedule(context.problem, schedule, options, observer));
+    }
+    if (wantTrajectory)
+        writeFile(context.text("trajectory"), trajectory, "trajectory");
+    print(context, out,
+         {[&] { return io::jsonText(io::verifyJson(context.problem, schedule, results, context.units)); },
+          [&] { return io::verifyCsvText(context.problem, schedule, results, context.units); },
+          [&] { return io::verifyTable(context.problem, schedule, results, context.units); }});
+    const bool anyOk = std::any_of(results.begin(), results.end(), [](const VerificationResult& r) { return r.ok(); });
+    if (!anyOk) {
+        QStringList reasons;
+        for (const auto& r : results)
+            reasons << QStringLiteral("%1: %2").arg(QString::fromLatin1(toString(r.steering)), reasonText(r.status, r.reason));
+        throw NoAnswer(QStringLiteral("no integrated trajectory reached V_inf: %1").arg(reasons.join(QStringLiteral("; "))));
+    }
+    return ExitOk;
+}
+
+int runTgo(const Context& context, QTextStream& out, QTextStream& err)
+{
+    const QString command = QStringLiteral("tgo");
+    for (const char* name : {"vg", "b", "tau", "at"})
+        requireOption(context, name, command);
+    CoppsInput input;
+    input.velocityToBeGained = parseVector(context, "vg", QStringLiteral("the velocity to be gained Vg"), Quantity::Speed);
+    const double vgNorm = input.velocityToBeGained.norm();
+    if (vgNorm <= 0.0 || vgNorm > kMaxCoppsSpeed)
+        throw UsageError(QStringLiteral("--vg %1 is out of range: |Vg| must be in (0, %2] %3")
+                             .arg(context.text("vg"), num(kMaxCoppsSpeed / unitFactor(context.units, Quantity::Speed)),
+                                  context.unit(Quantity::Speed)));
+    input.bVector = parseVector(context, "b", QStringLiteral("the b vector"), Quantity::Acceleration);
+    if (input.bVector.norm() > kMaxCoppsAcceleration)
+        throw UsageError(QStringLiteral("--b %1 is out of range: |b| must be in [0, %2] %3")
+                             .arg(context.text("b"), num(kMaxCoppsAcceleration / unitFactor(context.units, Quantity::Acceleration)),
+                                  context.unit(Quantity::Acceleration)));
+    input.massTimeConstant = parseQuantity(context, "tau", QStringLiteral("the mass time constant tau"), Quantity::Time, 0.0, kMaxTau, true);
+    input.thrustAcceleration = parseQuantity(context, "at", QStringLiteral("the thrust acceleration a_T"), Quantity::Acceleration, 0.0,
+                                             kMaxCoppsAcceleration, true);
+    const bool wantMeter = context.has("meter");
+    if (wantMeter && context.text("meter").isEmpty())
+        throw UsageError(QStringLiteral("--meter needs a file name"));
+    input.validate();
+
+    const CoppsEstimate estimate = estimateTimeToGo(input);
+    const CoppsIntegrated integrated = integrateCoppsBurn(input);
+    if (wantMeter)
+        writeFile(context.text("meter"), io::meterCsvText(deltaVRemainingMeter(input), context.units), "meter");
+    print(context, out,
+         {[&] { return io::jsonText(io::tgoJson(input, estimate, integrated, context.units)); },
+          [&] { return io::tgoCsvText(input, estimate, integrated, context.units); },
+          [&] { return io::tgoTable(input, estimate, integrated, context.units); }});
+    if (!estimate.usable) {
+        err << kProgram << ": no burn: " << reasonText(Status::NoSolution, estimate.reason) << '\n';
+        err.flush();
+        return ExitNoSchedule;
+    }
+    return ExitOk;
+}
+
+int dispatch(const Command& command, const Context& context, QTextStream& out, QTextStream& err)
+{
+    if (command.name == QLatin1String("schedule"))
+        return runSchedule(context, out);
+    if (command.name == QLatin1String("limits"))
+        return runLimits(context, out);
+    if (command.name == QLatin1String("tradeoff"))
+        return runTradeoff(context, out);
+    if (command.name == QLatin1String("best"))
+        return runBest(context, out);
+    if (command.name == QLatin1String("optimum"))
+        return runOptimum(context, out);
+    if (command.name == QLatin1String("verify"))
+        return runVerify(context, out);
+    return runTgo(context, out, err);
+}
+
+QString parserError(const QCommandLineParser& parser)
+{
+    QString text = parser.errorText();
+    while (text.endsWith(QLatin1Char('.')))
+        text.chop(1);
+    return text;
+}
+
+void configure(QCommandLineParser& parser)
+{
+    parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
+    parser.setOptionsAfterPositionalArgumentsMode(QCommandLineParser::ParseAsOptions);
+}
+
+} // namespace
+
+int runCli(const QStringList& arguments, QTextStream& out, QTextStream& err)
+{
+    auto fail = [&](int code, const QString& message) {
+        err << kProgram << ": " << message << '\n';
+        err.flush();
+        return code;
+    };
+    const QStringList argv = QStringList{QString::fromLatin1(kProgram)} + arguments;
+
+    // First pass: every option any command knows, to find the command word.
+    QCommandLineParser first;
+    configure(first);
+    first.addOptions(globalOptions());
+    QStringList known;
+    for (const auto& command : commands())
+        for (const auto& option : command.options)
+            if (!known.contains(option.names().constFirst())) {
+                known << option.names().constFirst();
+                first.addOption(option);
+            }
+    if (!first.parse(argv))
+        return fail(ExitUsage, parserError(first) + QStringLiteral(" (see '%1 --help')").arg(QString::fromLatin1(kProgram)));
+    const QStringList positional = first.positionalArguments();
+    if (positional.isEmpty()) {
+        if (first.isSet(QStringLiteral("version"))) {
+            out << kProgram << ' ' << PERIGEE_VERSION << '\n';
+            out.flush();
+            return ExitOk;
+        }
+        if (first.isSet(QStringLiteral("help"))) {
+            out << topHelp();
+            out.flush();
+            return ExitOk;
+        }
+        return fail(ExitUsage, QStringLiteral("no command given: use one of schedule, limits, tradeoff, best, optimum, verify, tgo "
+                                              "(see '%1 --help')").arg(QString::fromLatin1(kProgram)));
+    }
+    const Command* command = findCommand(positional.constFirst());
+    if (!command)
+        return fail(ExitUsage, QStringLiteral("'%1' is not a command: use one of schedule, limits, tradeoff, best, optimum, verify, tgo")
+                                   .arg(positional.constFirst()));
+
+    // Second pass: the global options and this command's own.
+    QCommandLineParser parser;
+    configure(parser);
+    parser.setApplicationDescription(command->description);
+    parser.addOptions(globalOptions());
+    parser.addOptions(command->options);
+    parser.addPositionalArgument(command->name, command->summary, command->name);
+    if (!parser.parse(argv))
+        return fail(ExitUsage, parserError(parser) + QStringLiteral(" for %1 (see '%2 %1 --help')").arg(command->name, QString::fromLatin1(kProgram)));
+    if (parser.isSet(QStringLiteral("help"))) {
+        out << fixUsage(parser.helpText(), command->name) << '\n' << exitCodesText();
+        out.flush();
+        return ExitOk;
+    }
+    if (parser.isSet(QStringLiteral("version"))) {
+        out << kProgram << ' ' << PERIGEE_VERSION << '\n';
+        out.flush();
+        return ExitOk;
+    }
+    if (parser.positionalArguments().size() > 1)
+        return fail(ExitUsage, QStringLiteral("unexpected argument '%1' after '%2'").arg(parser.positionalArguments().at(1), command->name));
+
+    Context context;
+    context.parser = &parser;
+    try {
+        parseGlobals(context);
+        return dispatch(*command, context, out, err);
+    } catch (const UsageError& error) {
+        return fail(ExitUsage, QString::fromStdString(error.what()));
+    } catch (const NoAnswer& error) {
+        return fail(ExitNoSchedule, QString::fromStdString(error.what()));
+    } catch (const OutputError& error) {
+        return fail(ExitFailure, QString::fromStdString(error.what()));
+    } catch (const perigee::Error& error) {
+        // A precondition core checks that the CLI did not: still the user's input.
+        return fail(ExitUsage, QString::fromStdString(error.what()));
+    } catch (const std::exception& error) {
+        return fail(ExitFailure, QStringLiteral("internal error: %1").arg(QString::fromStdString(error.what())));
+    }
+}
+
+} // namespace perigee::cli
