@@ -26,6 +26,9 @@ using detail::CurveTracer;
 using detail::bisectEdge;
 using detail::isSolution;
 using detail::lambdaRoot;
+using detail::firstImpulseFloor;
+using detail::timeOpenFirstImpulse;
+using detail::timeOpenRightEdge;
 using detail::RunEnd;
 
 namespace {
@@ -71,35 +74,6 @@ std::string hoursText(double seconds) { return format("%.3f h", seconds / consta
 
 std::string burnsText(int burns) { return std::to_string(burns) + "-burn"; }
 
-// Smallest first impulse considered: d_1 -> 0 is a degenerate limit (a burn of no impulse).
-double firstImpulseFloor(const Kernel& k) { return 1e-9 * k.gap; }
-
-// Time-open (lambda = 0) root of x_N(d_1) = target, run past escape so the function is
-// continuous and increasing in d_1 ((3.2-21): each impulse grows with the one before).
-// Returns the floor when even the smallest d_1 overshoots.
-double timeOpenFirstImpulse(const Kernel& k, double target, int burns, int& evaluations)
-{
-    auto f = [&](double d1) { return k.run(d1, 0.0, burns, nullptr, false).total - target; };
-    const double lo = firstImpulseFloor(k);
-    const double hi = std::max(target, lo * 2.0); // x_N >= d_1
-    const double flo = f(lo);
-    const double fhi = f(hi);
-    evaluations += 2;
-    if (flo >= 0.0)
-        return lo;
-    if (fhi <= 0.0)
-        return hi;
-    return refineRoot(f, lo, hi, flo, fhi, evaluations);
-}
-
-// Right edge of the time-open N family: x_{N-1}(d_1) = VE - V0 (an (N-1)-burn parabolic
-// escape), Singleton section 4.1. N >= 2.
-double timeOpenRightEdge(const Kernel& k, int burns, int& evaluations)
-{
-    if (burns == 2)
-        return k.gap;
-    return timeOpenFirstImpulse(k, k.gap, burns - 1, evaluations);
-}
 
 
 ScheduleCandidate makeCandidate(const EscapeProblem& p, const Kernel& k, double d1, double lambda, int burns)
@@ -524,7 +498,6 @@ CurveSpan curveSpan(CurveTracer& t)
     double afterLast = t.k.gap;
     for (int i = 0; i <= points; ++i) {
         const double d1 = floor + (t.k.gap - floor) * i / points;
-        t.warm = false;
         if (t.at(d1).valid) {
             if (firstValid < 0.0)
                 firstValid = d1;
@@ -538,7 +511,6 @@ CurveSpan curveSpan(CurveTracer& t)
     span.exists = true;
     span.lo = firstValid;
     auto valid = [&](double d1) {
-        t.warm = false;
         return t.at(d1).valid;
     };
     span.hi = afterLast > lastValid ? bisectEdge(valid, lastValid, afterLast, 50) : lastValid;
@@ -561,7 +533,6 @@ TransferTimeRange transferTimeRange(const EscapeProblem& problem, double vinf, i
     out.exists = true;
     out.firstImpulseMin = span.lo;
     out.firstImpulseMax = span.hi;
-    t.warm = false;
     const CurvePoint first = t.at(span.lo);
     out.minTransferTime = first.summary.transferTime;
     // Short-burn part: sampled along the curve (T_s grows with d_1), edges bisected.
@@ -573,19 +544,16 @@ TransferTimeRange transferTimeRange(const EscapeProblem& problem, double vinf, i
     double shortMax = -inf;
     bool shortAtEnd = false;
     auto isShort = [&](double d1) {
-        t.warm = false;
         const CurvePoint p = t.at(d1);
         return p.valid && p.summary.longestBurnTime < tbMax;
     };
     auto timeAt = [&](double d1) {
-        t.warm = false;
         return t.at(d1).summary.transferTime;
     };
     for (int i = 0; i <= samples; ++i) {
         // Denser toward the far end, where T_s rises steeply.
         const double u = static_cast<double>(i) / samples;
         const double x = span.lo + (span.hi - span.lo) * (1.0 - (1.0 - u) * (1.0 - u));
-        t.warm = false;
         const CurvePoint p = t.at(x);
         const bool s = p.valid && p.summary.longestBurnTime < tbMax;
         if (i > 0 && s != prevShort) {
@@ -630,40 +598,36 @@ ScheduleResult solveForTransferTime(const EscapeProblem& problem, double vinf, i
         return std::log(p.summary.transferTime / transferTime);
     };
     const double lo = 1e-4 * t.k.gap;
-    const double hi = t.k.gap;
-    t.warm = false;
+    int edgeEvaluations = 0;
+    double hi = timeOpenRightEdge(t.k, burns, edgeEvaluations) * (1.0 - 1e-9);
     const double flo = f(lo);
-    t.warm = false;
-    const double fhi = f(hi);
+    double fhi = f(hi);
+    if (!(fhi < 50.0)) { // not smooth up to the time-open edge: continue to VE - V0
+        hi = t.k.gap;
+        fhi = 50.0;
+    }
     double d1 = 0.0;
     bool found = false;
     if (flo < 50.0 && (flo <= 0.0) && fhi >= 0.0) {
-        t.warm = false;
         d1 = refineRoot(f, lo, hi, flo, fhi, t.evaluations, 44);
-        t.warm = false;
         const CurvePoint p = t.at(d1);
         found = p.valid && std::abs(p.summary.transferTime - transferTime) <= 1e-7 * transferTime;
     }
     out.iterations = t.evaluations;
     if (!found) {
-        const TransferTimeRange range = transferTimeRange(problem, vinf, burns);
         out.status = Status::OutOfRange;
-        if (!range.exists) {
-            out.reason = "no " + burnsText(burns) + " schedule reaches V_inf = " + speedText(vinf) + " for any lambda";
+        if (!(flo < 50.0)) {
+            out.reason = "no " + burnsText(burns) + " schedule reaches V_inf = " + speedText(vinf) +
+                         " for any lambda from a small first impulse";
         } else {
+            // T_s grows with d_1 from the d_1 -> 0 end to infinity: only too short a T_s misses.
+            const CurvePoint p = t.at(lo);
             out.reason = "no " + burnsText(burns) + " schedule to V_inf = " + speedText(vinf) + " takes T_s = " +
                          hoursText(transferTime) + ": its transfer times run from " +
-                         hoursText(range.minTransferTime) + " upward";
-            if (range.minTransferTimeShortBurn)
-                out.reason += " (short burns from " + hoursText(*range.minTransferTimeShortBurn) +
-                              (range.maxTransferTimeShortBurn ? " to " + hoursText(*range.maxTransferTimeShortBurn)
-                                                              : std::string(" upward")) + ")";
-            else
-                out.reason += " (none with every burn short)";
+                         hoursText(p.summary.transferTime) + " (first impulse -> 0) upward";
         }
         return out;
     }
-    t.warm = false;
     const CurvePoint p = t.at(d1);
     out.candidates.push_back(makeCandidate(problem, t.k, d1, p.lambda, burns));
     choose(out);

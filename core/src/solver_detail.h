@@ -178,6 +178,36 @@ double refineRoot(F&& f, double a, double b, double fa, double fb, int& evaluati
 }
 
 
+// Smallest first impulse considered: d_1 -> 0 is a degenerate limit (a burn of no impulse).
+inline double firstImpulseFloor(const Kernel& k) { return 1e-9 * k.gap; }
+
+// Time-open (lambda = 0) root of x_N(d_1) = target, run past escape so the function is
+// continuous and increasing in d_1 ((3.2-21): each impulse grows with the one before).
+// Returns the floor when even the smallest d_1 overshoots.
+inline double timeOpenFirstImpulse(const Kernel& k, double target, int burns, int& evaluations)
+{
+    auto f = [&](double d1) { return k.run(d1, 0.0, burns, nullptr, false).total - target; };
+    const double lo = firstImpulseFloor(k);
+    const double hi = std::max(target, lo * 2.0); // x_N >= d_1
+    const double flo = f(lo);
+    const double fhi = f(hi);
+    evaluations += 2;
+    if (flo >= 0.0)
+        return lo;
+    if (fhi <= 0.0)
+        return hi;
+    return refineRoot(f, lo, hi, flo, fhi, evaluations);
+}
+
+// Right edge of the time-open N family: x_{N-1}(d_1) = VE - V0 (an (N-1)-burn parabolic
+// escape), Singleton section 4.1. N >= 2.
+inline double timeOpenRightEdge(const Kernel& k, int burns, int& evaluations)
+{
+    if (burns == 2)
+        return k.gap;
+    return timeOpenFirstImpulse(k, k.gap, burns - 1, evaluations);
+}
+
 // A root candidate d_1 is a solution when the forced run completes N steps with
 // x_{N-1} <= VE - V0 < x_N = target (to rounding).
 inline bool isSolution(const Kernel& k, double d1, double lambda, int burns, double target)
@@ -266,7 +296,9 @@ struct CurveTracer {
         CurvePoint pt;
         const double guess = warm ? lastLambda : 0.0;
         const double step = warm ? std::max(0.02 * std::abs(lastLambda), 1e-5 * lambdaScale) : 1e-3 * lambdaScale;
-        const auto lambda = lambdaRoot(k, d1, target, burns, guess, step, evaluations);
+        auto lambda = lambdaRoot(k, d1, target, burns, guess, step, evaluations);
+        if (!lambda && warm) // the warm guess can sit past a stop of the recursion: start afresh
+            lambda = lambdaRoot(k, d1, target, burns, 0.0, 1e-3 * lambdaScale, evaluations);
         if (!lambda)
             return pt;
         lastLambda = *lambda;

@@ -33,6 +33,11 @@ struct TradeoffFamily {
 // One curve per N in [minBurns, maxBurns], `pointsPerCurve` points each, traced continuously
 // through any fold of the lambda parametrisation; points outside the short-burn limit are
 // kept and flagged. Marks the lower envelope.
+// Each curve is parametrised by d_1 (T_s grows with it; lambda follows by 1-D root finding),
+// uniformly from where the longest burn reaches 1.2 Tb_max (or d_1 = d_1,open/20) to where
+// T_s reaches twice the time-open T_s. The envelope is taken over short-burn points only: a
+// point is on it when no other curve's short-burn part has less loss at the same T_s
+// (linear interpolation along that curve). Throws perigee::Error for invalid input.
 TradeoffFamily traceTradeoff(const EscapeProblem& problem, double vinf, int minBurns, int maxBurns, int pointsPerCurve);
 
 struct BestCandidate {
