@@ -11,32 +11,43 @@ namespace perigee {
 
 struct CoppsInput {
     Eigen::Vector3d velocityToBeGained; // V_g at ignition, m/s
-    Eigen::Vector3d bVector;            // b, 1/s * m/s = m/s^2  (dV_g/dt = b - a_T u)
+    Eigen::Vector3d bVector;            // b, m/s^2 (dV_g/dt = b - a_T u; b = C* V_g, C* 1/s)
     double massTimeConstant = 0.0;      // tau = m / |dm/dt| at ignition, s  (Copps eq. 14)
     double thrustAcceleration = 0.0;    // a_T at ignition, m/s^2
 
-    // Throws perigee::Error when a_T <= 0, tau <= 0, |V_g| = 0 or a value is not finite.
+    // Throws perigee::Error naming the parameter when a_T <= 0, tau <= 0, |V_g| = 0 or a
+    // value is not finite.
     void validate() const;
 };
 
 struct CoppsEstimate {
     bool usable = false;    // the memo's third output V3 (true: "zero, data usable")
     std::string reason;     // why not, when not usable
-    double burnTime = 0.0;  // s, Copps eq. (24)
-    double deltaV = 0.0;    // m/s
+    double burnTime = 0.0;  // s, Copps eq. (24) (0 when not usable)
+    double deltaV = 0.0;    // m/s, a_T tau (exp(T/tau) - 1): the memo's a_T profile over T
+    // Intermediate quantities of the memo, for display: K' (2) [1/s], K'' (3) [1/s],
+    // lambda_1,2 (roots of 9) [1/s], omega (21) [1/s].
+    double kPrime = 0.0;
+    double kSecond = 0.0;
+    double lambda1 = 0.0;
+    double lambda2 = 0.0;
+    double omega = 0.0;
 };
 
+// Copps eq. (24), evaluated in a form without the removable 0/0 at K'' = 0 (see .cpp).
+// Throws perigee::Error on bad input (CoppsInput::validate); data for which no burn exists
+// come back with usable = false and a reason.
 CoppsEstimate estimateTimeToGo(const CoppsInput& input);
 
 struct CoppsIntegrated {
     bool completed = false; // v_g reached 0
     std::string reason;
     double burnTime = 0.0;  // s
-    double deltaV = 0.0;    // m/s, integral of a_T dt
+    double deltaV = 0.0;    // m/s, integral of a_T dt = -a_T0 tau ln(1 - T/tau)
 };
 
 // The "actual" burn: Copps eq. (4) integrated with a real constant-thrust engine,
-// a_T(t) = a_T0 / (1 - t/tau), to v_g = 0.
+// a_T(t) = a_T0 / (1 - t/tau), to v_g = 0 (Boost.Odeint dense output, TOMS 748 on it).
 CoppsIntegrated integrateCoppsBurn(const CoppsInput& input);
 
 struct MeterSample {
@@ -46,9 +57,12 @@ struct MeterSample {
     double estimatedDeltaV = 0.0;    // m/s remaining, estimate
     double trueDeltaV = 0.0;         // m/s remaining, truth
     double velocityToBeGained = 0.0; // |v_g|, m/s
+    bool usable = true;              // the estimate's V3 at this instant
 };
 
-// The Delta-v-remaining meter: the estimate re-evaluated along the integrated burn.
+// The Delta-v-remaining meter: the estimate re-evaluated along the integrated burn at
+// `samples` instants from ignition to cut-off (inclusive), 2 .. 100000. Empty when the
+// integrated burn does not complete. Throws perigee::Error on bad input.
 std::vector<MeterSample> deltaVRemainingMeter(const CoppsInput& input, int samples = 200);
 
 } // namespace perigee
