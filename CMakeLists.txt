@@ -40,6 +40,7 @@ if(PERIGEE_BUILD_GUI)
 endif()
 add_subdirectory(app)
 add_subdirectory(resources)
+add_subdirectory(fuzz) # libFuzzer harnesses; empty unless PERIGEE_FUZZ=ON
 
 if(PERIGEE_BUILD_TESTS)
   enable_testing()

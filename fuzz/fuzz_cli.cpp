@@ -1,0 +1,71 @@
+// libFuzzer harness: perigee-cli's command line (perigee::cli::runCli, in-process) on
+// arbitrary argument vectors: the input is split at NUL bytes into arguments. Every run must
+// end with a documented exit code (0-3) and no NaN or infinity in what it prints as a result.
+// Arguments that would write files (--trajectory, --meter) are dropped, so the fuzzer never
+// writes outside its scratch directory.
+
+#include "cli.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QRegularExpression>
+#include <QString>
+#include <QStringList>
+#include <QTemporaryDir>
+#include <QTextStream>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+
+namespace {
+
+[[noreturn]] void fail(const QString& what, const QStringList& args)
+{
+    std::fprintf(stderr, "perigee fuzz: invariant broken: %s\n  arguments: [%s]\n", qPrintable(what),
+                 qPrintable(args.join(QStringLiteral("] ["))));
+    std::abort();
+}
+
+} // namespace
+
+extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv)
+{
+    static QCoreApplication app(*argc, *argv);
+    static QTemporaryDir scratch;
+    QDir::setCurrent(scratch.path());
+    return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+    QStringList args;
+    QByteArray current;
+    for (std::size_t i = 0; i <= size; ++i) {
+        if (i == size || data[i] == 0) {
+            args << QString::fromUtf8(current);
+            current.clear();
+            if (args.size() > 32)
+                break;
+        } else {
+            current.append(static_cast<char>(data[i]));
+        }
+    }
+    for (const QString& a : args)
+        if (a.contains(QLatin1String("traj")) || a.contains(QLatin1String("meter")))
+            return 0;
+    QString outText, errText;
+    QTextStream out(&outText), err(&errText);
+    const int code = perigee::cli::runCli(args, out, err);
+    out.flush();
+    err.flush();
+    if (code < 0 || code > 3)
+        fail(QStringLiteral("exit code %1 is not one of 0-3").arg(code), args);
+    if (code != 0 && errText.trimmed().isEmpty())
+        fail(QStringLiteral("exit code %1 without a message").arg(code), args);
+    static const QRegularExpression nonFinite(QStringLiteral("\\b(nan|inf|infinity)\\b"),
+                                              QRegularExpression::CaseInsensitiveOption);
+    if (code == 0 && nonFinite.match(outText).hasMatch())
+        fail(QStringLiteral("NaN or infinity in the output:\n") + outText.left(2000), args);
+    return 0;
+}

@@ -1,0 +1,32 @@
+#pragma once
+
+#include "fuzz_input.h"
+
+#include "perigee/problem.h"
+
+namespace perigee::fuzz {
+
+// An escape problem with every field drawn by FuzzInput::number over (a little past) its
+// valid range, so most inputs are valid and the rest probe validate().
+inline EscapeProblem fuzzProblem(FuzzInput& in)
+{
+    EscapeProblem p;
+    p.gravitationalParameter = in.number(limits::minGravitationalParameter, limits::maxGravitationalParameter);
+    p.parkingRadius = in.number(limits::minParkingRadius, limits::maxParkingRadius);
+    p.thrustToWeight = in.number(limits::minThrustToWeight, limits::maxThrustToWeight);
+    p.specificImpulse = in.number(limits::minSpecificImpulse, limits::maxSpecificImpulse);
+    return p;
+}
+
+// A V_inf in units of the problem's escape speed (when that is finite), from 0 to past the limit.
+inline double fuzzVinf(FuzzInput& in, const EscapeProblem& p)
+{
+    const double ve = std::sqrt(2.0 * p.gravitationalParameter / p.parkingRadius);
+    const double scale = std::isfinite(ve) && ve > 0.0 ? ve : 1.0;
+    const std::uint8_t how = in.byte();
+    if (how % 8 == 0)
+        return 0.0;
+    return scale * in.number(1e-6, 1.1 * limits::maxVinfOverEscapeSpeed, how % 2 == 0);
+}
+
+} // namespace perigee::fuzz

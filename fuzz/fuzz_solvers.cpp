@@ -1,0 +1,107 @@
+// libFuzzer harness: the schedule solvers (solveForVinf, solveForTransferTime,
+// bestForTransferTime, traceTradeoff, solveOptimum, familyRange, transferTimeRange) on
+// arbitrary doubles. Each call ends in a result that passes the physics checks of
+// invariants.h, a Status with a reason, or a perigee::Error; anything else aborts.
+
+#include "fuzz_input.h"
+#include "fuzz_problem.h"
+#include "invariants.h"
+
+#include "perigee/error.h"
+#include "perigee/optimum.h"
+#include "perigee/solver.h"
+#include "perigee/tradeoff.h"
+
+#include <cstdint>
+
+using namespace perigee;
+using namespace perigee::checks;
+using perigee::fuzz::fail;
+
+namespace {
+
+void check(const std::string& message)
+{
+    if (!message.empty())
+        fail(message);
+}
+
+void run(fuzz::FuzzInput& in)
+{
+    const std::uint8_t op = in.byte();
+    const EscapeProblem p = fuzz::fuzzProblem(in);
+    const double vinf = fuzz::fuzzVinf(in, p);
+    const int burns = in.integer(1, 40);
+    const double tbMax = std::sqrt(std::pow(p.parkingRadius, 3) / p.gravitationalParameter);
+    const double periodScale = std::isfinite(tbMax) && tbMax > 0.0 ? tbMax : 1.0;
+    switch (op % 7) {
+    case 0: {
+        const double lambda = (op & 0x80) ? in.number(-1e9, 1e9, false) : 0.0;
+        const ScheduleResult r = solveForVinf(p, vinf, burns, lambda);
+        check(checkScheduleResult(p, r, vinf, burns, &lambda));
+        break;
+    }
+    case 1: {
+        const double t = periodScale * in.number(1e-3, 1e4);
+        const ScheduleResult r = solveForTransferTime(p, vinf, burns, t);
+        check(checkScheduleResult(p, r, vinf, burns, nullptr, t));
+        break;
+    }
+    case 2: {
+        const double t = periodScale * in.number(1e-3, 1e4);
+        const int lo = in.integer(1, 12);
+        const int hi = lo + in.integer(0, 12);
+        const BestResult b = bestForTransferTime(p, vinf, t, lo, hi);
+        check(checkBest(p, b, vinf, t, lo, hi));
+        break;
+    }
+    case 3: {
+        const int lo = in.integer(1, 12);
+        const int hi = lo + in.integer(0, 6);
+        const int points = in.integer(2, 60);
+        const TradeoffFamily f = traceTradeoff(p, vinf, lo, hi, points);
+        check(checkTradeoff(p, f));
+        break;
+    }
+    case 4: {
+        std::optional<double> t;
+        if (op & 0x80)
+            t = periodScale * in.number(1e-3, 1e4);
+        const int n = 1 + (burns > 0 ? (burns - 1) % 12 : 0); // the optimum is an N-dimensional Newton solve
+        const OptimumReport r = solveOptimum(p, vinf, n, t);
+        check(checkScheduleResult(p, r.recursion, vinf, n));
+        check(checkExact(p, r.firstOrder, vinf, n, "first-order"));
+        check(checkExact(p, r.trueOptimum, vinf, n, "true optimum"));
+        break;
+    }
+    case 5: {
+        const double lambda = in.number(-1e9, 1e9, false);
+        const FamilyRange f = familyRange(p, burns, lambda);
+        for (double v : {f.firstImpulseMin, f.firstImpulseMax, f.minVinf, f.maxVinf})
+            if (!std::isfinite(v))
+                fail("familyRange: non-finite bound");
+        if (f.exists && !(f.minVinf <= f.maxVinf))
+            fail("familyRange: minVinf > maxVinf");
+        break;
+    }
+    default: {
+        const TransferTimeRange t = transferTimeRange(p, vinf, burns);
+        if (!std::isfinite(t.minTransferTime) || !std::isfinite(t.firstImpulseMin) || !std::isfinite(t.firstImpulseMax))
+            fail("transferTimeRange: non-finite bound");
+        break;
+    }
+    }
+}
+
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+    fuzz::FuzzInput in(data, size);
+    try {
+        run(in);
+    } catch (const perigee::Error&) {
+        // A broken precondition, reported as the contract says.
+    }
+    return 0;
+}
