@@ -1,0 +1,127 @@
+#pragma once
+
+#include "perigee/io/report.h"
+#include "perigee/widgets/figureexport.h"
+#include "perigee/widgets/workbenchmodel.h"
+
+#include <QMainWindow>
+
+class QAction;
+class QLabel;
+class QMenu;
+class QProgressBar;
+class QSplitter;
+class QTabWidget;
+class QTableWidget;
+class QUndoStack;
+class QCustomPlot;
+
+namespace perigee::widgets {
+
+class ParameterPanel;
+class PlotBase;
+class ScheduleChart;
+class OrbitView;
+class TradeoffChart;
+class FamiliesChart;
+class VerificationChart;
+class CoppsPanel;
+
+// The workbench: parameter dock, the plots, the schedule table, the status line, files,
+// sessions and undo. Every edit goes through the undo stack into the model; the model's one
+// change signal drives one redraw of every view.
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    struct Options {
+        bool useSettings = true;      // restore/store layout, last session, recent files (QSettings)
+        bool confirmDiscard = true;   // ask before discarding unsaved changes
+    };
+
+    explicit MainWindow(QWidget* parent = nullptr);
+    MainWindow(const Options& options, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    WorkbenchModel* model() const { return m_model; }
+    ParameterPanel* parameterPanel() const { return m_panel; }
+    QUndoStack* undoStack() const { return m_undo; }
+    QLabel* headlineLabel() const { return m_headline; }
+    QLabel* problemLabel() const { return m_problem; }
+    QTableWidget* scheduleTable() const { return m_table; }
+
+    ScheduleChart* scheduleChart() const { return m_scheduleChart; }
+    OrbitView* orbitView() const { return m_orbitView; }
+    TradeoffChart* tradeoffChart() const { return m_tradeoffChart; }
+    FamiliesChart* familiesChart() const { return m_familiesChart; }
+    VerificationChart* verificationChart() const { return m_verificationChart; }
+    CoppsPanel* coppsPanel() const { return m_coppsPanel; }
+    QList<PlotBase*> plotWidgets() const;
+    // Every exportable figure with its file-name stem.
+    QList<QPair<QString, QCustomPlot*>> figures() const;
+
+    // Applies settings as one undoable step.
+    void applySettings(const WorkbenchSettings& settings, int field, const QString& text);
+
+    // Files. Each returns an empty string on success, otherwise the message shown to the user.
+    QString openSession(const QString& path);
+    QString saveSession(const QString& path);
+    QString exportSchedule(const QString& path, io::ReportFormat format) const;
+    QString exportFigureTo(const QString& stem, const QString& path, FigureFormat format,
+                           const FigureExportOptions& options = {}) const;
+    // Every figure as PNG and PDF, the schedule as CSV and JSON, into dir.
+    QString exportAll(const QString& dir);
+    QByteArray scheduleTsv() const;
+    void copySchedule();
+
+    QString currentFile() const { return m_currentFile; }
+    QStringList recentFiles() const { return m_recent; }
+    bool isModified() const;
+    // Asks (when confirmDiscard) whether unsaved changes may go; true when they may.
+    bool maybeDiscard();
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
+private:
+    void buildUi();
+    void buildActions();
+    void onSettingsChanged();
+    void onResultsChanged();
+    void onBackgroundResults();
+    void onBusy(bool busy);
+    void updateTable();
+    void updateTitle();
+    void addRecent(const QString& path);
+    void rebuildRecentMenu();
+    void restoreFromSettings();
+    void storeToSettings() const;
+    void newSession();
+    void openDialog();
+    bool saveDialog(bool saveAs);
+    void exportFigureDialog();
+    void exportScheduleDialog(io::ReportFormat format);
+    void showMessage(const QString& text, bool error);
+
+    Options m_options;
+    WorkbenchModel* m_model;
+    QUndoStack* m_undo;
+    ParameterPanel* m_panel = nullptr;
+    ScheduleChart* m_scheduleChart = nullptr;
+    OrbitView* m_orbitView = nullptr;
+    TradeoffChart* m_tradeoffChart = nullptr;
+    FamiliesChart* m_familiesChart = nullptr;
+    VerificationChart* m_verificationChart = nullptr;
+    CoppsPanel* m_coppsPanel = nullptr;
+    QTabWidget* m_tabs = nullptr;
+    QTableWidget* m_table = nullptr;
+    QLabel* m_headline = nullptr;
+    QLabel* m_problem = nullptr;
+    QProgressBar* m_progress = nullptr;
+    QMenu* m_recentMenu = nullptr;
+    QString m_currentFile;
+    QStringList m_recent;
+    UnitSystem m_shownUnits = UnitSystem::Thesis;
+    const void* m_shownFamilies = nullptr;
+};
+
+} // namespace perigee::widgets

@@ -1,0 +1,99 @@
+#pragma once
+
+#include "perigee/widgets/workbenchmodel.h"
+
+#include <QWidget>
+
+#include <functional>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QSlider;
+class QSpinBox;
+
+namespace perigee::widgets {
+
+// A slider bound to a spin box. Values are in display units; the slider maps [minimum,
+// maximum] linearly, or logarithmically when the range spans decades. Edits from either widget
+// update the other under a QSignalBlocker and emit valueEdited() once; setValue() emits
+// nothing, so model -> widget updates never feed back.
+class LinkedParameter : public QWidget {
+    Q_OBJECT
+public:
+    LinkedParameter(const QString& name, bool logarithmic, int decimals, QWidget* parent = nullptr);
+
+    void setRange(double minimum, double maximum); // display units
+    void setSuffix(const QString& unit);
+    void setValue(double value);                   // display units, emits nothing
+    double value() const;
+    void setLabel(const QString& text);
+
+    QSlider* slider() const { return m_slider; }
+    QDoubleSpinBox* spinBox() const { return m_spin; }
+    QLabel* label() const { return m_label; }
+
+signals:
+    void valueEdited(double value);
+
+private:
+    int toSlider(double value) const;
+    double fromSlider(int position) const;
+
+    QLabel* m_label;
+    QSlider* m_slider;
+    QDoubleSpinBox* m_spin;
+    bool m_log;
+};
+
+// The parameter dock's contents. Reads the model, and reports each edit as the settings it
+// wants (the main window pushes them on its undo stack); it never writes the model itself.
+class ParameterPanel : public QWidget {
+    Q_OBJECT
+public:
+    // Merge ids for QUndoCommand::id(): consecutive edits of one field merge into one step.
+    enum Field {
+        BodyField = 1, AltitudeField, ThrustToWeightField, IspField, VinfField, BurnsField, ModeField,
+        LambdaField, TransferTimeField, UnitsField, SteeringField, TradeoffPointsField,
+    };
+
+    explicit ParameterPanel(WorkbenchModel* model, QWidget* parent = nullptr);
+
+    LinkedParameter* vinf() const { return m_vinf; }
+    LinkedParameter* burns() const { return m_burns; }
+    LinkedParameter* lambda() const { return m_lambda; }
+    LinkedParameter* transferTime() const { return m_transferTime; }
+    LinkedParameter* thrustToWeight() const { return m_thrustToWeight; }
+    LinkedParameter* specificImpulse() const { return m_isp; }
+    LinkedParameter* altitude() const { return m_altitude; }
+    QComboBox* bodyCombo() const { return m_body; }
+    QComboBox* modeCombo() const { return m_mode; }
+    QComboBox* unitsCombo() const { return m_units; }
+    QComboBox* steeringCombo() const { return m_steering; }
+    QLabel* burnsInfo() const { return m_burnsInfo; }
+
+signals:
+    void edited(const perigee::io::WorkbenchSettings& settings, int field);
+
+private:
+    void refresh();          // settings -> widgets, under signal blockers
+    void refreshResults();   // offered N, solved lambda
+    void edit(int field, const std::function<void(WorkbenchSettings&)>& change);
+
+    WorkbenchModel* m_model;
+    QComboBox* m_body;
+    LinkedParameter* m_altitude;
+    LinkedParameter* m_thrustToWeight;
+    LinkedParameter* m_isp;
+    LinkedParameter* m_vinf;
+    LinkedParameter* m_burns;
+    QLabel* m_burnsInfo;
+    QComboBox* m_mode;
+    LinkedParameter* m_lambda;
+    LinkedParameter* m_transferTime;
+    QComboBox* m_units;
+    QComboBox* m_steering;
+    QSpinBox* m_tradeoffPoints;
+};
+
+} // namespace perigee::widgets

@@ -1,0 +1,125 @@
+#pragma once
+
+#include "perigee/io/session.h"
+#include "perigee/widgets/familieschart.h"
+#include "perigee/propagation.h"
+#include "perigee/solver.h"
+#include "perigee/tradeoff.h"
+
+#include <QFutureWatcher>
+#include <QObject>
+#include <QString>
+#include <QTimer>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace perigee::widgets {
+
+using io::ScheduleMode;
+using io::WorkbenchSettings;
+
+// What the workbench currently shows. The synchronous part (schedule, N ranges, a coarse
+// tradeoff family) is recomputed on every settings change; the heavy part (the fine tradeoff
+// family and the integrated verification for every steering law) arrives later from a worker
+// thread, tagged with the generation of the settings it was computed for.
+struct WorkbenchResults {
+    quint64 generation = 0;
+    WorkbenchSettings settings;
+    EscapeProblem problem;
+    bool inputsValid = false;
+    QString inputError;                  // why the settings are not a problem at all
+
+    ScheduleResult schedule;             // for settings.burns in settings.mode
+    bool scheduleOk = false;             // schedule.ok(): drawn; otherwise the plots are dimmed
+    double solvedLambda = 0.0;           // m: the lambda of the schedule (solved in T_s mode)
+
+    std::vector<FamilyRange> ranges;     // N = 1..maxOfferedBurns at the mode's lambda
+    std::vector<int> availableBurns;     // N whose family reaches settings.vinf
+    QString burnsReason;                 // why no N has a schedule (empty when some does)
+
+    TradeoffFamily tradeoff;             // coarse until `tradeoffFine`
+    bool tradeoffFine = false;
+    int tradeoffMinBurns = 0;
+    int tradeoffMaxBurns = 0;
+
+    // Filled by the background job (empty until then, and after every change).
+    std::vector<VerificationResult> verification;      // one per steering law
+    std::vector<TrajectorySample> trajectory;          // for settings.steering
+    bool verificationDone = false;
+    // Figures 3.1-4.4 for the problem (independent of V_inf and N): computed in the background
+    // when the problem changes, kept otherwise.
+    std::shared_ptr<const FamiliesData> families;
+};
+
+class WorkbenchModel : public QObject {
+    Q_OBJECT
+public:
+    static constexpr int maxOfferedBurns = 40;
+    static constexpr int coarseTradeoffPoints = 16;
+
+    explicit WorkbenchModel(QObject* parent = nullptr);
+    ~WorkbenchModel() override;
+
+    const WorkbenchSettings& settings() const { return m_settings; }
+    // Emits settingsChanged() once and recomputes, unless `settings` equals the current ones.
+    void setSettings(const WorkbenchSettings& settings);
+
+    const WorkbenchResults& results() const { return m_results; }
+    // The last results whose schedule was valid (what the dimmed plots keep showing).
+    const std::optional<WorkbenchResults>& lastValid() const { return m_lastValid; }
+    quint64 generation() const { return m_generation; }
+
+    // The headline answer, or why there is none, in words. Never shows NaN.
+    QString headline() const;
+    QString problemText() const; // empty when the schedule is valid
+
+    bool busy() const { return m_watcher != nullptr || m_backgroundTimer.isActive(); }
+    // Runs the event loop until the background job for the current settings has delivered
+    // (or timeoutMs passed). For headless use and tests.
+    bool waitForBackground(int timeoutMs = 60000);
+    // Delay before the heavy job starts after a change, so a dragged slider does not queue one
+    // job per pixel.
+    void setBackgroundDelay(int ms) { m_backgroundTimer.setInterval(ms); }
+    void setBackgroundEnabled(bool enabled) { m_backgroundEnabled = enabled; }
+
+signals:
+    void settingsChanged();                 // one per change of settings()
+    void resultsChanged();                  // synchronous results for the new settings
+    void backgroundResultsChanged();        // fine tradeoff and verification delivered
+    void backgroundProgress(int done, int total, const QString& what);
+    void busyChanged(bool busy);
+
+private:
+    struct Background {
+        quint64 generation = 0;
+        TradeoffFamily tradeoff;
+        std::vector<VerificationResult> verification;
+        std::vector<TrajectorySample> trajectory;
+        std::shared_ptr<const FamiliesData> families;
+    };
+
+    void recompute();
+    void startBackground();
+    void cancelBackground();
+    void onBackgroundFinished(QFutureWatcher<Background>* watcher, quint64 generation);
+
+    WorkbenchSettings m_settings;
+    WorkbenchResults m_results;
+    std::optional<WorkbenchResults> m_lastValid;
+    quint64 m_generation = 0;
+
+    // familyRange does not depend on V_inf: cache it per (problem, lambda).
+    EscapeProblem m_rangesProblem{};
+    double m_rangesLambda = 0.0;
+    std::vector<FamilyRange> m_rangesCache;
+    std::shared_ptr<const FamiliesData> m_families;
+    EscapeProblem m_familiesProblem{};
+
+    QTimer m_backgroundTimer;
+    bool m_backgroundEnabled = true;
+    QFutureWatcher<Background>* m_watcher = nullptr;
+};
+
+} // namespace perigee::widgets

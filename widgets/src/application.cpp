@@ -1,0 +1,140 @@
+#include "perigee/widgets/application.h"
+
+#include "perigee/widgets/mainwindow.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QImage>
+#include <QPixmap>
+#include <QRegularExpression>
+#include <QSaveFile>
+
+#include <cstdio>
+#include <cstring>
+
+namespace perigee::widgets {
+
+QSize parseSize(const QString& text)
+{
+    static const QRegularExpression pattern(QStringLiteral("^(\\d{3,4})[xX](\\d{3,4})$"));
+    const auto match = pattern.match(text.trimmed());
+    if (!match.hasMatch())
+        return {};
+    const int w = match.captured(1).toInt();
+    const int h = match.captured(2).toInt();
+    if (w < 200 || h < 200 || w > 8000 || h > 8000)
+        return {};
+    return {w, h};
+}
+
+QString renderScreenshot(MainWindow& window, const QString& path, const QSize& size)
+{
+    window.resize(size);
+    window.show();
+    QApplication::processEvents();
+    window.model()->waitForBackground();
+    for (int i = 0; i < 5; ++i)
+        QApplication::processEvents();
+    const QImage image = window.grab().toImage();
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly))
+        return QStringLiteral("cannot write %1: %2").arg(path, file.errorString());
+    if (!image.save(&file, "PNG") || !file.commit())
+        return QStringLiteral("cannot write %1: %2").arg(path, file.errorString());
+    return {};
+}
+
+int runWorkbench(int argc, char** argv, const char* version)
+{
+    // The headless commands render offscreen unless the caller chose a platform.
+    bool headless = false;
+    for (int i = 1; i < argc; ++i) {
+        const char* arg = argv[i];
+        if (!std::strcmp(arg, "--screenshot") || !std::strcmp(arg, "--export-figures") || !std::strcmp(arg, "--help")
+            || !std::strcmp(arg, "-h") || !std::strcmp(arg, "--version") || !std::strcmp(arg, "-v")
+            || !std::strncmp(arg, "--screenshot=", 13) || !std::strncmp(arg, "--export-figures=", 17))
+            headless = true;
+    }
+    if (headless && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+
+    QApplication app(argc, argv);
+    QApplication::setApplicationName(QStringLiteral("perigee"));
+    QApplication::setApplicationDisplayName(QStringLiteral("Perigee"));
+    QApplication::setOrganizationName(QStringLiteral("Perigee"));
+    QApplication::setApplicationVersion(QString::fromLatin1(version));
+    QApplication::setDesktopFileName(QStringLiteral("perigee"));
+    QApplication::setWindowIcon(QIcon(QStringLiteral(":/perigee/perigee.svg")));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Perigee: optimal N-burn perigee-propulsion escape workbench (Singleton 1971, Copps 1965).\n"
+        "Without options, opens the workbench on the Appendix B case (or SESSION)."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    const QCommandLineOption screenshot(QStringLiteral("screenshot"),
+                                        QStringLiteral("Render the main window offscreen to <file> (PNG) and exit."),
+                                        QStringLiteral("file"));
+    const QCommandLineOption size(QStringLiteral("size"), QStringLiteral("Window size for --screenshot, e.g. 1600x1000."),
+                                  QStringLiteral("WxH"), QStringLiteral("1600x1000"));
+    const QCommandLineOption session(QStringLiteral("session"),
+                                     QStringLiteral("Session (.perigee) to use instead of the Appendix B case."),
+                                     QStringLiteral("file"));
+    const QCommandLineOption exportFigures(QStringLiteral("export-figures"),
+                                           QStringLiteral("Write every plot as PNG and PDF, and the schedule as CSV and "
+                                                          "JSON, into <dir>, then exit."),
+                                           QStringLiteral("dir"));
+    parser.addOptions({screenshot, size, session, exportFigures});
+    parser.addPositionalArgument(QStringLiteral("SESSION"), QStringLiteral("A .perigee session to open."), QStringLiteral("[SESSION]"));
+    parser.process(app);
+
+    const bool batch = parser.isSet(screenshot) || parser.isSet(exportFigures);
+    MainWindow::Options options;
+    options.useSettings = !batch;
+    options.confirmDiscard = !batch;
+    MainWindow window(options);
+
+    QString sessionPath = parser.value(session);
+    if (sessionPath.isEmpty() && !parser.positionalArguments().isEmpty())
+        sessionPath = parser.positionalArguments().constFirst();
+    if (!sessionPath.isEmpty()) {
+        const QString error = window.openSession(sessionPath);
+        if (!error.isEmpty()) {
+            std::fprintf(stderr, "perigee: %s\n", qPrintable(error));
+            if (batch)
+                return 2;
+        }
+    }
+
+    if (batch) {
+        int status = 0;
+        if (parser.isSet(screenshot)) {
+            const QSize windowSize = parseSize(parser.value(size));
+            if (!windowSize.isValid()) {
+                std::fprintf(stderr, "perigee: --size '%s' is not WxH with each side 200..8000 px\n", qPrintable(parser.value(size)));
+                return 2;
+            }
+            const QString error = renderScreenshot(window, parser.value(screenshot), windowSize);
+            if (!error.isEmpty()) {
+                std::fprintf(stderr, "perigee: %s\n", qPrintable(error));
+                status = 1;
+            }
+        }
+        if (parser.isSet(exportFigures)) {
+            window.resize(1600, 1000);
+            window.show();
+            QApplication::processEvents();
+            const QString error = window.exportAll(parser.value(exportFigures));
+            if (!error.isEmpty()) {
+                std::fprintf(stderr, "perigee: %s\n", qPrintable(error));
+                status = 1;
+            }
+        }
+        return status;
+    }
+
+    window.show();
+    return QApplication::exec();
+}
+
+} // namespace perigee::widgets

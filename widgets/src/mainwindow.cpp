@@ -1,0 +1,724 @@
+#include "perigee/widgets/mainwindow.h"
+
+#include "perigee/io/report.h"
+#include "perigee/io/session.h"
+#include "perigee/widgets/parameterpanel.h"
+#include "perigee/widgets/plotbase.h"
+#include "perigee/widgets/settingscommand.h"
+#include "perigee/widgets/schedulechart.h"
+#include "perigee/widgets/orbitview.h"
+#include "perigee/widgets/tradeoffchart.h"
+#include "perigee/widgets/familieschart.h"
+#include "perigee/widgets/verificationchart.h"
+#include "perigee/widgets/coppspanel.h"
+
+#include <qcustomplot.h>
+
+#include <QApplication>
+#include <QClipboard>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QSaveFile>
+#include <QScrollArea>
+#include <QSettings>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QToolBar>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace perigee::widgets {
+
+namespace {
+constexpr int maxRecentFiles = 8;
+const char* const settingsGeometry = "window/geometry";
+const char* const settingsState = "window/state";
+const char* const settingsLastSession = "session/last";
+const char* const settingsRecent = "session/recent";
+
+QString cell(double value, int decimals)
+{
+    return std::isfinite(value) ? QString::number(value, 'f', decimals) : QStringLiteral("-");
+}
+} // namespace
+
+MainWindow::MainWindow(QWidget* parent) : MainWindow(Options{}, parent) {}
+
+MainWindow::MainWindow(const Options& options, QWidget* parent)
+    : QMainWindow(parent), m_options(options), m_model(new WorkbenchModel(this)), m_undo(new QUndoStack(this))
+{
+    setObjectName(QStringLiteral("perigeeMainWindow"));
+    setWindowIcon(QIcon(QStringLiteral(":/perigee/perigee.svg")));
+    buildUi();
+    buildActions();
+    connect(m_model, &WorkbenchModel::settingsChanged, this, &MainWindow::onSettingsChanged);
+    connect(m_model, &WorkbenchModel::resultsChanged, this, &MainWindow::onResultsChanged);
+    connect(m_model, &WorkbenchModel::backgroundResultsChanged, this, &MainWindow::onBackgroundResults);
+    connect(m_model, &WorkbenchModel::busyChanged, this, &MainWindow::onBusy);
+    connect(m_model, &WorkbenchModel::backgroundProgress, this, [this](int done, int total, const QString& what) {
+        m_progress->setRange(0, total);
+        m_progress->setValue(done);
+        m_progress->setFormat(what.isEmpty() ? QStringLiteral("%v/%m") : what + QStringLiteral(" (%v/%m)"));
+    });
+    connect(m_undo, &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+    connect(m_panel, &ParameterPanel::edited, this, [this](const WorkbenchSettings& next, int field) {
+        applySettings(next, field, tr("Change parameter"));
+    });
+    if (m_options.useSettings)
+        restoreFromSettings();
+    m_shownUnits = m_model->settings().units;
+    for (PlotBase* plot : plotWidgets())
+        plot->setUnits(m_shownUnits);
+    onSettingsChanged();
+    onResultsChanged();
+    updateTitle();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildUi()
+{
+    m_panel = new ParameterPanel(m_model);
+    auto* scroll = new QScrollArea;
+    scroll->setWidget(m_panel);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setMinimumWidth(m_panel->sizeHint().width() + 24);
+    auto* dock = new QDockWidget(tr("Parameters"), this);
+    dock->setObjectName(QStringLiteral("parametersDock"));
+    dock->setWidget(scroll);
+    dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+    addDockWidget(Qt::LeftDockWidgetArea, dock);
+
+    m_scheduleChart = new ScheduleChart;
+    m_orbitView = new OrbitView;
+    auto* top = new QSplitter(Qt::Horizontal);
+    top->setObjectName(QStringLiteral("topSplitter"));
+    top->addWidget(m_scheduleChart);
+    top->addWidget(m_orbitView);
+    top->setStretchFactor(0, 3);
+    top->setStretchFactor(1, 2);
+
+    m_tabs = new QTabWidget;
+    m_tabs->setObjectName(QStringLiteral("plotTabs"));
+    m_tradeoffChart = new TradeoffChart;
+    m_tabs->addTab(m_tradeoffChart, tr("&Tradeoff"));
+    connect(m_tradeoffChart, &TradeoffChart::pointSelected, this, [this](int burns, double lambda, double) {
+        WorkbenchSettings next = m_model->settings();
+        next.burns = burns;
+        if (lambda == 0.0) {
+            next.mode = ScheduleMode::TimeOpen;
+        } else {
+            next.mode = ScheduleMode::FixedLambda;
+            next.lambda = lambda;
+        }
+        applySettings(next, -1, tr("Select tradeoff point"));
+    });
+    m_familiesChart = new FamiliesChart;
+    m_tabs->addTab(m_familiesChart, tr("&Families"));
+    m_verificationChart = new VerificationChart;
+    m_tabs->addTab(m_verificationChart, tr("&Verification"));
+    m_coppsPanel = new CoppsPanel;
+    m_tabs->addTab(m_coppsPanel, tr("&Copps estimator"));
+    m_table = new QTableWidget;
+    m_table->setObjectName(QStringLiteral("scheduleTable"));
+    m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
+    m_table->verticalHeader()->setVisible(false);
+    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    m_tabs->addTab(m_table, tr("Schedule &table"));
+
+    auto* vertical = new QSplitter(Qt::Vertical);
+    vertical->setObjectName(QStringLiteral("mainSplitter"));
+    vertical->addWidget(top);
+    vertical->addWidget(m_tabs);
+    vertical->setStretchFactor(0, 1);
+    vertical->setStretchFactor(1, 1);
+
+    m_problem = new QLabel;
+    m_problem->setObjectName(QStringLiteral("problemLabel"));
+    m_problem->setWordWrap(true);
+    m_problem->setStyleSheet(QStringLiteral("QLabel { background: #fdecea; color: #8a1c12; border: 1px solid #e6a39b;"
+                                            " border-radius: 3px; padding: 4px 8px; }"));
+    m_problem->setVisible(false);
+
+    auto* central = new QWidget;
+    auto* layout = new QVBoxLayout(central);
+    layout->setContentsMargins(4, 4, 4, 0);
+    layout->addWidget(m_problem);
+    layout->addWidget(vertical, 1);
+    setCentralWidget(central);
+
+    m_headline = new QLabel;
+    m_headline->setObjectName(QStringLiteral("headline"));
+    m_headline->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    statusBar()->addWidget(m_headline, 1);
+    m_progress = new QProgressBar;
+    m_progress->setObjectName(QStringLiteral("backgroundProgress"));
+    m_progress->setMaximumWidth(260);
+    m_progress->setTextVisible(true);
+    m_progress->setVisible(false);
+    statusBar()->addPermanentWidget(m_progress);
+    resize(1400, 900);
+}
+
+void MainWindow::buildActions()
+{
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    QAction* newAct = file->addAction(tr("&New (Appendix B case)"), this, &MainWindow::newSession);
+    newAct->setShortcut(QKeySequence::New);
+    QAction* openAct = file->addAction(tr("&Open session\u2026"), this, &MainWindow::openDialog);
+    openAct->setShortcut(QKeySequence::Open);
+    m_recentMenu = file->addMenu(tr("Open &recent"));
+    QAction* saveAct = file->addAction(tr("&Save session"), this, [this] { saveDialog(false); });
+    saveAct->setShortcut(QKeySequence::Save);
+    QAction* saveAsAct = file->addAction(tr("Save session &as\u2026"), this, [this] { saveDialog(true); });
+    saveAsAct->setShortcut(QKeySequence::SaveAs);
+    file->addSeparator();
+    QAction* figAct = file->addAction(tr("Export &figure\u2026"), this, &MainWindow::exportFigureDialog);
+    figAct->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    file->addAction(tr("Export all figures to &folder\u2026"), this, [this] {
+        const QString dir = QFileDialog::getExistingDirectory(this, tr("Export every figure and the schedule"));
+        if (!dir.isEmpty()) {
+            const QString error = exportAll(dir);
+            showMessage(error.isEmpty() ? tr("Exported every figure and the schedule to %1").arg(dir) : error, !error.isEmpty());
+        }
+    });
+    file->addAction(tr("Export schedule as &CSV\u2026"), this, [this] { exportScheduleDialog(io::ReportFormat::Csv); });
+    file->addAction(tr("Export schedule as &JSON\u2026"), this, [this] { exportScheduleDialog(io::ReportFormat::Json); });
+    file->addSeparator();
+    QAction* quitAct = file->addAction(tr("&Quit"), this, &QWidget::close);
+    quitAct->setShortcut(QKeySequence::Quit);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undoAct = m_undo->createUndoAction(this, tr("&Undo"));
+    undoAct->setShortcut(QKeySequence::Undo);
+    QAction* redoAct = m_undo->createRedoAction(this, tr("&Redo"));
+    redoAct->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::Key_Y)});
+    edit->addAction(undoAct);
+    edit->addAction(redoAct);
+    edit->addSeparator();
+    QAction* copyAct = edit->addAction(tr("&Copy schedule table"), this, &MainWindow::copySchedule);
+    copyAct->setShortcut(QKeySequence::Copy);
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    for (QDockWidget* dock : findChildren<QDockWidget*>())
+        view->addAction(dock->toggleViewAction());
+    QAction* units = view->addAction(tr("Toggle &units SI / thesis"), this, [this] {
+        WorkbenchSettings next = m_model->settings();
+        next.units = next.units == UnitSystem::SI ? UnitSystem::Thesis : UnitSystem::SI;
+        applySettings(next, ParameterPanel::UnitsField, tr("Change units"));
+    });
+    units->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_U));
+    for (int i = 0; i < m_tabs->count(); ++i) {
+        QAction* tab = view->addAction(m_tabs->tabText(i).remove(QLatin1Char('&')), this, [this, i] { m_tabs->setCurrentIndex(i); });
+        tab->setShortcut(QKeySequence(Qt::ALT | static_cast<Qt::Key>(Qt::Key_1 + i)));
+    }
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&About Perigee"), this, [this] {
+        QMessageBox::about(this, tr("About Perigee"),
+                           tr("<b>Perigee %1</b><p>Optimal N-burn perigee-propulsion escape, after R. L. Singleton, "
+                              "<i>Optimal N-Burn Multiorbit Injection</i> (MIT, 1971), and E. M. Copps, <i>Time to go "
+                              "and Delta-v</i> (MIT, 1965).</p>")
+                               .arg(QApplication::applicationVersion()));
+    });
+
+    QToolBar* bar = addToolBar(tr("Main"));
+    bar->setObjectName(QStringLiteral("mainToolBar"));
+    bar->addAction(openAct);
+    bar->addAction(saveAct);
+    bar->addSeparator();
+    bar->addAction(undoAct);
+    bar->addAction(redoAct);
+    bar->addSeparator();
+    bar->addAction(figAct);
+    bar->addAction(copyAct);
+    rebuildRecentMenu();
+}
+
+QList<PlotBase*> MainWindow::plotWidgets() const
+{
+    QList<PlotBase*> list{m_scheduleChart, m_orbitView};
+    list << m_tradeoffChart;
+    list << m_familiesChart;
+    list << m_verificationChart;
+    list << m_coppsPanel;
+    return list;
+}
+
+QList<QPair<QString, QCustomPlot*>> MainWindow::figures() const
+{
+    QList<QPair<QString, QCustomPlot*>> list;
+    for (PlotBase* widget : plotWidgets()) {
+        const QList<QCustomPlot*> plots = widget->plots();
+        const QStringList names = widget->plotNames();
+        for (int i = 0; i < plots.size() && i < names.size(); ++i)
+            list.append({names[i], plots[i]});
+    }
+    return list;
+}
+
+void MainWindow::applySettings(const WorkbenchSettings& settings, int field, const QString& text)
+{
+    if (settings == m_model->settings())
+        return;
+    m_undo->push(new SettingsCommand(m_model, m_model->settings(), settings, field, text));
+}
+
+void MainWindow::onSettingsChanged()
+{
+    const UnitSystem units = m_model->settings().units;
+    if (units != m_shownUnits) {
+        m_shownUnits = units;
+        for (PlotBase* plot : plotWidgets())
+            plot->setUnits(units);
+    }
+    updateTitle();
+}
+
+void MainWindow::onResultsChanged()
+{
+    const WorkbenchResults& r = m_model->results();
+    const UnitSystem units = r.settings.units;
+    const QString problem = m_model->problemText();
+    m_problem->setText(problem);
+    m_problem->setVisible(!problem.isEmpty());
+    m_headline->setText(r.scheduleOk ? m_model->headline() : tr("No valid schedule: plots show the last valid inputs, dimmed."));
+    m_headline->setStyleSheet(r.scheduleOk ? QString() : QStringLiteral("color: #8a1c12;"));
+
+    if (r.scheduleOk) {
+        const Schedule& s = *r.schedule.schedule;
+        m_scheduleChart->setSchedule(r.problem, s, units);
+        m_orbitView->setGeometry(r.problem, s, units);
+        m_orbitView->setTrajectory({});
+    }
+    m_scheduleChart->setStale(!r.scheduleOk);
+    m_orbitView->setStale(!r.scheduleOk);
+    if (r.inputsValid && !r.tradeoff.curves.empty()) {
+        m_tradeoffChart->setFamily(r.tradeoff, units);
+        if (r.scheduleOk)
+            m_tradeoffChart->setCurrentPoint(r.settings.burns, r.schedule.schedule->transferTime, r.schedule.schedule->gravityLoss);
+    }
+    m_tradeoffChart->setStale(!r.inputsValid || r.tradeoff.curves.empty() || !r.scheduleOk);
+    if (r.families && r.families.get() != m_shownFamilies)
+        m_familiesChart->setData(*r.families, units);
+    m_shownFamilies = r.families.get();
+    m_familiesChart->setStale(!r.inputsValid || !r.families);
+    m_verificationChart->setStale(true);
+    if (r.scheduleOk)
+        m_coppsPanel->setSchedule(r.problem, *r.schedule.schedule, r.settings.coppsBurn, units);
+    m_coppsPanel->setStale(!r.scheduleOk);
+    updateTable();
+}
+
+void MainWindow::onBackgroundResults()
+{
+    const WorkbenchResults& r = m_model->results();
+    const UnitSystem units = r.settings.units;
+    if (r.scheduleOk && !r.trajectory.empty())
+        m_orbitView->setTrajectory(r.trajectory);
+    if (r.tradeoffFine && !r.tradeoff.curves.empty()) {
+        m_tradeoffChart->setFamily(r.tradeoff, units);
+        if (r.scheduleOk)
+            m_tradeoffChart->setCurrentPoint(r.settings.burns, r.schedule.schedule->transferTime, r.schedule.schedule->gravityLoss);
+    }
+    if (r.families && r.families.get() != m_shownFamilies)
+        m_familiesChart->setData(*r.families, units);
+    m_shownFamilies = r.families.get();
+    m_familiesChart->setStale(!r.inputsValid || !r.families);
+    if (r.scheduleOk && !r.verification.empty()) {
+        m_verificationChart->setResults(r.problem, *r.schedule.schedule, r.verification, units);
+        m_verificationChart->setStale(false);
+    }
+    Q_UNUSED(units);
+}
+
+void MainWindow::onBusy(bool busy)
+{
+    m_progress->setVisible(busy);
+    if (busy) {
+        m_progress->setRange(0, 0);
+        m_progress->setFormat(tr("computing\u2026"));
+    }
+}
+
+void MainWindow::updateTable()
+{
+    const auto& last = m_model->lastValid();
+    m_table->setEnabled(m_model->results().scheduleOk);
+    if (!last || !last->schedule.schedule)
+        return;
+    const Schedule& s = *last->schedule.schedule;
+    const UnitSystem u = m_model->settings().units;
+    const QString speed = QString::fromLatin1(unitName(u, Quantity::Speed));
+    const QString distance = QString::fromLatin1(unitName(u, Quantity::Distance));
+    const QStringList headers{tr("Burn k"), tr("\u0394V_Ik (%1)").arg(speed), tr("Burn time (s)"), tr("Start mass m/m0"),
+                              tr("f_k"), tr("Gravity loss (%1)").arg(speed), tr("Coast a (%1)").arg(distance),
+                              tr("Coast period (h)")};
+    m_table->setColumnCount(static_cast<int>(headers.size()));
+    m_table->setHorizontalHeaderLabels(headers);
+    m_table->setRowCount(s.burnCount());
+    for (int k = 0; k < s.burnCount(); ++k) {
+        const Burn& b = s.burns[static_cast<std::size_t>(k)];
+        QStringList row{QString::number(b.index), cell(toDisplay(u, Quantity::Speed, b.impulse), 1), cell(b.burnTime, 1),
+                        cell(b.startMassFraction, 4), cell(b.correctionFactor, 5),
+                        cell(toDisplay(u, Quantity::Speed, b.gravityLoss), 2)};
+        if (k < static_cast<int>(s.coasts.size())) {
+            const Coast& c = s.coasts[static_cast<std::size_t>(k)];
+            row << cell(toDisplay(u, Quantity::Distance, c.semiMajorAxis), 1) << cell(toDisplay(u, Quantity::Hours, c.period), 3);
+        } else {
+            row << QStringLiteral("escape") << QString();
+        }
+        for (int col = 0; col < row.size(); ++col) {
+            auto* item = new QTableWidgetItem(row[col]);
+            item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            if (!b.shortBurnOk && col == 2)
+                item->setForeground(QColor(0xb0, 0x00, 0x20));
+            m_table->setItem(k, col, item);
+        }
+    }
+}
+
+QByteArray MainWindow::scheduleTsv() const
+{
+    const auto& last = m_model->lastValid();
+    if (!m_model->results().scheduleOk || !last)
+        return {};
+    return io::scheduleTsvText(last->problem, *last->schedule.schedule, m_model->settings().units);
+}
+
+void MainWindow::copySchedule()
+{
+    const QByteArray tsv = scheduleTsv();
+    if (tsv.isEmpty()) {
+        showMessage(tr("Nothing to copy: there is no valid schedule for the current inputs."), true);
+        return;
+    }
+    auto* mime = new QMimeData;
+    mime->setText(QString::fromUtf8(tsv));
+    mime->setData(QStringLiteral("text/tab-separated-values"), tsv);
+    QApplication::clipboard()->setMimeData(mime);
+    statusBar()->showMessage(tr("Copied the schedule table (tab-separated) to the clipboard"), 4000);
+}
+
+QString MainWindow::exportSchedule(const QString& path, io::ReportFormat format) const
+{
+    const WorkbenchResults& r = m_model->results();
+    if (!r.scheduleOk)
+        return tr("There is no valid schedule to export: %1").arg(m_model->problemText());
+    const Schedule& s = *r.schedule.schedule;
+    const QByteArray bytes = format == io::ReportFormat::Json ? io::scheduleJsonText(r.problem, s, r.settings.units)
+                                                              : io::scheduleCsvText(r.problem, s, r.settings.units);
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly))
+        return tr("Cannot write %1: %2").arg(path, file.errorString());
+    if (file.write(bytes) != bytes.size() || !file.commit())
+        return tr("Cannot write %1: %2").arg(path, file.errorString());
+    return {};
+}
+
+QString MainWindow::exportFigureTo(const QString& stem, const QString& path, FigureFormat format,
+                                   const FigureExportOptions& options) const
+{
+    for (const auto& [name, plot] : figures())
+        if (name == stem)
+            return exportFigure(plot, path, format, options);
+    return tr("There is no figure called '%1'").arg(stem);
+}
+
+QString MainWindow::exportAll(const QString& dirPath)
+{
+    QDir dir(dirPath);
+    if (!dir.exists() && !QDir().mkpath(dirPath))
+        return tr("Cannot create the folder %1").arg(dirPath);
+    m_model->waitForBackground();
+    QApplication::processEvents();
+    QStringList errors;
+    for (const auto& [name, plot] : figures()) {
+        for (FigureFormat format : {FigureFormat::Png, FigureFormat::Pdf}) {
+            FigureExportOptions options;
+            options.width = 1200;
+            options.height = 800;
+            options.resolution = 96.0;
+            const QString error = exportFigure(plot, dir.filePath(name + QLatin1Char('.') + toString(format)), format, options);
+            if (!error.isEmpty())
+                errors << error;
+        }
+    }
+    for (auto [format, suffix] : {std::pair{io::ReportFormat::Csv, "csv"}, std::pair{io::ReportFormat::Json, "json"}}) {
+        const QString error = exportSchedule(dir.filePath(QStringLiteral("schedule.") + QLatin1String(suffix)), format);
+        if (!error.isEmpty())
+            errors << error;
+    }
+    return errors.join(QLatin1Char('\n'));
+}
+
+QString MainWindow::openSession(const QString& path)
+{
+    const io::SessionLoad load = io::loadSession(path);
+    if (!load.ok)
+        return load.error; // nothing changed
+    m_model->setSettings(load.settings);
+    m_undo->clear();
+    m_undo->setClean();
+    m_currentFile = path;
+    addRecent(path);
+    updateTitle();
+    if (!load.warnings.isEmpty())
+        showMessage(load.warnings.join(QLatin1Char('\n')), false);
+    return {};
+}
+
+QString MainWindow::saveSession(const QString& path)
+{
+    QString error;
+    if (!io::saveSession(path, m_model->settings(), &error))
+        return error;
+    m_currentFile = path;
+    m_undo->setClean();
+    addRecent(path);
+    updateTitle();
+    return {};
+}
+
+bool MainWindow::isModified() const { return !m_undo->isClean(); }
+
+bool MainWindow::maybeDiscard()
+{
+    if (!isModified() || !m_options.confirmDiscard)
+        return true;
+    const auto answer = QMessageBox::question(this, tr("Unsaved changes"),
+                                              tr("The session has unsaved changes. Save them first?"),
+                                              QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Save)
+        return saveDialog(false);
+    return answer == QMessageBox::Discard;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+    if (!maybeDiscard()) {
+        event->ignore();
+        return;
+    }
+    if (m_options.useSettings)
+        storeToSettings();
+    event->accept();
+}
+
+void MainWindow::updateTitle()
+{
+    const QString name = m_currentFile.isEmpty() ? tr("Appendix B case") : QFileInfo(m_currentFile).fileName();
+    setWindowTitle(tr("%1[*] \u2014 Perigee").arg(name));
+    setWindowModified(isModified());
+}
+
+void MainWindow::addRecent(const QString& path)
+{
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    m_recent.removeAll(absolute);
+    m_recent.prepend(absolute);
+    while (m_recent.size() > maxRecentFiles)
+        m_recent.removeLast();
+    rebuildRecentMenu();
+    if (m_options.useSettings)
+        QSettings().setValue(QLatin1String(settingsRecent), m_recent);
+}
+
+void MainWindow::rebuildRecentMenu()
+{
+    m_recentMenu->clear();
+    for (int i = 0; i < m_recent.size(); ++i) {
+        const QString path = m_recent[i];
+        QAction* act = m_recentMenu->addAction(QStringLiteral("&%1 %2").arg(i + 1).arg(QFileInfo(path).fileName()), this, [this, path] {
+            if (!maybeDiscard())
+                return;
+            const QString error = openSession(path);
+            if (!error.isEmpty())
+                showMessage(error, true);
+        });
+        act->setToolTip(path);
+    }
+    m_recentMenu->setEnabled(!m_recent.isEmpty());
+}
+
+void MainWindow::restoreFromSettings()
+{
+    QSettings settings;
+    const QVariant geometry = settings.value(QLatin1String(settingsGeometry));
+    if (geometry.isValid() && !restoreGeometry(geometry.toByteArray()))
+        qWarning("perigee: ignoring the stored window geometry: it is not valid");
+    const QVariant state = settings.value(QLatin1String(settingsState));
+    if (state.isValid() && !restoreState(state.toByteArray()))
+        qWarning("perigee: ignoring the stored window layout: it is not valid");
+    const QVariant recent = settings.value(QLatin1String(settingsRecent));
+    if (recent.isValid()) {
+        if (recent.canConvert<QStringList>())
+            for (const QString& path : recent.toStringList())
+                if (!path.isEmpty() && m_recent.size() < maxRecentFiles)
+                    m_recent << path;
+        rebuildRecentMenu();
+    }
+    const QVariant last = settings.value(QLatin1String(settingsLastSession));
+    if (last.isValid()) {
+        const io::SessionLoad load = io::sessionFromJson(last.toByteArray());
+        if (load.ok)
+            m_model->setSettings(load.settings);
+        else
+            qWarning("perigee: ignoring the stored last session: %s", qPrintable(load.error));
+    }
+}
+
+void MainWindow::storeToSettings() const
+{
+    QSettings settings;
+    settings.setValue(QLatin1String(settingsGeometry), saveGeometry());
+    settings.setValue(QLatin1String(settingsState), saveState());
+    settings.setValue(QLatin1String(settingsLastSession), io::sessionToJson(m_model->settings()));
+    settings.setValue(QLatin1String(settingsRecent), m_recent);
+}
+
+void MainWindow::newSession()
+{
+    if (!maybeDiscard())
+        return;
+    m_model->setSettings(io::appendixBSettings());
+    m_undo->clear();
+    m_currentFile.clear();
+    updateTitle();
+}
+
+void MainWindow::openDialog()
+{
+    if (!maybeDiscard())
+        return;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open session"), QString(), tr("Perigee sessions (*.perigee);;All files (*)"));
+    if (path.isEmpty())
+        return;
+    const QString error = openSession(path);
+    if (!error.isEmpty())
+        showMessage(tr("Could not open the session; nothing was changed.\n\n%1").arg(error), true);
+}
+
+bool MainWindow::saveDialog(bool saveAs)
+{
+    QString path = m_currentFile;
+    if (saveAs || path.isEmpty()) {
+        path = QFileDialog::getSaveFileName(this, tr("Save session"), path, tr("Perigee sessions (*.perigee)"));
+        if (path.isEmpty())
+            return false;
+        if (QFileInfo(path).suffix().isEmpty())
+            path += QStringLiteral(".perigee");
+    }
+    const QString error = saveSession(path);
+    if (!error.isEmpty()) {
+        showMessage(error, true);
+        return false;
+    }
+    statusBar()->showMessage(tr("Saved %1").arg(path), 4000);
+    return true;
+}
+
+void MainWindow::exportFigureDialog()
+{
+    QDialog dialog(this);
+    dialog.setWindowTitle(tr("Export figure"));
+    auto* form = new QFormLayout(&dialog);
+    auto* which = new QComboBox;
+    const auto figs = figures();
+    for (const auto& fig : figs)
+        which->addItem(fig.first);
+    auto* format = new QComboBox;
+    format->addItems({QStringLiteral("PNG"), QStringLiteral("PDF"), QStringLiteral("SVG")});
+    auto* width = new QSpinBox;
+    width->setRange(100, maxFigureSize);
+    width->setValue(1200);
+    width->setSuffix(tr(" px"));
+    auto* height = new QSpinBox;
+    height->setRange(100, maxFigureSize);
+    height->setValue(800);
+    height->setSuffix(tr(" px"));
+    auto* dpi = new QSpinBox;
+    dpi->setRange(static_cast<int>(minFigureResolution), static_cast<int>(maxFigureResolution));
+    dpi->setValue(150);
+    dpi->setSuffix(tr(" dpi"));
+    form->addRow(tr("&Figure"), which);
+    form->addRow(tr("F&ormat"), format);
+    form->addRow(tr("&Width"), width);
+    form->addRow(tr("&Height"), height);
+    form->addRow(tr("&Resolution"), dpi);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+    form->addRow(buttons);
+    connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    if (dialog.exec() != QDialog::Accepted || which->currentIndex() < 0)
+        return;
+    const FigureFormat fmt = *figureFormatFromString(format->currentText());
+    const QString suffix = toString(fmt);
+    QString path = QFileDialog::getSaveFileName(this, tr("Export figure"), which->currentText() + QLatin1Char('.') + suffix,
+                                                format->currentText() + QStringLiteral(" (*.") + suffix + QLatin1Char(')'));
+    if (path.isEmpty())
+        return;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += QLatin1Char('.') + suffix;
+    FigureExportOptions options;
+    options.width = width->value();
+    options.height = height->value();
+    options.resolution = dpi->value();
+    const QString error = exportFigureTo(which->currentText(), path, fmt, options);
+    if (!error.isEmpty())
+        showMessage(error, true);
+    else
+        statusBar()->showMessage(tr("Exported %1").arg(path), 4000);
+}
+
+void MainWindow::exportScheduleDialog(io::ReportFormat format)
+{
+    const bool json = format == io::ReportFormat::Json;
+    QString path = QFileDialog::getSaveFileName(this, tr("Export schedule"), json ? QStringLiteral("schedule.json") : QStringLiteral("schedule.csv"),
+                                                json ? tr("JSON (*.json)") : tr("CSV (*.csv)"));
+    if (path.isEmpty())
+        return;
+    const QString error = exportSchedule(path, format);
+    if (!error.isEmpty())
+        showMessage(error, true);
+    else
+        statusBar()->showMessage(tr("Exported %1").arg(path), 4000);
+}
+
+void MainWindow::showMessage(const QString& text, bool error)
+{
+    if (QGuiApplication::platformName() == QLatin1String("offscreen") || !isVisible()) {
+        if (error)
+            qWarning("perigee: %s", qPrintable(text));
+        else
+            qInfo("perigee: %s", qPrintable(text));
+        statusBar()->showMessage(text, 8000);
+        return;
+    }
+    if (error)
+        QMessageBox::warning(this, tr("Perigee"), text);
+    else
+        QMessageBox::information(this, tr("Perigee"), text);
+}
+
+} // namespace perigee::widgets

@@ -1,0 +1,335 @@
+#include "perigee/widgets/parameterpanel.h"
+
+#include "perigee/constants.h"
+#include "perigee/units.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace perigee::widgets {
+
+namespace {
+constexpr int sliderSteps = 10000;
+
+// SI ranges of the sliders (the spin boxes accept the same range, extended to hold any
+// valid loaded value).
+constexpr double altitudeMin = 10.0e3, altitudeMax = 1.0e8;     // m
+constexpr double thrustToWeightMin = 1.0e-3, thrustToWeightMax = 10.0;
+constexpr double ispMin = 100.0, ispMax = 1.0e4;                // s
+constexpr double vinfMin = 0.0, vinfMax = 15000.0;              // m/s
+constexpr double lambdaMin = -20000.0, lambdaMax = 20000.0;     // m
+constexpr double transferTimeMin = 0.5 * constants::hour, transferTimeMax = 2000.0 * constants::hour; // s
+} // namespace
+
+LinkedParameter::LinkedParameter(const QString& name, bool logarithmic, int decimals, QWidget* parent)
+    : QWidget(parent), m_label(new QLabel(name, this)), m_slider(new QSlider(Qt::Horizontal, this)),
+      m_spin(new QDoubleSpinBox(this)), m_log(logarithmic)
+{
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 2, 0, 2);
+    layout->setSpacing(1);
+    layout->addWidget(m_label);
+    auto* row = new QHBoxLayout;
+    row->addWidget(m_slider, 1);
+    row->addWidget(m_spin);
+    layout->addLayout(row);
+    m_slider->setRange(0, sliderSteps);
+    m_slider->setPageStep(sliderSteps / 20);
+    m_spin->setDecimals(decimals);
+    m_spin->setKeyboardTracking(true); // recompute on every keystroke, as on every slider step
+    m_spin->setMinimumWidth(110);
+    m_spin->setAlignment(Qt::AlignRight);
+    m_label->setBuddy(m_spin);
+
+    connect(m_slider, &QSlider::valueChanged, this, [this](int position) {
+        const double v = fromSlider(position);
+        {
+            const QSignalBlocker block(m_spin);
+            m_spin->setValue(v);
+        }
+        emit valueEdited(m_spin->value());
+    });
+    connect(m_spin, &QDoubleSpinBox::valueChanged, this, [this](double v) {
+        {
+            const QSignalBlocker block(m_slider);
+            m_slider->setValue(toSlider(v));
+        }
+        emit valueEdited(v);
+    });
+}
+
+void LinkedParameter::setRange(double minimum, double maximum)
+{
+    const QSignalBlocker a(m_spin);
+    const QSignalBlocker b(m_slider);
+    const double current = m_spin->value();
+    m_spin->setRange(minimum, maximum);
+    const double span = maximum - minimum;
+    m_spin->setSingleStep(m_log ? std::pow(10.0, std::floor(std::log10(std::max(minimum, 1e-12)))) : (m_spin->decimals() == 0 ? 1.0 : span / 200.0));
+    m_spin->setValue(current);
+    m_slider->setValue(toSlider(m_spin->value()));
+}
+
+void LinkedParameter::setSuffix(const QString& unit)
+{
+    m_spin->setSuffix(unit.isEmpty() ? QString() : QLatin1Char(' ') + unit);
+}
+
+void LinkedParameter::setLabel(const QString& text) { m_label->setText(text); }
+
+void LinkedParameter::setValue(double value)
+{
+    const QSignalBlocker a(m_spin);
+    const QSignalBlocker b(m_slider);
+    if (value < m_spin->minimum())
+        m_spin->setMinimum(value);
+    if (value > m_spin->maximum())
+        m_spin->setMaximum(value);
+    m_spin->setValue(value);
+    m_slider->setValue(toSlider(value));
+}
+
+double LinkedParameter::value() const { return m_spin->value(); }
+
+int LinkedParameter::toSlider(double value) const
+{
+    const double lo = m_spin->minimum();
+    const double hi = m_spin->maximum();
+    if (!(hi > lo))
+        return 0;
+    double t = 0.0;
+    if (m_log && lo > 0.0)
+        t = std::log(std::max(value, lo) / lo) / std::log(hi / lo);
+    else
+        t = (value - lo) / (hi - lo);
+    return static_cast<int>(std::lround(std::clamp(t, 0.0, 1.0) * sliderSteps));
+}
+
+double LinkedParameter::fromSlider(int position) const
+{
+    const double lo = m_spin->minimum();
+    const double hi = m_spin->maximum();
+    const double t = static_cast<double>(position) / sliderSteps;
+    if (m_log && lo > 0.0)
+        return lo * std::pow(hi / lo, t);
+    return lo + t * (hi - lo);
+}
+
+ParameterPanel::ParameterPanel(WorkbenchModel* model, QWidget* parent)
+    : QWidget(parent), m_model(model), m_body(new QComboBox(this)),
+      m_altitude(new LinkedParameter(tr("Parking altitude"), true, 1, this)),
+      m_thrustToWeight(new LinkedParameter(tr("Thrust-to-weight F/W"), true, 4, this)),
+      m_isp(new LinkedParameter(tr("Specific impulse Isp"), true, 1, this)),
+      m_vinf(new LinkedParameter(tr("Excess speed V\u221E"), false, 1, this)),
+      m_burns(new LinkedParameter(tr("Burns N"), false, 0, this)), m_burnsInfo(new QLabel(this)),
+      m_mode(new QComboBox(this)), m_lambda(new LinkedParameter(tr("Multiplier \u03BB"), false, 0, this)),
+      m_transferTime(new LinkedParameter(tr("Required transfer time T_s"), true, 2, this)),
+      m_units(new QComboBox(this)), m_steering(new QComboBox(this)), m_tradeoffPoints(new QSpinBox(this))
+{
+    setObjectName(QStringLiteral("parameterPanel"));
+    for (const auto& body : centralBodies())
+        m_body->addItem(QString::fromStdString(body.name), QString::fromStdString(body.key));
+    m_mode->addItem(tr("Time-open (\u03BB = 0)"), static_cast<int>(ScheduleMode::TimeOpen));
+    m_mode->addItem(tr("Fixed \u03BB"), static_cast<int>(ScheduleMode::FixedLambda));
+    m_mode->addItem(tr("Required transfer time (solve \u03BB)"), static_cast<int>(ScheduleMode::FixedTransferTime));
+    m_units->addItem(tr("SI (m/s, km, h)"), static_cast<int>(UnitSystem::SI));
+    m_units->addItem(tr("Thesis (ft/s, mi, h)"), static_cast<int>(UnitSystem::Thesis));
+    m_steering->addItem(tr("Primer vector"), static_cast<int>(SteeringLaw::Primer));
+    m_steering->addItem(tr("Tangent"), static_cast<int>(SteeringLaw::Tangent));
+    m_steering->addItem(tr("Inertial"), static_cast<int>(SteeringLaw::Inertial));
+    m_tradeoffPoints->setRange(8, 400);
+    m_tradeoffPoints->setSuffix(tr(" points/curve"));
+    m_burnsInfo->setWordWrap(true);
+    m_burnsInfo->setObjectName(QStringLiteral("burnsInfo"));
+    for (auto* p : {m_altitude, m_thrustToWeight, m_isp, m_vinf, m_burns, m_lambda, m_transferTime})
+        p->spinBox()->setObjectName(QStringLiteral("spin"));
+
+    auto* layout = new QVBoxLayout(this);
+    auto* vehicle = new QGroupBox(tr("Body, orbit and engine"), this);
+    auto* vl = new QVBoxLayout(vehicle);
+    auto* bodyRow = new QFormLayout;
+    bodyRow->addRow(tr("Central &body"), m_body);
+    vl->addLayout(bodyRow);
+    vl->addWidget(m_altitude);
+    vl->addWidget(m_thrustToWeight);
+    vl->addWidget(m_isp);
+    layout->addWidget(vehicle);
+
+    auto* request = new QGroupBox(tr("Escape"), this);
+    auto* rl = new QVBoxLayout(request);
+    rl->addWidget(m_vinf);
+    rl->addWidget(m_burns);
+    rl->addWidget(m_burnsInfo);
+    auto* modeRow = new QFormLayout;
+    modeRow->addRow(tr("&Mode"), m_mode);
+    rl->addLayout(modeRow);
+    rl->addWidget(m_lambda);
+    rl->addWidget(m_transferTime);
+    layout->addWidget(request);
+
+    auto* display = new QGroupBox(tr("Display"), this);
+    auto* dl = new QFormLayout(display);
+    dl->addRow(tr("&Units"), m_units);
+    dl->addRow(tr("&Steering (verification)"), m_steering);
+    dl->addRow(tr("&Tradeoff resolution"), m_tradeoffPoints);
+    layout->addWidget(display);
+    layout->addStretch(1);
+
+    m_thrustToWeight->setRange(thrustToWeightMin, thrustToWeightMax);
+    m_isp->setRange(ispMin, ispMax);
+    m_isp->setSuffix(QStringLiteral("s"));
+    m_burns->setRange(1, WorkbenchModel::maxOfferedBurns);
+
+    connect(m_body, &QComboBox::activated, this, [this](int index) {
+        const std::string key = m_body->itemData(index).toString().toStdString();
+        const CentralBody* body = findBody(key);
+        if (!body)
+            return;
+        edit(BodyField, [body](WorkbenchSettings& s) {
+            s.bodyKey = body->key;
+            s.gravitationalParameter = body->gravitationalParameter;
+            s.bodyRadius = body->radius;
+            s.parkingAltitude = body->defaultAltitude;
+        });
+    });
+    connect(m_altitude, &LinkedParameter::valueEdited, this, [this](double v) {
+        edit(AltitudeField, [this, v](WorkbenchSettings& s) { s.parkingAltitude = fromDisplay(s.units, Quantity::Distance, v); Q_UNUSED(this); });
+    });
+    connect(m_thrustToWeight, &LinkedParameter::valueEdited, this,
+            [this](double v) { edit(ThrustToWeightField, [v](WorkbenchSettings& s) { s.thrustToWeight = v; }); });
+    connect(m_isp, &LinkedParameter::valueEdited, this,
+            [this](double v) { edit(IspField, [v](WorkbenchSettings& s) { s.specificImpulse = v; }); });
+    connect(m_vinf, &LinkedParameter::valueEdited, this, [this](double v) {
+        edit(VinfField, [v](WorkbenchSettings& s) { s.vinf = fromDisplay(s.units, Quantity::Speed, v); });
+    });
+    connect(m_burns, &LinkedParameter::valueEdited, this, [this](double v) {
+        edit(BurnsField, [v](WorkbenchSettings& s) { s.burns = static_cast<int>(std::lround(v)); });
+    });
+    connect(m_lambda, &LinkedParameter::valueEdited, this, [this](double v) {
+        edit(LambdaField, [v](WorkbenchSettings& s) { s.lambda = fromDisplay(s.units, Quantity::Lambda, v); });
+    });
+    connect(m_transferTime, &LinkedParameter::valueEdited, this, [this](double v) {
+        edit(TransferTimeField, [v](WorkbenchSettings& s) { s.transferTime = fromDisplay(s.units, Quantity::Hours, v); });
+    });
+    connect(m_mode, &QComboBox::activated, this, [this](int index) {
+        const auto mode = static_cast<ScheduleMode>(m_mode->itemData(index).toInt());
+        edit(ModeField, [mode, this](WorkbenchSettings& s) {
+            // Entering fixed-lambda mode from the solved lambda keeps the schedule on screen.
+            if (mode == ScheduleMode::FixedLambda && s.mode == ScheduleMode::FixedTransferTime && m_model->results().scheduleOk)
+                s.lambda = m_model->results().solvedLambda;
+            s.mode = mode;
+        });
+    });
+    connect(m_units, &QComboBox::activated, this, [this](int index) {
+        const auto units = static_cast<UnitSystem>(m_units->itemData(index).toInt());
+        edit(UnitsField, [units](WorkbenchSettings& s) { s.units = units; });
+    });
+    connect(m_steering, &QComboBox::activated, this, [this](int index) {
+        const auto law = static_cast<SteeringLaw>(m_steering->itemData(index).toInt());
+        edit(SteeringField, [law](WorkbenchSettings& s) { s.steering = law; });
+    });
+    connect(m_tradeoffPoints, &QSpinBox::valueChanged, this,
+            [this](int v) { edit(TradeoffPointsField, [v](WorkbenchSettings& s) { s.tradeoffPoints = v; }); });
+
+    connect(m_model, &WorkbenchModel::settingsChanged, this, &ParameterPanel::refresh);
+    connect(m_model, &WorkbenchModel::resultsChanged, this, &ParameterPanel::refreshResults);
+    refresh();
+    refreshResults();
+}
+
+void ParameterPanel::edit(int field, const std::function<void(WorkbenchSettings&)>& change)
+{
+    WorkbenchSettings next = m_model->settings();
+    change(next);
+    if (!(next == m_model->settings()))
+        emit edited(next, field);
+}
+
+void ParameterPanel::refresh()
+{
+    const WorkbenchSettings& s = m_model->settings();
+    const UnitSystem u = s.units;
+    auto unit = [u](Quantity q) { return QString::fromLatin1(unitName(u, q)); };
+
+    {
+        const QSignalBlocker b(m_body);
+        int index = m_body->findData(QString::fromStdString(s.bodyKey));
+        if (index < 0) {
+            m_body->addItem(tr("Custom (from session)"), QString::fromStdString(s.bodyKey));
+            index = m_body->count() - 1;
+        }
+        m_body->setCurrentIndex(index);
+    }
+    m_altitude->setRange(toDisplay(u, Quantity::Distance, altitudeMin), toDisplay(u, Quantity::Distance, altitudeMax));
+    m_altitude->setSuffix(unit(Quantity::Distance));
+    m_altitude->setValue(toDisplay(u, Quantity::Distance, s.parkingAltitude));
+    m_thrustToWeight->setValue(s.thrustToWeight);
+    m_isp->setValue(s.specificImpulse);
+    m_vinf->setRange(toDisplay(u, Quantity::Speed, vinfMin), toDisplay(u, Quantity::Speed, vinfMax));
+    m_vinf->setSuffix(unit(Quantity::Speed));
+    m_vinf->setValue(toDisplay(u, Quantity::Speed, s.vinf));
+    m_burns->setValue(s.burns);
+    m_lambda->setRange(toDisplay(u, Quantity::Lambda, lambdaMin), toDisplay(u, Quantity::Lambda, lambdaMax));
+    m_lambda->setSuffix(unit(Quantity::Lambda));
+    m_transferTime->setRange(toDisplay(u, Quantity::Hours, transferTimeMin), toDisplay(u, Quantity::Hours, transferTimeMax));
+    m_transferTime->setSuffix(unit(Quantity::Hours));
+    m_transferTime->setValue(toDisplay(u, Quantity::Hours, s.transferTime));
+    {
+        const QSignalBlocker a(m_mode);
+        m_mode->setCurrentIndex(m_mode->findData(static_cast<int>(s.mode)));
+        const QSignalBlocker b(m_units);
+        m_units->setCurrentIndex(m_units->findData(static_cast<int>(s.units)));
+        const QSignalBlocker c(m_steering);
+        m_steering->setCurrentIndex(m_steering->findData(static_cast<int>(s.steering)));
+        const QSignalBlocker d(m_tradeoffPoints);
+        m_tradeoffPoints->setValue(s.tradeoffPoints);
+    }
+    const bool solved = s.mode == ScheduleMode::FixedTransferTime;
+    m_lambda->setEnabled(s.mode != ScheduleMode::TimeOpen);
+    m_lambda->slider()->setEnabled(!solved && s.mode == ScheduleMode::FixedLambda);
+    m_lambda->spinBox()->setReadOnly(solved);
+    m_lambda->setLabel(solved ? tr("Multiplier \u03BB (solved for T_s)") : tr("Multiplier \u03BB"));
+    m_transferTime->setEnabled(solved);
+    if (s.mode == ScheduleMode::FixedLambda)
+        m_lambda->setValue(toDisplay(u, Quantity::Lambda, s.lambda));
+    else if (s.mode == ScheduleMode::TimeOpen)
+        m_lambda->setValue(0.0);
+}
+
+void ParameterPanel::refreshResults()
+{
+    const WorkbenchResults& r = m_model->results();
+    const WorkbenchSettings& s = m_model->settings();
+    if (s.mode == ScheduleMode::FixedTransferTime) {
+        if (r.scheduleOk)
+            m_lambda->setValue(toDisplay(s.units, Quantity::Lambda, r.solvedLambda));
+        m_lambda->spinBox()->setSpecialValueText(QString());
+    }
+    // N offers the values with a schedule (and the current one, so it is never clamped).
+    if (!r.availableBurns.empty()) {
+        const int lo = std::min(r.availableBurns.front(), s.burns);
+        const int hi = std::max(r.availableBurns.back(), s.burns);
+        m_burns->setRange(lo, hi);
+        m_burns->setValue(s.burns);
+        m_burnsInfo->setText(tr("Schedules exist for N = %1 to %2.").arg(r.availableBurns.front()).arg(r.availableBurns.back()));
+        m_burnsInfo->setStyleSheet(QString());
+    } else {
+        m_burns->setRange(std::min(1, s.burns), std::max(WorkbenchModel::maxOfferedBurns, s.burns));
+        m_burns->setValue(s.burns);
+        m_burnsInfo->setText(r.inputsValid ? tr("No N has a schedule: %1.").arg(r.burnsReason) : r.inputError);
+        m_burnsInfo->setStyleSheet(QStringLiteral("color: #b00020;"));
+    }
+}
+
+} // namespace perigee::widgets

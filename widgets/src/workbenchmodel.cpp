@@ -1,0 +1,361 @@
+#include "perigee/widgets/workbenchmodel.h"
+
+#include "perigee/error.h"
+#include "perigee/units.h"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QPromise>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <algorithm>
+#include <cmath>
+
+namespace perigee::widgets {
+
+namespace {
+
+QString number(double value, int precision = 4)
+{
+    if (!std::isfinite(value))
+        return QStringLiteral("-");
+    return QString::number(value, 'g', precision);
+}
+
+QString shown(UnitSystem units, Quantity q, double si, int precision = 4)
+{
+    return number(toDisplay(units, q, si), precision) + QLatin1Char(' ') + QString::fromLatin1(unitName(units, q));
+}
+
+bool sameProblem(const EscapeProblem& a, const EscapeProblem& b)
+{
+    return a.gravitationalParameter == b.gravitationalParameter && a.parkingRadius == b.parkingRadius
+        && a.thrustToWeight == b.thrustToWeight && a.specificImpulse == b.specificImpulse;
+}
+
+double modeLambda(const WorkbenchSettings& s)
+{
+    return s.mode == ScheduleMode::FixedLambda ? s.lambda : 0.0;
+}
+
+// Why no N has a schedule, from the family ranges (which do not depend on V_inf).
+QString noBurnsReason(const WorkbenchSettings& s, const std::vector<FamilyRange>& ranges)
+{
+    double lowest = HUGE_VAL;
+    double highest = 0.0;
+    bool any = false;
+    for (const auto& r : ranges) {
+        if (!r.exists)
+            continue;
+        any = true;
+        lowest = std::min(lowest, r.minVinf);
+        highest = std::max(highest, r.maxVinf);
+    }
+    const QString lam = s.mode == ScheduleMode::FixedLambda
+        ? QStringLiteral(" with lambda = %1").arg(shown(s.units, Quantity::Lambda, s.lambda))
+        : QString();
+    if (!any)
+        return QStringLiteral("no N from 1 to %1 has a schedule%2: the recursion (3.2-19) has no real root")
+            .arg(WorkbenchModel::maxOfferedBurns).arg(lam);
+    if (s.vinf > highest)
+        return QStringLiteral("V_inf = %1 is above the largest excess speed any N <= %2 reaches%3 (%4)")
+            .arg(shown(s.units, Quantity::Speed, s.vinf)).arg(WorkbenchModel::maxOfferedBurns).arg(lam,
+                 shown(s.units, Quantity::Speed, highest));
+    if (s.vinf < lowest)
+        return QStringLiteral("V_inf = %1 is below the smallest excess speed any N <= %2 reaches%3 (%4)")
+            .arg(shown(s.units, Quantity::Speed, s.vinf)).arg(WorkbenchModel::maxOfferedBurns).arg(lam,
+                 shown(s.units, Quantity::Speed, lowest));
+    return QStringLiteral("V_inf = %1 falls between the ranges the N-burn families reach%2")
+        .arg(shown(s.units, Quantity::Speed, s.vinf), lam);
+}
+
+// Which constraint an infeasible schedule breaks, and by how much.
+QString infeasibleReason(const WorkbenchSettings& s, const Schedule& schedule)
+{
+    QStringList why;
+    if (!schedule.shortBurnOk) {
+        int over = 0;
+        for (const auto& b : schedule.burns)
+            over += b.burnTime >= schedule.maxBurnTime ? 1 : 0;
+        const double excess = schedule.longestBurnTime - schedule.maxBurnTime;
+        why << QStringLiteral("short-burn limit (3.1-11): %1 of %2 burns last longer than Tb_max = %3 s; the longest, "
+                              "%4 s, is %5 s (%6%) over")
+                   .arg(over).arg(schedule.burnCount()).arg(number(schedule.maxBurnTime), number(schedule.longestBurnTime),
+                        number(excess), number(100.0 * excess / schedule.maxBurnTime, 3));
+    }
+    if (!schedule.escapeConstraintOk)
+        why << QStringLiteral("escape constraint (3.1-12): the orbit already escapes before burn %1, so fewer burns "
+                              "are needed").arg(schedule.burnCount());
+    Q_UNUSED(s);
+    return why.join(QStringLiteral("; "));
+}
+
+} // namespace
+
+WorkbenchModel::WorkbenchModel(QObject* parent) : QObject(parent), m_settings(io::appendixBSettings())
+{
+    m_backgroundTimer.setSingleShot(true);
+    m_backgroundTimer.setInterval(120);
+    connect(&m_backgroundTimer, &QTimer::timeout, this, &WorkbenchModel::startBackground);
+    recompute();
+}
+
+WorkbenchModel::~WorkbenchModel()
+{
+    cancelBackground();
+}
+
+void WorkbenchModel::setSettings(const WorkbenchSettings& settings)
+{
+    if (settings == m_settings)
+        return;
+    m_settings = settings;
+    emit settingsChanged();
+    recompute();
+}
+
+void WorkbenchModel::recompute()
+{
+    cancelBackground();
+    ++m_generation;
+    WorkbenchResults r;
+    r.generation = m_generation;
+    r.settings = m_settings;
+    r.problem = m_settings.problem();
+    try {
+        io::validate(m_settings);
+        r.inputsValid = true;
+    } catch (const Error& e) {
+        r.inputError = QString::fromStdString(e.what());
+    }
+
+    if (r.inputsValid) {
+        try {
+            const double lambda = modeLambda(m_settings);
+            if (m_rangesCache.empty() || !sameProblem(m_rangesProblem, r.problem) || m_rangesLambda != lambda) {
+                m_rangesCache.clear();
+                for (int n = 1; n <= maxOfferedBurns; ++n)
+                    m_rangesCache.push_back(familyRange(r.problem, n, lambda));
+                m_rangesProblem = r.problem;
+                m_rangesLambda = lambda;
+            }
+            r.ranges = m_rangesCache;
+            for (const auto& fr : r.ranges)
+                if (fr.exists && m_settings.vinf >= fr.minVinf && m_settings.vinf <= fr.maxVinf)
+                    r.availableBurns.push_back(fr.burns);
+            if (r.availableBurns.empty())
+                r.burnsReason = noBurnsReason(m_settings, r.ranges);
+
+            if (m_settings.mode == ScheduleMode::FixedTransferTime)
+                r.schedule = solveForTransferTime(r.problem, m_settings.vinf, m_settings.burns, m_settings.transferTime);
+            else
+                r.schedule = solveForVinf(r.problem, m_settings.vinf, m_settings.burns, lambda);
+            r.scheduleOk = r.schedule.ok() && r.schedule.schedule.has_value();
+            if (r.schedule.schedule)
+                r.solvedLambda = r.schedule.schedule->lambda;
+
+            // The tradeoff family around the offered N.
+            int lo = m_settings.tradeoffMinBurns;
+            int hi = m_settings.tradeoffMaxBurns;
+            if (!r.availableBurns.empty()) {
+                lo = std::max(lo, r.availableBurns.front());
+                hi = std::min(hi, r.availableBurns.back());
+                if (lo > hi) {
+                    lo = r.availableBurns.front();
+                    hi = std::min(r.availableBurns.back(), lo + 6);
+                }
+                r.tradeoffMinBurns = lo;
+                r.tradeoffMaxBurns = hi;
+                r.tradeoff = traceTradeoff(r.problem, m_settings.vinf, lo, hi,
+                                           std::min(coarseTradeoffPoints, m_settings.tradeoffPoints));
+            }
+        } catch (const Error& e) {
+            // A precondition the validation did not anticipate: show it, never crash.
+            r.inputsValid = false;
+            r.inputError = QString::fromStdString(e.what());
+            r.scheduleOk = false;
+        }
+    }
+
+    if (m_families && sameProblem(m_familiesProblem, r.problem))
+        r.families = m_families;
+    m_results = std::move(r);
+    if (m_results.scheduleOk)
+        m_lastValid = m_results;
+    emit resultsChanged();
+
+    if (m_results.inputsValid && m_backgroundEnabled) {
+        m_backgroundTimer.start();
+        emit busyChanged(true);
+    } else {
+        emit busyChanged(false);
+    }
+}
+
+void WorkbenchModel::cancelBackground()
+{
+    m_backgroundTimer.stop();
+    if (m_watcher) {
+        // The worker checks isCanceled() between its steps; whatever it still delivers is
+        // dropped in onBackgroundFinished because its generation is no longer current.
+        m_watcher->cancel();
+        m_watcher->disconnect(this);
+        connect(m_watcher, &QFutureWatcher<Background>::finished, m_watcher, &QObject::deleteLater);
+        if (m_watcher->isFinished())
+            m_watcher->deleteLater();
+        m_watcher = nullptr;
+    }
+}
+
+void WorkbenchModel::startBackground()
+{
+    if (!m_results.inputsValid)
+        return;
+    const quint64 generation = m_generation;
+    const EscapeProblem problem = m_results.problem;
+    const WorkbenchSettings settings = m_settings;
+    std::optional<Schedule> schedule;
+    if (m_results.scheduleOk)
+        schedule = m_results.schedule.schedule;
+    const int lo = m_results.tradeoffMinBurns;
+    const int hi = m_results.tradeoffMaxBurns;
+    const bool needFamilies = !m_families || !sameProblem(m_familiesProblem, problem);
+
+    auto job = [generation, problem, settings, schedule, lo, hi, needFamilies](QPromise<Background>& promise) {
+        const SteeringLaw laws[] = {SteeringLaw::Primer, SteeringLaw::Tangent, SteeringLaw::Inertial};
+        const int total = 1 + (schedule ? 3 : 0) + (needFamilies ? 1 : 0);
+        promise.setProgressRange(0, total);
+        Background out;
+        out.generation = generation;
+        int done = 0;
+        if (lo > 0 && hi >= lo) {
+            promise.setProgressValueAndText(done, QStringLiteral("tradeoff family, %1 points per curve").arg(settings.tradeoffPoints));
+            out.tradeoff = traceTradeoff(problem, settings.vinf, lo, hi, settings.tradeoffPoints);
+        }
+        promise.setProgressValue(++done);
+        if (schedule) {
+            for (SteeringLaw law : laws) {
+                if (promise.isCanceled())
+                    return;
+                promise.setProgressValueAndText(done, QStringLiteral("integrating the %1 burns").arg(QString::fromLatin1(toString(law))));
+                PropagationOptions options;
+                options.steering = law;
+                TrajectoryObserver observer;
+                if (law == settings.steering)
+                    observer = [&out](const TrajectorySample& sample) { out.trajectory.push_back(sample); };
+                out.verification.push_back(verifySchedule(problem, *schedule, options, observer));
+                promise.setProgressValue(++done);
+            }
+        }
+        if (needFamilies && !promise.isCanceled()) {
+            promise.setProgressValueAndText(done, QStringLiteral("scanning the N-burn families"));
+            try {
+                FamiliesRequest request;
+                request.vinfs = thesisFamilyVinfs();
+                auto data = std::make_shared<FamiliesData>(
+                    computeFamiliesData(problem, request, [&promise] { return promise.isCanceled(); }));
+                if (!data->cancelled)
+                    out.families = std::move(data);
+            } catch (const Error&) {
+                // An invalid problem for the scan: the families plot stays dimmed.
+            }
+            promise.setProgressValue(++done);
+        }
+        if (!promise.isCanceled())
+            promise.addResult(std::move(out));
+    };
+
+    auto* watcher = new QFutureWatcher<Background>(this);
+    m_watcher = watcher;
+    connect(watcher, &QFutureWatcher<Background>::progressValueChanged, this, [this, watcher](int value) {
+        if (watcher == m_watcher)
+            emit backgroundProgress(value, watcher->progressMaximum(), watcher->progressText());
+    });
+    connect(watcher, &QFutureWatcher<Background>::finished, this,
+            [this, watcher, generation] { onBackgroundFinished(watcher, generation); });
+    watcher->setFuture(QtConcurrent::run(job));
+}
+
+void WorkbenchModel::onBackgroundFinished(QFutureWatcher<Background>* watcher, quint64 generation)
+{
+    watcher->deleteLater();
+    if (watcher != m_watcher)
+        return;
+    m_watcher = nullptr;
+    // Never paint a stale result over a newer one.
+    if (generation != m_generation || watcher->isCanceled() || watcher->future().resultCount() == 0) {
+        emit busyChanged(busy());
+        return;
+    }
+    Background bg = watcher->future().takeResult();
+    if (!bg.tradeoff.curves.empty()) {
+        m_results.tradeoff = std::move(bg.tradeoff);
+        m_results.tradeoffFine = true;
+    }
+    m_results.verification = std::move(bg.verification);
+    m_results.trajectory = std::move(bg.trajectory);
+    m_results.verificationDone = true;
+    if (bg.families) {
+        m_families = bg.families;
+        m_familiesProblem = m_results.problem;
+    }
+    if (m_families && sameProblem(m_familiesProblem, m_results.problem))
+        m_results.families = m_families;
+    if (m_results.scheduleOk)
+        m_lastValid = m_results;
+    emit backgroundResultsChanged();
+    emit busyChanged(false);
+}
+
+bool WorkbenchModel::waitForBackground(int timeoutMs)
+{
+    if (!m_backgroundEnabled)
+        return true;
+    QElapsedTimer clock;
+    clock.start();
+    if (m_backgroundTimer.isActive()) {
+        m_backgroundTimer.stop();
+        startBackground();
+    }
+    while (m_watcher && clock.elapsed() < timeoutMs)
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    return m_watcher == nullptr;
+}
+
+QString WorkbenchModel::problemText() const
+{
+    const WorkbenchResults& r = m_results;
+    if (!r.inputsValid)
+        return r.inputError;
+    if (r.scheduleOk)
+        return {};
+    if (r.schedule.status == Status::Infeasible && r.schedule.schedule) {
+        const QString why = infeasibleReason(m_settings, *r.schedule.schedule);
+        return QStringLiteral("N = %1 is infeasible: %2").arg(m_settings.burns).arg(why.isEmpty() ? QString::fromStdString(r.schedule.reason) : why);
+    }
+    QString text = QStringLiteral("no %1-burn schedule: %2").arg(m_settings.burns).arg(QString::fromStdString(r.schedule.reason));
+    if (!r.burnsReason.isEmpty())
+        text += QStringLiteral(" (%1)").arg(r.burnsReason);
+    else if (std::find(r.availableBurns.begin(), r.availableBurns.end(), m_settings.burns) == r.availableBurns.end())
+        text += QStringLiteral(" (schedules exist for N = %1 to %2)").arg(r.availableBurns.front()).arg(r.availableBurns.back());
+    return text;
+}
+
+QString WorkbenchModel::headline() const
+{
+    const WorkbenchResults& r = m_results;
+    if (!r.scheduleOk || !r.schedule.schedule)
+        return problemText();
+    const Schedule& s = *r.schedule.schedule;
+    const UnitSystem u = m_settings.units;
+    QString text = QStringLiteral("N = %1: gravity loss %2 of %3 impulse, transfer time %4 h, longest burn %5 s of Tb_max %6 s")
+                       .arg(s.burnCount())
+                       .arg(shown(u, Quantity::Speed, s.gravityLoss), shown(u, Quantity::Speed, s.totalImpulse),
+                            number(toDisplay(u, Quantity::Hours, s.transferTime)), number(s.longestBurnTime),
+                            number(s.maxBurnTime));
+    if (m_settings.mode == ScheduleMode::FixedTransferTime)
+        text += QStringLiteral(", solved lambda = %1").arg(shown(u, Quantity::Lambda, s.lambda));
+    return text;
+}
+
+} // namespace perigee::widgets
