@@ -1,0 +1,130 @@
+#pragma once
+
+#include "perigee/copps.h"
+#include "perigee/model.h"
+#include "perigee/problem.h"
+#include "perigee/widgets/plotbase.h"
+
+#include <vector>
+
+class QCustomPlot;
+class QCPItemStraightLine;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QRadioButton;
+class QSlider;
+class QTimer;
+
+namespace perigee::widgets {
+
+// The Copps (1965) time-to-go and Delta-v estimator: inputs V_g and b (3-vectors), tau and a_T,
+// typed in or derived from the current vehicle and one burn of the schedule; shows the memo's
+// estimate, the integrated constant-thrust burn (the "actual") and the usable flag; and a
+// Delta-v-remaining meter that plays the burn back (play, pause, scrub) with the estimate's
+// readings beside the truth.
+class CoppsPanel : public PlotBase {
+    Q_OBJECT
+public:
+    explicit CoppsPanel(QWidget* parent = nullptr);
+    ~CoppsPanel() override;
+
+    // Manual inputs (SI). Switches the panel to "manual".
+    void setInput(const CoppsInput& input, UnitSystem units);
+    // Inputs derived from burn `burnNumber` (1-based, clamped to 1..N) of the schedule; see
+    // vehicleDefaults. Switches the panel to "from the vehicle".
+    void setVehicleDefaults(const EscapeProblem& problem, const Schedule& schedule, int burnNumber);
+    // setVehicleDefaults in `units`; in manual mode only remembers the vehicle (the burn list).
+    void setSchedule(const EscapeProblem& problem, const Schedule& schedule, int burnNumber, UnitSystem units);
+
+    // Copps inputs for a perigee burn of the schedule (SI):
+    //  a_T = (F/m0) / (m_{k-1}/m0), the thrust acceleration at ignition (3.1-7);
+    //  tau = c / a_T, the mass time constant m/|dm/dt| of an engine with mass flow F/c (Copps 14);
+    //  V_g = Delta-V_Ik along the local horizontal (x): the impulse still to be gained;
+    //  b = |lambda-dot| Delta-V_Ik along the radial (y), so K' = 0 and K'' = |lambda-dot|
+    //      (2.3-8): the required-velocity direction turns at the primer rate.
+    static CoppsInput vehicleDefaults(const EscapeProblem& problem, const Schedule& schedule, int burnNumber);
+
+    CoppsInput input() const { return m_input; }
+    bool fromVehicle() const { return m_fromVehicle; }
+    int burnNumber() const { return m_burnNumber; }
+    // The results for input(); valid when inputValid().
+    bool inputValid() const { return m_inputError.isEmpty(); }
+    QString inputError() const { return m_inputError; }
+    const CoppsEstimate& estimate() const { return m_estimate; }
+    const CoppsIntegrated& integrated() const { return m_integrated; }
+    const std::vector<MeterSample>& meter() const { return m_meter; }
+
+    QCustomPlot* plot() const { return m_plot; }
+    QList<QCustomPlot*> plots() const override { return {m_plot}; }
+    QStringList plotNames() const override { return {QStringLiteral("copps-meter")}; }
+
+    // Playback of the meter.
+    void play();
+    void pause();
+    bool isPlaying() const;
+    void setPlaybackIndex(int sample);
+    int playbackIndex() const { return m_playback; }
+    QSlider* scrubber() const { return m_scrub; }
+    QPushButton* playButton() const { return m_play; }
+    // The readouts shown (for tests): estimate, integrated, usable, meter readings.
+    QString estimateText() const;
+    QString integratedText() const;
+    QString usableText() const;
+    QString meterText() const;
+
+signals:
+    // The user edited an input or switched mode (not emitted by set* calls).
+    void inputEdited();
+
+protected:
+    void rebuild() override;
+    QList<QWidget*> dimTargets() const override;
+
+private:
+    void recompute();
+    void writeSpinBoxes();
+    void readSpinBoxes();
+    void updateMeterReadout();
+    void advance();
+
+    CoppsInput m_input;
+    bool m_fromVehicle = false;
+    bool m_hasVehicle = false;
+    EscapeProblem m_problem;
+    Schedule m_schedule;
+    int m_burnNumber = 1;
+    QString m_inputError;
+    CoppsEstimate m_estimate;
+    CoppsIntegrated m_integrated;
+    std::vector<MeterSample> m_meter;
+    int m_playback = 0;
+    bool m_updating = false;
+
+    QWidget* m_body = nullptr;
+    QRadioButton* m_manualMode = nullptr;
+    QRadioButton* m_vehicleMode = nullptr;
+    QComboBox* m_burn = nullptr;
+    QDoubleSpinBox* m_vg[3] = {nullptr, nullptr, nullptr};
+    QDoubleSpinBox* m_b[3] = {nullptr, nullptr, nullptr};
+    QDoubleSpinBox* m_tau = nullptr;
+    QDoubleSpinBox* m_aT = nullptr;
+    QLabel* m_vgUnit = nullptr;
+    QLabel* m_bUnit = nullptr;
+    QLabel* m_aTUnit = nullptr;
+    QLabel* m_estimateLabel = nullptr;
+    QLabel* m_integratedLabel = nullptr;
+    QLabel* m_usableLabel = nullptr;
+    QLabel* m_meterLabel = nullptr;
+    QProgressBar* m_estimateBar = nullptr;
+    QProgressBar* m_truthBar = nullptr;
+    QCustomPlot* m_plot = nullptr;
+    QCPItemStraightLine* m_cursor = nullptr;
+    QPushButton* m_play = nullptr;
+    QSlider* m_scrub = nullptr;
+    QTimer* m_timer = nullptr;
+};
+
+} // namespace perigee::widgets

@@ -1,0 +1,396 @@
+#include "perigee/widgets/familieschart.h"
+
+#include "perigee/approximate.h"
+#include "perigee/constants.h"
+#include "perigee/error.h"
+#include "perigee/model.h"
+#include "perigee/solver.h"
+#include "perigee/widgets/plotstyle.h"
+
+#include <qcustomplot.h>
+
+#include <QHBoxLayout>
+#include <QTabWidget>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace perigee::widgets {
+
+std::vector<double> thesisFamilyVinfs()
+{
+    using constants::foot;
+    return {0.0, 5000.0 * foot, 10000.0 * foot, 15000.0 * foot};
+}
+
+namespace {
+
+// Burns the time-open recursion (3.2-19) needs from firstImpulse to escape; 0 if it does not
+// escape within maxBurns.
+int burnsFrom(const EscapeProblem& problem, double firstImpulse, int maxBurns)
+{
+    const RecursionResult r = runRecursion(problem, firstImpulse, 0.0, maxBurns);
+    return r.stop == RecursionStop::Escaped ? static_cast<int>(r.impulses.size()) : 0;
+}
+
+// N(firstImpulse) is non-increasing (every later impulse grows with the first). Between a
+// (more burns) and b (fewer) collect the first impulses where N steps down, by bisection.
+void findSteps(const EscapeProblem& problem, double a, int na, double b, int nb, int maxBurns, std::vector<double>& steps, int depth)
+{
+    if (na == nb || depth > 200)
+        return;
+    if ((na == 0 || na == nb + 1) && nb != 0) {
+        for (int i = 0; i < 80 && (b - a) > 1e-10 * std::max(1.0, b); ++i) {
+            const double m = 0.5 * (a + b);
+            (burnsFrom(problem, m, maxBurns) == nb ? b : a) = m;
+        }
+        steps.push_back(b);
+        return;
+    }
+    const double m = 0.5 * (a + b);
+    const int nm = burnsFrom(problem, m, maxBurns);
+    findSteps(problem, a, na, m, nm, maxBurns, steps, depth + 1);
+    findSteps(problem, m, nm, b, nb, maxBurns, steps, depth + 1);
+}
+
+FamilyScanPoint scanPoint(const EscapeProblem& problem, double firstImpulse, int maxBurns, int& burns)
+{
+    const RecursionResult r = runRecursion(problem, firstImpulse, 0.0, maxBurns);
+    FamilyScanPoint p;
+    p.firstImpulse = firstImpulse;
+    burns = r.stop == RecursionStop::Escaped ? static_cast<int>(r.impulses.size()) : 0;
+    if (burns == 0)
+        return p;
+    const Schedule s = evaluateSchedule(problem, r.impulses, 0.0);
+    p.vinf = r.vinf;
+    p.transferTime = s.transferTime;
+    p.gravityLoss = s.gravityLoss;
+    p.shortBurnOk = s.shortBurnOk;
+    return p;
+}
+
+BurnCountPoint fromSchedule(const Schedule& s, Status status)
+{
+    BurnCountPoint p;
+    p.burns = s.burnCount();
+    p.status = status;
+    p.gravityLoss = s.gravityLoss;
+    p.transferTime = s.transferTime;
+    p.shortBurnOk = s.shortBurnOk;
+    return p;
+}
+
+} // namespace
+
+FamiliesData computeFamiliesData(const EscapeProblem& problem, const FamiliesRequest& request, const std::function<bool()>& cancelled)
+{
+    problem.validate();
+    requireInRange("maximum number of burns", request.maxBurns, 1, limits::maxBurns);
+    requireInRange("scan points", request.scanPoints, 10, 20000);
+    if (request.firstImpulseMax != 0.0)
+        requireInRange("largest first impulse", request.firstImpulseMax, 1e-3, 10.0 * problem.escapeSpeed(), "m/s");
+    for (double vinf : request.vinfs)
+        requireInRange("V_inf", vinf, 0.0, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), "m/s");
+    auto stop = [&]() { return cancelled && cancelled(); };
+
+    FamiliesData data;
+    data.maxBurnTime = problem.maxBurnTime();
+    const double gap = problem.escapeSpeed() - problem.circularSpeed();
+    double hi = request.firstImpulseMax;
+    if (hi == 0.0) {
+        const ApproximateLimits limits0 = approximateLimits(problem, 0.0);
+        hi = std::isfinite(limits0.maxImpulsePerBurn) ? std::min(limits0.maxImpulsePerBurn, 1.05 * gap) : 1.05 * gap;
+    }
+    const int maxBurns = request.maxBurns;
+    // Lowest first impulse that escapes within maxBurns: N is non-increasing, bisect.
+    double lo = hi;
+    if (burnsFrom(problem, hi, maxBurns) != 0) {
+        double a = hi * 1e-6, b = hi;
+        if (burnsFrom(problem, a, maxBurns) != 0)
+            b = a;
+        else
+            for (int i = 0; i < 100; ++i) {
+                const double m = 0.5 * (a + b);
+                (burnsFrom(problem, m, maxBurns) != 0 ? b : a) = m;
+            }
+        lo = b;
+    }
+
+    // Family boundaries in [lo, hi], then each family sampled with a spacing that is fine at its
+    // V_inf = 0 end, where V_inf grows like the square root of the distance (Fig. 4.1's
+    // vertical tangents): first impulse = start + width s^2, s uniform.
+    std::vector<double> edges{lo};
+    {
+        const int coarse = 64;
+        double prev = lo;
+        int nPrev = burnsFrom(problem, lo, maxBurns);
+        for (int i = 1; i <= coarse; ++i) {
+            const double d = lo + (hi - lo) * i / coarse;
+            const int n = burnsFrom(problem, d, maxBurns);
+            findSteps(problem, prev, nPrev, d, n, maxBurns, edges, 0);
+            prev = d;
+            nPrev = n;
+        }
+        edges.push_back(hi);
+        std::sort(edges.begin(), edges.end());
+        edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    }
+    std::map<int, FamilyScanCurve> curves;
+    for (std::size_t e = 0; e + 1 < edges.size(); ++e) {
+        if (stop()) {
+            data.cancelled = true;
+            break;
+        }
+        const double start = edges[e], end = edges[e + 1];
+        const int count = std::max(24, static_cast<int>(std::lround(request.scanPoints * (end - start) / (hi - lo))));
+        for (int i = 0; i <= count; ++i) {
+            const double s = static_cast<double>(i) / count;
+            double d = start + (end - start) * s * s;
+            if (i == count && e + 2 < edges.size())
+                d = std::nextafter(end, start); // stay inside this family at its upper end
+            int burns = 0;
+            const FamilyScanPoint p = scanPoint(problem, d, maxBurns, burns);
+            if (burns == 0)
+                continue;
+            FamilyScanCurve& curve = curves[burns];
+            curve.burns = burns;
+            curve.points.push_back(p);
+        }
+    }
+    for (auto& [burns, curve] : curves) {
+        std::sort(curve.points.begin(), curve.points.end(), [](const auto& a, const auto& b) { return a.firstImpulse < b.firstImpulse; });
+        data.scan.push_back(std::move(curve));
+    }
+
+    for (double vinf : request.vinfs) {
+        if (stop()) {
+            data.cancelled = true;
+            break;
+        }
+        BurnCountSeries series;
+        series.vinf = vinf;
+        for (int n = 1; n <= maxBurns && !stop(); ++n) {
+            const ScheduleResult r = solveForVinf(problem, vinf, n, 0.0);
+            if (r.schedule && (r.status == Status::Ok || r.status == Status::Infeasible))
+                series.optimal.push_back(fromSchedule(*r.schedule, r.status));
+        }
+        const ApproximateLimits lim = approximateLimits(problem, vinf);
+        const int top = std::min(maxBurns, lim.maxBurns.value_or(maxBurns));
+        for (int n = 1; n <= top; ++n) {
+            // Beyond the escape limit (3.1-12) the approximate schedule has no coasting orbits.
+            if (lim.maxBurns && n > *lim.maxBurns)
+                break;
+            const Schedule s = approximateSchedule(problem, vinf, n);
+            if (!s.escapeConstraintOk)
+                continue;
+            series.approximate.push_back(fromSchedule(s, s.shortBurnOk ? Status::Ok : Status::Infeasible));
+        }
+        data.byBurns.push_back(std::move(series));
+    }
+    return data;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+namespace {
+QCustomPlot* makePlot(QWidget* parent, const QString& name)
+{
+    auto* plot = new QCustomPlot(parent);
+    plot->setObjectName(name);
+    plot->setMinimumSize(300, 240);
+    plotstyle::applyBaseStyle(plot);
+    plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    plot->legend->setVisible(true);
+    return plot;
+}
+
+int index(FamiliesChart::Panel panel) { return static_cast<int>(panel); }
+} // namespace
+
+FamiliesChart::FamiliesChart(QWidget* parent) : PlotBase(parent), m_tabs(new QTabWidget(this))
+{
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(m_tabs);
+    const QStringList names = plotNames();
+    auto* scanPage = new QWidget;
+    auto* scanLayout = new QHBoxLayout(scanPage);
+    scanLayout->setContentsMargins(0, 0, 0, 0);
+    auto* burnsPage = new QWidget;
+    auto* burnsLayout = new QHBoxLayout(burnsPage);
+    burnsLayout->setContentsMargins(0, 0, 0, 0);
+    for (int i = 0; i < 4; ++i) {
+        m_plots[i] = makePlot(i < 2 ? scanPage : burnsPage, names[i]);
+        (i < 2 ? scanLayout : burnsLayout)->addWidget(m_plots[i]);
+    }
+    m_tabs->addTab(scanPage, tr("V∞, T_s vs ΔV1 (Fig. 4.1, 4.2)"));
+    m_tabs->addTab(burnsPage, tr("ΔV*, T_s vs N (Fig. 3.1–3.2, 4.3–4.4)"));
+    rebuild();
+}
+
+void FamiliesChart::setData(const FamiliesData& data, UnitSystem units)
+{
+    m_data = data;
+    m_units = units;
+    refresh();
+}
+
+void FamiliesChart::clear()
+{
+    m_data = {};
+    refresh();
+}
+
+QCustomPlot* FamiliesChart::plot(Panel panel) const { return m_plots[index(panel)]; }
+
+QList<QCustomPlot*> FamiliesChart::plots() const { return {m_plots[0], m_plots[1], m_plots[2], m_plots[3]}; }
+
+QStringList FamiliesChart::plotNames() const
+{
+    return {QStringLiteral("families-vinf-vs-dv1"), QStringLiteral("families-ts-vs-dv1"),
+            QStringLiteral("families-loss-vs-n"), QStringLiteral("families-ts-vs-n")};
+}
+
+QCPGraph* FamiliesChart::scanGraph(Panel panel, int burns) const
+{
+    const int i = index(panel);
+    return i < 2 ? m_scanGraphs[i].value(burns, nullptr) : nullptr;
+}
+
+QCPGraph* FamiliesChart::optimalGraph(Panel panel, int seriesIndex) const
+{
+    const int i = index(panel) - 2;
+    return i >= 0 && seriesIndex >= 0 && seriesIndex < m_optimalGraphs[i].size() ? m_optimalGraphs[i][seriesIndex] : nullptr;
+}
+
+QCPGraph* FamiliesChart::approximateGraph(Panel panel, int seriesIndex) const
+{
+    const int i = index(panel) - 2;
+    return i >= 0 && seriesIndex >= 0 && seriesIndex < m_approximateGraphs[i].size() ? m_approximateGraphs[i][seriesIndex] : nullptr;
+}
+
+void FamiliesChart::rebuild()
+{
+    const UnitSystem u = m_units;
+    const double speed = unitFactor(u, Quantity::Speed);
+    const double hours = unitFactor(u, Quantity::Hours);
+    for (QCustomPlot* p : plots()) {
+        p->clearPlottables();
+        p->clearItems();
+    }
+    for (int i = 0; i < 2; ++i) {
+        m_scanGraphs[i].clear();
+        m_optimalGraphs[i].clear();
+        m_approximateGraphs[i].clear();
+    }
+
+    // (a) Figures 4.1 and 4.2.
+    const QString dv1 = plotstyle::axisLabel(tr("First impulse ΔV1"), u, Quantity::Speed);
+    QCustomPlot* vinfPlot = m_plots[0];
+    QCustomPlot* timePlot = m_plots[1];
+    plotstyle::setTitle(vinfPlot, tr("V∞ vs ΔV1, time-open, velocity-unconstrained"));
+    plotstyle::setTitle(timePlot, tr("T_s vs ΔV1, time-open, velocity-unconstrained"));
+    vinfPlot->xAxis->setLabel(dv1);
+    timePlot->xAxis->setLabel(dv1);
+    vinfPlot->yAxis->setLabel(plotstyle::axisLabel(tr("Excess speed V∞"), u, Quantity::Speed));
+    timePlot->yAxis->setLabel(plotstyle::axisLabel(tr("Transfer time T_s"), u, Quantity::Hours));
+    double maxTime = 0.0;
+    for (const FamilyScanCurve& curve : m_data.scan) {
+        QVector<double> x, yv, yt;
+        for (const FamilyScanPoint& p : curve.points) {
+            x.append(p.firstImpulse / speed);
+            yv.append(p.vinf / speed);
+            yt.append(p.transferTime / hours);
+            maxTime = std::max(maxTime, p.transferTime / hours);
+        }
+        const QString name = QStringLiteral("N = %1").arg(curve.burns);
+        for (int i = 0; i < 2; ++i) {
+            QCustomPlot* p = m_plots[i];
+            QCPGraph* g = p->addGraph();
+            g->setName(name);
+            g->setPen(plotstyle::burnsPen(curve.burns, 1.8));
+            g->setData(x, i == 0 ? yv : yt, true);
+            m_scanGraphs[i].insert(curve.burns, g);
+        }
+    }
+    for (int i = 0; i < 2; ++i) {
+        QCustomPlot* p = m_plots[i];
+        p->rescaleAxes();
+        p->xAxis->setRangeLower(0.0);
+        p->yAxis->setRangeLower(0.0);
+        p->yAxis->setRangeUpper(p->yAxis->range().upper * 1.08);
+        p->legend->setVisible(p->graphCount() > 0);
+    }
+    // T_s grows without bound toward each family's parabolic end: cap the view at a readable
+    // height (the thesis figure does the same); zoom out to see more.
+    if (maxTime > 0)
+        timePlot->yAxis->setRange(0.0, std::min(maxTime * 1.05, 120.0));
+    vinfPlot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+    timePlot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+
+    // (b) Figures 3.1/3.2 (approximate, dashed) with 4.3/4.4 (optimal, solid).
+    QCustomPlot* lossPlot = m_plots[2];
+    QCustomPlot* nTimePlot = m_plots[3];
+    plotstyle::setTitle(lossPlot, tr("ΔV* vs N, time-open (solid: optimal; dashed: approximate)"));
+    plotstyle::setTitle(nTimePlot, tr("T_s vs N, time-open (solid: optimal; dashed: approximate)"));
+    for (QCustomPlot* p : {lossPlot, nTimePlot}) {
+        p->xAxis->setLabel(tr("Number of burns N"));
+        QSharedPointer<QCPAxisTickerFixed> ticker(new QCPAxisTickerFixed);
+        ticker->setTickStep(1.0);
+        ticker->setScaleStrategy(QCPAxisTickerFixed::ssMultiples);
+        p->xAxis->setTicker(ticker);
+    }
+    lossPlot->yAxis->setLabel(plotstyle::axisLabel(tr("Gravity loss ΔV*"), u, Quantity::Speed));
+    nTimePlot->yAxis->setLabel(plotstyle::axisLabel(tr("Transfer time T_s"), u, Quantity::Hours));
+    int maxN = 1;
+    for (std::size_t s = 0; s < m_data.byBurns.size(); ++s) {
+        const BurnCountSeries& series = m_data.byBurns[s];
+        const QColor colour = plotstyle::seriesColor(static_cast<int>(s));
+        const QString vinf = plotstyle::quantity(series.vinf, u, Quantity::Speed, 0);
+        for (int i = 0; i < 2; ++i) {
+            QCustomPlot* p = m_plots[2 + i];
+            QVector<double> ox, oy, ax, ay;
+            for (const BurnCountPoint& pt : series.optimal) {
+                if (!pt.shortBurnOk)
+                    continue;
+                ox.append(pt.burns);
+                oy.append(i == 0 ? pt.gravityLoss / speed : pt.transferTime / hours);
+                maxN = std::max(maxN, pt.burns);
+            }
+            for (const BurnCountPoint& pt : series.approximate) {
+                if (!pt.shortBurnOk)
+                    continue;
+                ax.append(pt.burns);
+                ay.append(i == 0 ? pt.gravityLoss / speed : pt.transferTime / hours);
+                maxN = std::max(maxN, pt.burns);
+            }
+            QCPGraph* opt = p->addGraph();
+            opt->setName(tr("V∞ = %1").arg(vinf));
+            opt->setPen(QPen(colour, 2.0));
+            opt->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, colour, colour, 7));
+            opt->setData(ox, oy, true);
+            m_optimalGraphs[i].append(opt);
+            QCPGraph* approx = p->addGraph();
+            approx->setName(tr("V∞ = %1, approximate").arg(vinf));
+            approx->setPen(QPen(colour, 1.4, Qt::DashLine));
+            approx->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssSquare, QPen(colour, 1.4), Qt::white, 7));
+            approx->setData(ax, ay, true);
+            approx->removeFromLegend();
+            m_approximateGraphs[i].append(approx);
+        }
+    }
+    for (QCustomPlot* p : {lossPlot, nTimePlot}) {
+        p->rescaleAxes();
+        p->xAxis->setRange(0.5, maxN + 0.5);
+        p->yAxis->setRangeLower(0.0);
+        p->yAxis->setRangeUpper(std::max(p->yAxis->range().upper * 1.1, 1e-6));
+        p->legend->setVisible(p->graphCount() > 0);
+        p->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+    }
+    if (nTimePlot->yAxis->range().upper > 150.0)
+        nTimePlot->yAxis->setRangeUpper(150.0);
+}
+
+} // namespace perigee::widgets

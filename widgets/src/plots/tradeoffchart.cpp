@@ -1,0 +1,267 @@
+#include "perigee/widgets/tradeoffchart.h"
+
+#include "perigee/widgets/plotstyle.h"
+
+#include <qcustomplot.h>
+
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace perigee::widgets {
+
+namespace {
+const double nan = std::numeric_limits<double>::quiet_NaN();
+constexpr double clickSlop = 4.0; // px a press may move and still count as a click
+}
+
+TradeoffChart::TradeoffChart(QWidget* parent) : PlotBase(parent), m_plot(new QCustomPlot(this))
+{
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(m_plot);
+    m_plot->setObjectName(QStringLiteral("tradeoffPlot"));
+    m_plot->setMinimumSize(320, 240);
+    plotstyle::applyBaseStyle(m_plot);
+    plotstyle::setTitle(m_plot, tr("Transfer time vs gravity loss"));
+    m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    m_plot->legend->setVisible(true);
+    m_plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+    connect(m_plot, &QCustomPlot::mousePress, this, &TradeoffChart::onMousePress);
+    connect(m_plot, &QCustomPlot::mouseRelease, this, &TradeoffChart::onMouseRelease);
+    rebuild();
+}
+
+void TradeoffChart::setFamily(const TradeoffFamily& family, UnitSystem units)
+{
+    m_family = family;
+    m_units = units;
+    refresh();
+}
+
+void TradeoffChart::setCurrentPoint(int burns, double transferTime, double gravityLoss)
+{
+    m_currentPoint = Current{burns, transferTime, gravityLoss};
+    refresh();
+}
+
+void TradeoffChart::clearCurrentPoint()
+{
+    m_currentPoint.reset();
+    refresh();
+}
+
+void TradeoffChart::clear()
+{
+    m_family = {};
+    m_currentPoint.reset();
+    refresh();
+}
+
+void TradeoffChart::rebuild()
+{
+    m_plot->clearPlottables();
+    m_curves.clear();
+    m_violations.clear();
+    m_envelope = nullptr;
+    m_current = nullptr;
+    const UnitSystem u = m_units;
+    const double speed = unitFactor(u, Quantity::Speed);
+    const double hours = unitFactor(u, Quantity::Hours);
+    m_plot->xAxis->setLabel(plotstyle::axisLabel(tr("Gravity loss ΔV*"), u, Quantity::Speed));
+    m_plot->yAxis->setLabel(plotstyle::axisLabel(tr("Transfer time T_s"), u, Quantity::Hours));
+    plotstyle::setTitle(m_plot, tr("T_s vs ΔV*, V∞ = %1").arg(plotstyle::quantity(m_family.vinf, u, Quantity::Speed, 0)));
+
+    // Lower envelope: the flagged points of every curve, ordered by transfer time.
+    struct EnvelopePoint { double time; double loss; };
+    std::vector<EnvelopePoint> envelope;
+    for (const TradeoffCurve& curve : m_family.curves)
+        for (const TradeoffPoint& p : curve.points)
+            if (p.onEnvelope && std::isfinite(p.transferTime) && std::isfinite(p.gravityLoss))
+                envelope.push_back({p.transferTime, p.gravityLoss});
+    std::sort(envelope.begin(), envelope.end(), [](const auto& a, const auto& b) { return a.time < b.time; });
+    if (!envelope.empty()) {
+        m_envelope = new QCPCurve(m_plot->xAxis, m_plot->yAxis);
+        m_envelope->setName(tr("Lower envelope"));
+        QColor band(0, 0, 0, 45);
+        m_envelope->setPen(QPen(band, 11.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+        QVector<double> t, x, y;
+        for (std::size_t i = 0; i < envelope.size(); ++i) {
+            t.append(static_cast<double>(i));
+            x.append(envelope[i].loss / speed);
+            y.append(envelope[i].time / hours);
+        }
+        m_envelope->setData(t, x, y, true);
+        m_envelope->setSelectable(QCP::stNone);
+    }
+
+    for (const TradeoffCurve& curve : m_family.curves) {
+        if (curve.points.empty())
+            continue;
+        QVector<double> t, x, y, vt, vx, vy;
+        bool anyOk = false, anyBad = false;
+        for (std::size_t i = 0; i < curve.points.size(); ++i) {
+            const TradeoffPoint& p = curve.points[i];
+            const double px = p.gravityLoss / speed, py = p.transferTime / hours;
+            const double ti = static_cast<double>(i);
+            const bool finite = std::isfinite(px) && std::isfinite(py);
+            const bool ok = finite && p.shortBurnOk;
+            const bool bad = finite && !p.shortBurnOk;
+            anyOk = anyOk || ok;
+            anyBad = anyBad || bad;
+            t.append(ti);
+            x.append(ok ? px : nan);
+            y.append(ok ? py : nan);
+            // The dashed part shares its end points with the solid part so the two join.
+            const bool nextBad = i + 1 < curve.points.size() && !curve.points[i + 1].shortBurnOk;
+            const bool prevBad = i > 0 && !curve.points[i - 1].shortBurnOk;
+            const bool inViolation = bad || (finite && (nextBad || prevBad));
+            vt.append(ti);
+            vx.append(inViolation ? px : nan);
+            vy.append(inViolation ? py : nan);
+        }
+        const QPen pen = plotstyle::burnsPen(curve.burns, 2.0);
+        auto* main = new QCPCurve(m_plot->xAxis, m_plot->yAxis);
+        main->setName(QStringLiteral("N = %1").arg(curve.burns));
+        main->setPen(pen);
+        main->setData(t, x, y, true);
+        main->setSelectable(QCP::stNone);
+        m_curves.insert(curve.burns, main);
+        if (!anyOk)
+            main->removeFromLegend();
+        if (anyBad) {
+            auto* violation = new QCPCurve(m_plot->xAxis, m_plot->yAxis);
+            QPen dashed = pen;
+            dashed.setStyle(Qt::DashLine);
+            dashed.setWidthF(1.2);
+            violation->setPen(dashed);
+            violation->setName(QStringLiteral("N = %1, burn > Tb_max").arg(curve.burns));
+            violation->setData(vt, vx, vy, true);
+            violation->setSelectable(QCP::stNone);
+            if (anyOk)
+                violation->removeFromLegend();
+            m_violations.insert(curve.burns, violation);
+        }
+    }
+    if (m_envelope) {
+        // The band's legend entry after the N entries.
+        m_envelope->removeFromLegend();
+        m_envelope->addToLegend();
+    }
+
+    if (m_currentPoint) {
+        m_current = new QCPCurve(m_plot->xAxis, m_plot->yAxis);
+        m_current->setName(tr("Current: N = %1").arg(m_currentPoint->burns));
+        m_current->setLineStyle(QCPCurve::lsNone);
+        m_current->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(Qt::black, 2.0), QBrush(QColor(255, 215, 0)), 11));
+        m_current->addData(0.0, m_currentPoint->gravityLoss / speed, m_currentPoint->transferTime / hours);
+        m_current->setSelectable(QCP::stNone);
+    }
+
+    const int entries = m_plot->legend->itemCount();
+    m_plot->legend->setVisible(entries > 0);
+    m_plot->legend->setWrap(entries > 12 ? (entries + 1) / 2 : 0);
+    m_plot->legend->setFillOrder(QCPLegend::foRowsFirst);
+
+    bool found = false;
+    QCPRange xr, yr;
+    for (QCPCurve* c : m_curves) {
+        bool fx = false, fy = false;
+        const QCPRange cx = c->getKeyRange(fx);
+        const QCPRange cy = c->getValueRange(fy);
+        if (!fx || !fy)
+            continue;
+        if (!found) { xr = cx; yr = cy; found = true; }
+        else { xr.expand(cx); yr.expand(cy); }
+    }
+    for (QCPCurve* c : m_violations) {
+        bool fx = false, fy = false;
+        const QCPRange cx = c->getKeyRange(fx);
+        const QCPRange cy = c->getValueRange(fy);
+        if (!fx || !fy)
+            continue;
+        if (!found) { xr = cx; yr = cy; found = true; }
+        else { xr.expand(cx); yr.expand(cy); }
+    }
+    if (found) {
+        const double px = std::max(xr.size() * 0.05, 1e-9), py = std::max(yr.size() * 0.05, 1e-9);
+        m_plot->xAxis->setRange(std::max(0.0, xr.lower - px), xr.upper + px);
+        m_plot->yAxis->setRange(std::max(0.0, yr.lower - py), yr.upper + py);
+    } else {
+        m_plot->xAxis->setRange(0, 1);
+        m_plot->yAxis->setRange(0, 1);
+    }
+}
+
+bool TradeoffChart::selectAtPixel(const QPointF& pixel, double tolerance)
+{
+    const double speed = unitFactor(m_units, Quantity::Speed);
+    const double hours = unitFactor(m_units, Quantity::Hours);
+    double best = tolerance;
+    int bestBurns = 0;
+    double bestLambda = 0, bestImpulse = 0, bestTime = 0, bestLoss = 0;
+    QCPAxis* xa = m_plot->xAxis;
+    QCPAxis* ya = m_plot->yAxis;
+    for (const TradeoffCurve& curve : m_family.curves) {
+        const auto& pts = curve.points;
+        auto pix = [&](const TradeoffPoint& p) {
+            return QPointF(xa->coordToPixel(p.gravityLoss / speed), ya->coordToPixel(p.transferTime / hours));
+        };
+        auto usable = [&](const TradeoffPoint& p) { return std::isfinite(p.gravityLoss) && std::isfinite(p.transferTime); };
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            if (!usable(pts[i]))
+                continue;
+            // Nearest point on the segment to the next traced point (or the point itself).
+            const QPointF a = pix(pts[i]);
+            double s = 0.0;
+            QPointF nearest = a;
+            if (i + 1 < pts.size() && usable(pts[i + 1])) {
+                const QPointF b = pix(pts[i + 1]);
+                const QPointF ab = b - a;
+                const double len2 = QPointF::dotProduct(ab, ab);
+                s = len2 > 0 ? std::clamp(QPointF::dotProduct(pixel - a, ab) / len2, 0.0, 1.0) : 0.0;
+                nearest = a + s * ab;
+            }
+            const QPointF d = pixel - nearest;
+            const double dist = std::hypot(d.x(), d.y());
+            if (dist < best) {
+                best = dist;
+                const TradeoffPoint& p = pts[i];
+                const TradeoffPoint& q = (s > 0 && i + 1 < pts.size()) ? pts[i + 1] : pts[i];
+                bestBurns = curve.burns;
+                bestLambda = p.lambda + s * (q.lambda - p.lambda);
+                bestImpulse = p.firstImpulse + s * (q.firstImpulse - p.firstImpulse);
+                bestTime = p.transferTime + s * (q.transferTime - p.transferTime);
+                bestLoss = p.gravityLoss + s * (q.gravityLoss - p.gravityLoss);
+            }
+        }
+    }
+    if (bestBurns == 0)
+        return false;
+    emit pointSelected(bestBurns, bestLambda, bestImpulse);
+    emit pointSelectedDetail(bestBurns, bestLambda, bestImpulse, bestTime, bestLoss);
+    return true;
+}
+
+bool TradeoffChart::selectAt(double gravityLoss, double transferTime, double tolerance)
+{
+    const double x = toDisplay(m_units, Quantity::Speed, gravityLoss);
+    const double y = toDisplay(m_units, Quantity::Hours, transferTime);
+    return selectAtPixel(QPointF(m_plot->xAxis->coordToPixel(x), m_plot->yAxis->coordToPixel(y)), tolerance);
+}
+
+void TradeoffChart::onMousePress(QMouseEvent* event) { m_pressPos = event->position(); }
+
+void TradeoffChart::onMouseRelease(QMouseEvent* event)
+{
+    if (event->button() != Qt::LeftButton)
+        return;
+    const QPointF moved = event->position() - m_pressPos;
+    if (std::hypot(moved.x(), moved.y()) > clickSlop)
+        return; // a drag, not a click
+    selectAtPixel(event->position());
+}
+
+} // namespace perigee::widgets
