@@ -87,10 +87,10 @@ inline double lastDigitUnit(const QString& printed)
         const double perigeePrinted_ = thesis::number(printedText);                                               \
         const double perigeeUnit_ = thesis::lastDigitUnit(printedText);                                           \
         const double perigeeComputed_ = (computed);                                                               \
-        if (!(std::abs(perigeeComputed_ - perigeePrinted_) <= perigeeUnit_ * (1.0 + 1e-9)))                       \
-            QFAIL(qPrintable(QStringLiteral("%1 = %2, printed %3 (tolerance one unit of the last digit, %4)")      \
-                                 .arg(QStringLiteral(#computed))                                                  \
-                                 .arg(perigeeComputed_, 0, 'g', 10)                                               \
-                                 .arg(printedText)                                                                \
-                                 .arg(perigeeUnit_)));                                                            \
+        QVERIFY2(std::abs(perigeeComputed_ - perigeePrinted_) <= perigeeUnit_ * (1.0 + 1e-9),                       \
+                 qPrintable(QStringLiteral("%1 = %2, printed %3 (tolerance one unit of the last digit, %4)")       \
+                                .arg(QStringLiteral(#computed))                                                   \
+                                .arg(perigeeComputed_, 0, 'g', 10)                                                \
+                                .arg(printedText)                                                                 \
+                                .arg(perigeeUnit_)));                                                             \
     } while (false)
