@@ -211,12 +211,14 @@ const Command* findCommand(const QString& name)
     return nullptr;
 }
 
-// "Usage: <argv0> ..." names the running binary (a test runner in-process): show our name.
-QString fixUsage(QString help, const QString& command = {})
+// The option list of QCommandLineParser's help, without its "Usage:" header.
+QString optionsText(const QList<QCommandLineOption>& options)
 {
-    static const QRegularExpression usage(QStringLiteral("^Usage: \\S+"));
-    return help.replace(usage, QStringLiteral("Usage: %1%2").arg(QString::fromLatin1(kProgram),
-                                                                  command.isEmpty() ? QString() : QLatin1Char(' ') + command));
+    QCommandLineParser parser;
+    parser.addOptions(options);
+    QString text = parser.helpText();
+    const qsizetype at = text.indexOf(QStringLiteral("Options:\n"));
+    return at >= 0 ? text.mid(at + 9) : text;
 }
 
 QString exitCodesText()
@@ -233,16 +235,19 @@ QString topHelp()
                            "in the chosen units.\n\nCommands:\n");
     for (const auto& command : commands())
         text += QStringLiteral("  %1  %2\n").arg(command.name.leftJustified(9), command.summary);
-    text += QStringLiteral("\nGlobal options:\n");
-    QCommandLineParser parser;
-    parser.addOptions(globalOptions());
-    QString options = parser.helpText();
-    const qsizetype at = options.indexOf(QStringLiteral("Options:\n"));
-    if (at >= 0)
-        options = options.mid(at + 9);
-    text += options;
+    text += QStringLiteral("\nGlobal options:\n") + optionsText(globalOptions());
     text += QStringLiteral("\nRun '%1 COMMAND --help' for a command's options.\n").arg(QString::fromLatin1(kProgram));
     text += exitCodesText();
+    return text;
+}
+
+QString commandHelp(const Command& command)
+{
+    QString text = QStringLiteral("Usage: %1 [global options] %2 [options]\n\n").arg(QString::fromLatin1(kProgram), command.name);
+    text += command.description + QStringLiteral("\n\nOptions of %1:\n").arg(command.name);
+    text += optionsText(command.options);
+    text += QStringLiteral("\nGlobal options:\n") + optionsText(globalOptions());
+    text += QLatin1Char('\n') + exitCodesText();
     return text;
 }
 
@@ -785,11 +790,10 @@ int runCli(const QStringList& arguments, QTextStream& out, QTextStream& err)
     parser.setApplicationDescription(command->description);
     parser.addOptions(globalOptions());
     parser.addOptions(command->options);
-    parser.addPositionalArgument(command->name, command->summary, command->name);
     if (!parser.parse(argv))
         return fail(ExitUsage, parserError(parser) + QStringLiteral(" for %1 (see '%2 %1 --help')").arg(command->name, QString::fromLatin1(kProgram)));
     if (parser.isSet(QStringLiteral("help"))) {
-        out << fixUsage(parser.helpText(), command->name) << '\n' << exitCodesText();
+        out << commandHelp(*command);
         out.flush();
         return ExitOk;
     }
