@@ -10,6 +10,7 @@
 class QCustomPlot;
 class QCPAxisRect;
 class QCPBars;
+class QCPTextElement;
 
 namespace perigee::widgets {
 
@@ -51,7 +52,7 @@ private:
     QCustomPlot* m_plot = nullptr;
     QCPAxisRect* m_perBurn = nullptr;
     QCPAxisRect* m_total = nullptr;
-    class QCPTextElement* m_noteElement = nullptr;
+    QCPTextElement* m_noteElement = nullptr;
     std::vector<VerificationResult> m_results;
     QString m_context;
     QString m_notes;
