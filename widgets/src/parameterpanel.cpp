@@ -322,7 +322,19 @@ void ParameterPanel::refreshResults()
         const int hi = std::max(r.availableBurns.back(), s.burns);
         m_burns->setRange(lo, hi);
         m_burns->setValue(s.burns);
-        m_burnsInfo->setText(tr("Schedules exist for N = %1 to %2.").arg(r.availableBurns.front()).arg(r.availableBurns.back()));
+        // Of those, the N whose schedule at this V_inf also keeps every burn short (3.1-11).
+        int shortLo = 0, shortHi = 0;
+        for (int n : r.availableBurns) {
+            const FamilyRange& fr = r.ranges[static_cast<std::size_t>(n - 1)];
+            if (fr.minVinfShortBurn && fr.maxVinfShortBurn && s.vinf >= *fr.minVinfShortBurn && s.vinf <= *fr.maxVinfShortBurn) {
+                shortLo = shortLo ? shortLo : n;
+                shortHi = n;
+            }
+        }
+        QString text = tr("Schedules exist for N = %1 to %2").arg(r.availableBurns.front()).arg(r.availableBurns.back());
+        text += shortLo ? tr("; every burn is short (< Tb_max) for N = %1 to %2.").arg(shortLo).arg(shortHi)
+                        : tr("; none keeps every burn below Tb_max.");
+        m_burnsInfo->setText(text);
         m_burnsInfo->setStyleSheet(QString());
     } else {
         m_burns->setRange(std::min(1, s.burns), std::max(WorkbenchModel::maxOfferedBurns, s.burns));

@@ -19,6 +19,8 @@ QString number(double value, int precision = 4)
 {
     if (!std::isfinite(value))
         return QStringLiteral("-");
+    if (std::fabs(value) >= 1000.0 && std::fabs(value) < 1.0e9)
+        return QString::number(value, 'f', 0);
     return QString::number(value, 'g', precision);
 }
 

@@ -1,0 +1,173 @@
+// Session files (.perigee): round trip, and every way a file can be missing, truncated,
+// hostile or from a newer version. A failed load must say why and return no settings.
+#include "perigee/constants.h"
+#include "perigee/io/session.h"
+
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QTest>
+
+using perigee::io::WorkbenchSettings;
+
+class TestSessionFile : public QObject {
+    Q_OBJECT
+
+    static WorkbenchSettings unusual()
+    {
+        WorkbenchSettings s = perigee::io::appendixBSettings();
+        s.bodyKey = "mars";
+        s.gravitationalParameter = 4.2828375816e13;
+        s.bodyRadius = 3396.19e3;
+        s.parkingAltitude = 412.5e3;
+        s.thrustToWeight = 0.037;
+        s.specificImpulse = 3120.0;
+        s.vinf = 2345.6;
+        s.burns = 9;
+        s.mode = perigee::io::ScheduleMode::FixedTransferTime;
+        s.lambda = -1234.5;
+        s.transferTime = 123456.0;
+        s.units = perigee::UnitSystem::SI;
+        s.steering = perigee::SteeringLaw::Inertial;
+        s.tradeoffMinBurns = 3;
+        s.tradeoffMaxBurns = 12;
+        s.tradeoffPoints = 55;
+        s.coppsBurn = 4;
+        return s;
+    }
+
+    static QJsonObject validObject()
+    {
+        return QJsonDocument::fromJson(perigee::io::sessionToJson(unusual())).object();
+    }
+
+    static QByteArray bytes(const QJsonObject& o) { return QJsonDocument(o).toJson(); }
+
+private slots:
+    void appendixBDefaultsAreTheThesisCase()
+    {
+        // Singleton Appendix B: mu = 1.4076e16 ft^3/s^2, R = 4063.2 mi, F/W = 0.1, Isp = 800 s;
+        // Figure 4.8: V_inf = 5000 ft/s, N = 5.
+        const WorkbenchSettings s = perigee::io::appendixBSettings();
+        QCOMPARE(s.gravitationalParameter, 1.4076e16 * 0.3048 * 0.3048 * 0.3048);
+        QVERIFY(qAbs(s.parkingRadius() - 4063.2 * 1609.344) < 1e-6);
+        QCOMPARE(s.thrustToWeight, 0.1);
+        QCOMPARE(s.specificImpulse, 800.0);
+        QCOMPARE(s.vinf, 5000.0 * 0.3048);
+        QCOMPARE(s.burns, 5);
+    }
+
+    void roundTripThroughAFile()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("case.perigee"));
+        QString error;
+        QVERIFY2(perigee::io::saveSession(path, unusual(), &error), qPrintable(error));
+        const auto load = perigee::io::loadSession(path);
+        QVERIFY2(load.ok, qPrintable(load.error));
+        QVERIFY(load.warnings.isEmpty());
+        QCOMPARE(load.version, perigee::io::sessionFormatVersion);
+        QVERIFY(load.settings == unusual());
+    }
+
+    void missingFile()
+    {
+        const auto load = perigee::io::loadSession(QStringLiteral("/nonexistent/dir/none.perigee"));
+        QVERIFY(!load.ok);
+        QVERIFY2(load.error.contains(QStringLiteral("does not exist")), qPrintable(load.error));
+    }
+
+    void truncatedFile_data()
+    {
+        QTest::addColumn<int>("keep");
+        const QByteArray full = bytes(validObject());
+        for (int keep : {0, 1, 10, static_cast<int>(full.size() / 2), static_cast<int>(full.size() - 3)})
+            QTest::addRow("keep %d bytes", keep) << keep;
+    }
+    void truncatedFile()
+    {
+        QFETCH(int, keep);
+        const auto load = perigee::io::sessionFromJson(bytes(validObject()).left(keep));
+        QVERIFY(!load.ok);
+        QVERIFY2(load.error.contains(QStringLiteral("not valid JSON")), qPrintable(load.error));
+        QVERIFY(load.settings == WorkbenchSettings{});
+    }
+
+    void hostileFile_data()
+    {
+        QTest::addColumn<QByteArray>("json");
+        QTest::addColumn<QString>("mentions");
+        auto with = [](const char* key, const QJsonValue& value) {
+            QJsonObject o = validObject();
+            o[QLatin1String(key)] = value;
+            return bytes(o);
+        };
+        auto without = [](const char* key) {
+            QJsonObject o = validObject();
+            o.remove(QLatin1String(key));
+            return bytes(o);
+        };
+        QTest::newRow("array root") << QByteArray("[1, 2, 3]") << QStringLiteral("not an object");
+        QTest::newRow("not a session") << with("format", QStringLiteral("spreadsheet")) << QStringLiteral("format");
+        QTest::newRow("no version") << without("version") << QStringLiteral("version");
+        QTest::newRow("version zero") << with("version", 0) << QStringLiteral("version");
+        QTest::newRow("burns as text") << with("burns", QStringLiteral("five")) << QStringLiteral("burns");
+        QTest::newRow("burns fractional") << with("burns", 5.5) << QStringLiteral("burns");
+        QTest::newRow("burns too many") << with("burns", 100000) << QStringLiteral("N (burns)");
+        QTest::newRow("vinf negative") << with("vinf_m_per_s", -1.0) << QStringLiteral("V_inf");
+        QTest::newRow("vinf huge") << with("vinf_m_per_s", 1e300) << QStringLiteral("V_inf");
+        QTest::newRow("F/W zero") << with("thrustToWeight", 0.0) << QStringLiteral("thrust-to-weight");
+        QTest::newRow("Isp null") << with("specificImpulse_s", QJsonValue()) << QStringLiteral("specificImpulse_s");
+        QTest::newRow("mu object") << with("gravitationalParameter_m3_per_s2", QJsonObject{}) << QStringLiteral("gravitationalParameter");
+        QTest::newRow("unknown body") << with("body", QStringLiteral("krypton")) << QStringLiteral("body");
+        QTest::newRow("long text") << with("mode", QString(100000, QLatin1Char('x'))) << QStringLiteral("mode");
+        QTest::newRow("unknown mode") << with("mode", QStringLiteral("warp")) << QStringLiteral("mode");
+        QTest::newRow("unknown units") << with("units", QStringLiteral("cubits")) << QStringLiteral("units");
+        QTest::newRow("missing vinf") << without("vinf_m_per_s") << QStringLiteral("vinf_m_per_s");
+        QTest::newRow("deep nesting") << QByteArray(100000, '[') << QStringLiteral("JSON");
+        QTest::newRow("binary") << QByteArray("\x89PNG\r\n\x1a\n\0\0\0", 11) << QStringLiteral("JSON");
+        QTest::newRow("oversized") << QByteArray(perigee::io::maxSessionFileBytes + 10, ' ') << QStringLiteral("larger");
+    }
+    void hostileFile()
+    {
+        QFETCH(QByteArray, json);
+        QFETCH(QString, mentions);
+        const auto load = perigee::io::sessionFromJson(json);
+        QVERIFY(!load.ok);
+        QVERIFY2(load.error.contains(mentions, Qt::CaseInsensitive), qPrintable(load.error));
+        QVERIFY(load.settings == WorkbenchSettings{});
+    }
+
+    void newerVersionOpensWhatItUnderstands()
+    {
+        QJsonObject o = validObject();
+        o[QStringLiteral("version")] = perigee::io::sessionFormatVersion + 1;
+        o[QStringLiteral("aerobraking")] = true;
+        const auto load = perigee::io::sessionFromJson(bytes(o));
+        QVERIFY2(load.ok, qPrintable(load.error));
+        QVERIFY(load.settings == unusual());
+        const QString warnings = load.warnings.join(QLatin1Char('\n'));
+        QVERIFY2(warnings.contains(QStringLiteral("newer")), qPrintable(warnings));
+        QVERIFY2(warnings.contains(QStringLiteral("aerobraking")), qPrintable(warnings));
+    }
+
+    void failedSaveKeepsTheOldFile()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("keep.perigee"));
+        QString error;
+        QVERIFY(perigee::io::saveSession(path, unusual(), &error));
+        // A directory is not a file: the save fails with a message.
+        QVERIFY(!perigee::io::saveSession(dir.path(), perigee::io::appendixBSettings(), &error));
+        QVERIFY(error.contains(dir.path()));
+        QVERIFY(!perigee::io::saveSession(dir.filePath(QStringLiteral("no/such/dir/x.perigee")), unusual(), &error));
+        QVERIFY(!error.isEmpty());
+        const auto load = perigee::io::loadSession(path);
+        QVERIFY(load.ok);
+        QVERIFY(load.settings == unusual());
+    }
+};
+
+QTEST_GUILESS_MAIN(TestSessionFile)
+#include "test_session_file.moc"
