@@ -2,6 +2,8 @@
 
 #include "perigee/error.h"
 
+#include <Eigen/Geometry>
+
 #include <boost/math/tools/roots.hpp>
 #include <boost/numeric/odeint/stepper/generation.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>

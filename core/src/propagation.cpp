@@ -193,7 +193,7 @@ struct Integrator {
         stepper.initialize(plan.start, t0, std::min(0.05, plan.duration / 8.0));
         const double tc = plan.steering.centroidTime;
         bool haveCentroid = false;
-        double nextSample = t0;
+        int sampleIndex = 0;
         auto energyAt = [](const PoweredState& x) { return specificEnergy(1.0, positionOf(x), velocityOf(x)); };
         double previousGap = energyAt(plan.start) - plan.targetEnergy;
         PoweredState probe{};
@@ -226,9 +226,11 @@ struct Integrator {
                 haveCentroid = true;
             }
             if (plan.sampleSpacing > 0.0) {
-                for (; nextSample < upTo; nextSample += plan.sampleSpacing) {
-                    stepper.calc_state(std::max(nextSample, tOld), probe);
-                    out.samples.emplace_back(nextSample, probe);
+                // Uniform samples t0 + i h short of the end (which is recorded exactly below).
+                for (double ts = t0 + sampleIndex * plan.sampleSpacing; ts < upTo - 1e-9 * plan.sampleSpacing;
+                     ts = t0 + (++sampleIndex) * plan.sampleSpacing) {
+                    stepper.calc_state(std::max(ts, tOld), probe);
+                    out.samples.emplace_back(ts, probe);
                 }
             }
             if (endTime >= 0.0) {
