@@ -22,13 +22,20 @@ double vinfFromTotalImpulse(const EscapeProblem& problem, double totalImpulse)
 
 double correctionFactor(double impulse, double exhaustVelocity)
 {
-    // Singleton (2.1-3): f = (6/u)(coth(u/2) - 2/u), u = dV/c. Series from coth's Laurent
-    // expansion: f = 1 - u^2/60 + u^4/2520 - u^6/100800 + O(u^8 2.5e-7); below u = 0.1 the
-    // truncation error is < 3e-15 while the closed form loses ~1e-13 to cancellation.
+    // Singleton (2.1-3): f = (6/u)(coth(u/2) - 2/u), u = dV/c. From coth's Laurent series,
+    // f = 12 sum_{n>=1} B_2n u^(2n-2) / (2n)! (B: Bernoulli numbers), radius 2 pi. Below u = 1
+    // ten terms leave < 1e-16 (the next is 6.6e-17 u^20), while the closed form there loses
+    // ~12 eps/u^2 to the cancellation of coth(u/2) - 2/u; above, that loss is < 1.3e-15.
     const double u = impulse / exhaustVelocity;
-    if (std::abs(u) < 0.1) {
+    if (std::abs(u) < 1.0) {
+        static constexpr double a[] = {1.0, -1.0 / 60.0, 1.0 / 2520.0, -1.0 / 100800.0, 1.0 / 3991680.0,
+                                       -691.0 / 108972864000.0, 1.0 / 6227020800.0, -3617.0 / 889218570240000.0,
+                                       43867.0 / 425757851430912000.0, -174611.0 / 66904805224857600000.0};
         const double u2 = u * u;
-        return 1.0 - u2 / 60.0 + u2 * u2 / 2520.0 - u2 * u2 * u2 / 100800.0;
+        double sum = 0.0;
+        for (int n = 9; n >= 0; --n)
+            sum = sum * u2 + a[n];
+        return sum;
     }
     return (6.0 / u) * (1.0 / std::tanh(0.5 * u) - 2.0 / u);
 }
