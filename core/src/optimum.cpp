@@ -136,11 +136,14 @@ CostDerivatives costDerivatives(const EscapeProblem& problem, const Eigen::Vecto
     return out;
 }
 
-// One square system for Powell's hybrid method: either (C.5-1) with fixed lambda
-// (mode FirstOrder: unknowns x_1..x_N) or the KKT system of the true optimum (unknowns
-// x_1..x_{N-1}, and lambda when T_s is constrained). Unknowns are scaled: x_j = y_j Delta-V_I,
-// lambda = z lambdaScale; equations are divided by tau^2 (tau = a typical burn time), the
-// constraints made relative.
+// One square system for Powell's hybrid method: either (C.5-1) with fixed lambda (mode
+// FirstOrder) or the KKT system of the true optimum (mode TrueOptimum, with lambda as an extra
+// unknown when T_s is constrained). In both, G = x_N - Delta-V_I of (C.5-1) is linear with the
+// row (0 .. 0 1) of (C.5-7): Newton satisfies it exactly in its first step and keeps it, so it is
+// eliminated (x_N = Delta-V_I) and the unknowns are x_1..x_{N-1}. Keeping it as an equation lets a
+// trust-region method trade G against the F_i where (3.2-13) has no root, and hides that.
+// Unknowns are scaled: x_j = y_j Delta-V_I, lambda = z lambdaScale; equations are divided by
+// tau^2 (tau = a typical burn time), the T_s constraint made relative.
 struct System {
     enum class Mode { FirstOrder, TrueOptimum };
     const EscapeProblem* problem = nullptr;
@@ -153,12 +156,7 @@ struct System {
     double tau2 = 1.0;            // s^2
     double gap = 0.0;             // VE - V0, m/s
 
-    int unknowns() const
-    {
-        if (mode == Mode::FirstOrder)
-            return burns;
-        return burns - 1 + (transferTime ? 1 : 0);
-    }
+    int unknowns() const { return burns - 1 + (constrainedTime() ? 1 : 0); }
     bool constrainedTime() const { return mode == Mode::TrueOptimum && transferTime.has_value(); }
     bool exactCorrection() const { return mode == Mode::TrueOptimum; }
 
@@ -167,7 +165,7 @@ struct System {
         Eigen::VectorXd x = Eigen::VectorXd::Zero(std::max(burns, 1) + 1);
         for (int j = 1; j < burns; ++j)
             x[j] = y[j - 1] * totalImpulse;
-        x[burns] = mode == Mode::FirstOrder ? y[burns - 1] * totalImpulse : totalImpulse;
+        x[burns] = totalImpulse; // (3.2-14)
         return x;
     }
     double multiplier(const Eigen::VectorXd& y) const { return constrainedTime() ? y[burns - 1] * lambdaScale : lambda; }
@@ -203,11 +201,7 @@ struct System {
             if (scale)
                 (*scale)[i - 1] = (cd.termScale[i] + std::abs(timeTerm)) / tau2;
         }
-        if (mode == Mode::FirstOrder) {
-            f[burns - 1] = y[burns - 1] - 1.0; // (3.2-14), relative
-            if (scale)
-                (*scale)[burns - 1] = 1.0;
-        } else if (constrainedTime()) {
+        if (constrainedTime()) {
             double ts = 0.0;
             for (int i = 1; i < burns; ++i)
                 ts += coastPeriod(*problem, x[i]); // (3.2-7)
@@ -227,7 +221,7 @@ struct System {
             return;
         const CostDerivatives cd = costDerivatives(*problem, x, exactCorrection());
         const double sx = totalImpulse / tau2;
-        const int xUnknowns = mode == Mode::FirstOrder ? burns : burns - 1;
+        const int xUnknowns = burns - 1;
         for (int i = 1; i < burns; ++i) {
             const int row = i - 1;
             double diag = cd.hessianDiag[i];
@@ -241,9 +235,7 @@ struct System {
             if (constrainedTime())
                 jac(row, burns - 1) = lambdaScale * coastPeriodDerivative(*problem, x[i]) / tau2;
         }
-        if (mode == Mode::FirstOrder) {
-            jac(burns - 1, burns - 1) = 1.0; // (C.5-3)
-        } else if (constrainedTime()) {
+        if (constrainedTime()) {
             for (int j = 1; j < burns; ++j)
                 jac(burns - 1, j - 1) = totalImpulse * coastPeriodDerivative(*problem, x[j]) / *transferTime;
         }
@@ -252,6 +244,8 @@ struct System {
 
 struct HybridFunctor {
     const System* system;
+    int inputs() const { return system->unknowns(); }
+    int values() const { return system->unknowns(); }
     int operator()(const Eigen::VectorXd& y, Eigen::VectorXd& f) const
     {
         system->residual(y, f);
@@ -270,6 +264,7 @@ struct SolveOutcome {
     double constraint = 0.0;
     int iterations = 0;
     std::string solverNote;
+    double stallMeasure = 1e300; // sigma_min(J) |y| / |F| at the end: < 1 when no root is near
 };
 
 // Relative residuals: each stationarity equation against the magnitude of its terms.
@@ -281,7 +276,7 @@ void measure(const System& sys, const Eigen::VectorXd& y, double& stationarity, 
     for (int i = 0; i < sys.burns - 1; ++i)
         stationarity = std::max(stationarity, std::abs(f[i]) / std::max(scale[i], 1e-300));
     constraint = 0.0;
-    if (sys.mode == System::Mode::FirstOrder || sys.constrainedTime())
+    if (sys.constrainedTime())
         constraint = std::abs(f[sys.burns - 1]);
     const Eigen::VectorXd x = sys.totals(y);
     constraint = std::max(constraint, std::abs(x[sys.burns] - sys.totalImpulse) / sys.totalImpulse);
@@ -302,9 +297,17 @@ const char* hybridStatusText(Eigen::HybridNonLinearSolverSpace::Status s)
     }
 }
 
+void polish(const System& sys, Eigen::VectorXd& y, SolveOutcome& out);
+
 SolveOutcome solveSystem(const System& sys, Eigen::VectorXd y)
 {
     SolveOutcome out;
+    if (y.size() == 0) { // N = 1: x_1 = Delta-V_I, nothing to solve
+        out.y = y;
+        out.solverNote = "one burn";
+        measure(sys, y, out.stationarity, out.constraint);
+        return out;
+    }
     HybridFunctor functor{&sys};
     Eigen::HybridNonLinearSolver<HybridFunctor> solver(functor);
     solver.parameters.xtol = 1e-14;
@@ -314,8 +317,39 @@ SolveOutcome solveSystem(const System& sys, Eigen::VectorXd y)
     out.iterations = static_cast<int>(solver.njev);
     out.solverNote = hybridStatusText(status);
 
-    // Polish: Newton steps with the exact Jacobian (the hybrid method finishes on Broyden
-    // updates), each kept only if it lowers the residual norm.
+    polish(sys, y, out);
+    measure(sys, y, out.stationarity, out.constraint);
+    if (std::max(out.stationarity, out.constraint) > kResidualTolerance) {
+        // No root found: minimise |F|^2 instead (Levenberg-Marquardt, MINPACK lmder). It either
+        // finds the root the hybrid method missed or stops where J^T F = 0 with F != 0.
+        Eigen::LevenbergMarquardt<HybridFunctor> lm(functor);
+        lm.parameters.ftol = 1e-15;
+        lm.parameters.xtol = 1e-15;
+        lm.parameters.gtol = 1e-12;
+        lm.parameters.maxfev = 400 * (y.size() + 1);
+        const auto lmStatus = lm.minimize(y);
+        out.iterations += static_cast<int>(lm.njev);
+        out.solverNote += std::string(", then Levenberg-Marquardt: status ") + std::to_string(static_cast<int>(lmStatus));
+        polish(sys, y, out);
+    }
+    out.y = y;
+    measure(sys, y, out.stationarity, out.constraint);
+    // At a nonzero minimum of |F|^2 its gradient 2 J^T F vanishes with F != 0: J is singular.
+    // sigma_min |y| / |F| < 1 says the linearised equations put any root farther away than
+    // the unknowns' own size (Delta-V_I in impulse): no root nearby.
+    Eigen::VectorXd f;
+    Eigen::MatrixXd jac;
+    sys.jacobian(y, jac);
+    sys.residual(y, f);
+    const Eigen::VectorXd sigma = jac.jacobiSvd().singularValues();
+    out.stallMeasure = f.norm() > 0.0 ? sigma[sigma.size() - 1] * std::max(1.0, y.norm()) / f.norm() : 1e300;
+    return out;
+}
+
+// Newton steps with the exact Jacobian (the hybrid method finishes on Broyden updates), each
+// kept only if it lowers the residual norm.
+void polish(const System& sys, Eigen::VectorXd& y, SolveOutcome& out)
+{
     Eigen::VectorXd f;
     sys.residual(y, f);
     Eigen::MatrixXd jac;
@@ -333,9 +367,6 @@ SolveOutcome solveSystem(const System& sys, Eigen::VectorXd y)
         f = ft;
         ++out.iterations;
     }
-    out.y = y;
-    measure(sys, y, out.stationarity, out.constraint);
-    return out;
 }
 
 // Second-order test: Hessian of the Lagrangian (Psi + lambda T_s over the free x_1..x_{N-1})
@@ -398,9 +429,17 @@ void finish(const EscapeProblem& problem, const System& sys, const SolveOutcome&
         sol.maxImpulseDifference = std::max(sol.maxImpulseDifference, std::abs(sol.impulses[k] - recursion.burns[k].impulse));
     sol.gravityLossDifference = sol.schedule.gravityLoss - recursion.gravityLoss;
 
-    if (!(sol.residualNorm <= kResidualTolerance)) {
+    if (!(sol.residualNorm <= kResidualTolerance) && outcome.stallMeasure < 1.0) {
+        // Both solvers stall at a nonzero minimum of |F| (J^T F = 0, F != 0): the equations have
+        // no root near the start; with this lambda the exact N-burn family folds before V_inf.
+        sol.status = Status::NoSolution;
+        sol.reason = "the equations have no root near the recursion's schedule: the residual has a nonzero minimum " +
+                     fmt(sol.residualNorm) + " there (sigma_min |y|/|F| = " + fmt(outcome.stallMeasure) + "); with lambda = " +
+                     fmt(sol.multiplier) + " m the N-burn family folds before this V_inf";
+    } else if (!(sol.residualNorm <= kResidualTolerance)) {
         sol.status = Status::NotConverged;
-        sol.reason = "residual " + fmt(sol.residualNorm) + " above tolerance " + fmt(kResidualTolerance) + " (" + outcome.solverNote + ")";
+        sol.reason = "residual " + fmt(sol.residualNorm) + " above tolerance " + fmt(kResidualTolerance) + " (" + outcome.solverNote +
+                     "; sigma_min |y|/|F| = " + fmt(outcome.stallMeasure) + ")";
     } else if (!sol.schedule.escapeConstraintOk) {
         sol.status = Status::Infeasible;
         sol.reason = "burn " + std::to_string(sys.burns - 1) + " already reaches escape speed (3.1-12)";
@@ -461,12 +500,12 @@ OptimumReport solveOptimumFrom(const EscapeProblem& problem, double vinf, const 
         start[k] = running / base.totalImpulse;
     }
 
-    // (3.2-13) + (3.2-14): N unknowns x_1..x_N, multiplier fixed.
+    // (3.2-13) + (3.2-14), multiplier fixed; G eliminated (see System).
     {
         System sys = base;
         sys.mode = System::Mode::FirstOrder;
         sys.lambda = recursion.lambda;
-        Eigen::VectorXd y0 = start / scaleToTotal; // the thesis's start: C.3's output as is
+        Eigen::VectorXd y0 = start.head(burns - 1);
         finish(problem, sys, solveSystem(sys, y0), recursion, report.firstOrder);
     }
 

@@ -27,6 +27,7 @@ private slots:
     void residualAndShooting();
     void departureScalesWithMassRatioSquared();
     void multiplierOrdersTransferTime();
+    void noRootPastTheFold();
 };
 
 void TestFirstOrderSystem::residualAndShooting_data()
@@ -130,6 +131,43 @@ void TestFirstOrderSystem::multiplierOrdersTransferTime()
         QVERIFY2(ts < previous, qPrintable(QString("lambda %1 ft: T_s %2 h").arg(lambdaFt).arg(ts / hour)));
         previous = ts;
     }
+}
+
+// N = 2, V_inf = 1000 fps, lambda = -1e6 ft (the recursion's multiplier for a T_s about 1.3
+// times the time-open one): the recursion has a schedule, but the exact condition
+//   F_1(x_1) = Tb_1^2 + 2 (m_1/F) d_1 Tb_1 - Tb_2^2 - 2 (m_1/F) d_2 Tb_2 + lambda T'(x_1)
+// (x_2 = Delta-V_I) is negative over the whole admissible x_1 in (0, VE - V0): no root. Scanned
+// here with model.h's burnDuration and coastPeriodDerivative. The solver must say so
+// (NoSolution), not report a converged schedule, and still give finite numbers.
+void TestFirstOrderSystem::noRootPastTheFold()
+{
+    const EscapeProblem p = appendixBProblem();
+    const double vinf = 1000.0 * ft;
+    const double lambda = -1.0e6 * ft;
+    const Schedule rec = testing::recursionSchedule(p, vinf, 2, lambda);
+    QCOMPARE(rec.burnCount(), 2);
+    const double total = requiredImpulse(p, vinf);
+    const double gap = p.escapeSpeed() - p.circularSpeed();
+    const double c = p.exhaustVelocity();
+    double highest = -1e300;
+    for (int i = 1; i < 2000; ++i) {
+        const double x1 = gap * i / 2000.0;
+        const double tb1 = burnDuration(p, 0.0, x1);
+        const double tb2 = burnDuration(p, x1, total - x1);
+        const double massOverThrust = std::exp(-x1 / c) / p.initialAcceleration();
+        const double f1 = tb1 * tb1 + 2 * massOverThrust * x1 * tb1 - tb2 * tb2 - 2 * massOverThrust * (total - x1) * tb2 +
+                          lambda * coastPeriodDerivative(p, x1);
+        highest = std::max(highest, f1);
+    }
+    QVERIFY2(highest < 0.0, qPrintable(QString::number(highest)));
+    const OptimumReport r = solveOptimumFrom(p, vinf, rec);
+    QCOMPARE(r.firstOrder.status, Status::NoSolution);
+    QVERIFY2(QString::fromStdString(r.firstOrder.reason).contains("no root"), r.firstOrder.reason.c_str());
+    QVERIFY(std::isfinite(r.firstOrder.residualNorm) && r.firstOrder.residualNorm > 1e-6);
+    // The true optimum at the recursion's T_s exists.
+    const OptimumReport fixed = solveOptimumFrom(p, vinf, rec, rec.transferTime);
+    QVERIFY2(fixed.trueOptimum.status == Status::Ok || fixed.trueOptimum.status == Status::Infeasible, fixed.trueOptimum.reason.c_str());
+    QVERIFY(fixed.trueOptimum.residualNorm < 1e-12);
 }
 
 QTEST_APPLESS_MAIN(TestFirstOrderSystem)

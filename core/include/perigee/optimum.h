@@ -36,9 +36,11 @@ struct ExactSolution {
 
 struct OptimumReport {
     ScheduleResult recursion;       // the (3.2-19) schedule the others start from
-    // (3.2-13) for i = 1..N-1 with (3.2-14), solved as the N-dimensional system of C.5 by
-    // Powell's hybrid trust-region Newton method (Eigen), multiplier fixed to the recursion's
-    // lambda. f_k = 1 and exact burn times (3.1-6), as in the thesis.
+    // (3.2-13) for i = 1..N-1 with (3.2-14), the N-dimensional system of C.5 (its linear
+    // equation G = 0 met exactly by fixing x_N), solved by Powell's hybrid trust-region Newton
+    // method (Eigen) with the analytic Jacobian, multiplier fixed to the recursion's lambda.
+    // f_k = 1 and exact burn times (3.1-6), as in the thesis. NoSolution when the equations
+    // have no root (the residual stalls where the Jacobian is singular: past the fold).
     ExactSolution firstOrder;
     // Minimum of the exact cost C_inf sum dV f Tb^2 (exact Tb, exact f) subject to
     // sum dV = Delta-V_I and, when given, T_s = transferTime (Lagrange-Newton on the KKT
