@@ -5,9 +5,15 @@
 
 namespace perigee::fuzz {
 
+std::string& context()
+{
+    static std::string text;
+    return text;
+}
+
 void fail(const std::string& what)
 {
-    std::fprintf(stderr, "perigee fuzz: invariant broken: %s\n", what.c_str());
+    std::fprintf(stderr, "perigee fuzz: invariant broken: %s\n  input: %s\n", what.c_str(), context().c_str());
     std::fflush(stderr);
     std::abort();
 }

@@ -117,6 +117,10 @@ private:
     std::size_t m_pos = 0;
 };
 
+// What the current input decodes to, printed by fail() so that a finding can be reported
+// (and turned into a QtTest regression) without a debugger.
+std::string& context();
+
 // A violated invariant: print what and where, then abort so that libFuzzer (or the replay
 // test) records the input as a crash.
 [[noreturn]] void fail(const std::string& what);

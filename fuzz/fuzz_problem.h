@@ -4,6 +4,9 @@
 
 #include "perigee/problem.h"
 
+#include <cstdio>
+#include <string>
+
 namespace perigee::fuzz {
 
 // An escape problem with every field drawn by FuzzInput::number over (a little past) its
@@ -27,6 +30,15 @@ inline double fuzzVinf(FuzzInput& in, const EscapeProblem& p)
     if (how % 8 == 0)
         return 0.0;
     return scale * in.number(1e-6, 1.1 * limits::maxVinfOverEscapeSpeed, how % 2 == 0);
+}
+
+template <typename... T>
+std::string describe(const T&... values)
+{
+    std::string out;
+    char buffer[40];
+    ((std::snprintf(buffer, sizeof buffer, "%.17g ", static_cast<double>(values)), out += buffer), ...);
+    return out;
 }
 
 } // namespace perigee::fuzz

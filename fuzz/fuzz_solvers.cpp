@@ -34,6 +34,8 @@ void run(fuzz::FuzzInput& in)
     const int burns = in.integer(1, 40);
     const double tbMax = std::sqrt(std::pow(p.parkingRadius, 3) / p.gravitationalParameter);
     const double periodScale = std::isfinite(tbMax) && tbMax > 0.0 ? tbMax : 1.0;
+    fuzz::context() = "op " + std::to_string(op % 7) + " mu R F/W Isp vinf N: " +
+                      fuzz::describe(p.gravitationalParameter, p.parkingRadius, p.thrustToWeight, p.specificImpulse, vinf, burns);
     switch (op % 7) {
     case 0: {
         const double lambda = (op & 0x80) ? in.number(-1e9, 1e9, false) : 0.0;

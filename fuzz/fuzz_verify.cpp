@@ -56,6 +56,11 @@ void verifyCase(fuzz::FuzzInput& in, std::uint8_t op)
             return;
         schedule = *r.schedule;
     }
+    fuzz::context() = "verify mu R F/W Isp law rtol atol impulses: " +
+                      fuzz::describe(p.gravitationalParameter, p.parkingRadius, p.thrustToWeight, p.specificImpulse,
+                                     static_cast<int>(options.steering), options.relativeTolerance, options.absoluteTolerance);
+    for (const Burn& b : schedule.burns)
+        fuzz::context() += fuzz::describe(b.impulse);
     long samples = 0;
     const VerificationResult v = verifySchedule(p, schedule, options, [&](const TrajectorySample& s) {
         ++samples;
@@ -77,6 +82,9 @@ void coppsCase(fuzz::FuzzInput& in, std::uint8_t op)
         c.bVector[i] = (op & 0x80) ? 0.0 : bScale * in.number(-1.0, 1.0, false);
     c.massTimeConstant = in.number(1.0, 1e5);
     c.thrustAcceleration = accel;
+    fuzz::context() = "copps vg b tau aT: " + fuzz::describe(c.velocityToBeGained[0], c.velocityToBeGained[1], c.velocityToBeGained[2],
+                                                              c.bVector[0], c.bVector[1], c.bVector[2], c.massTimeConstant,
+                                                              c.thrustAcceleration);
     const CoppsEstimate e = estimateTimeToGo(c);
     check(checkCopps(c, e));
     if (op & 0x40) {

@@ -103,7 +103,9 @@ inline std::string checkSchedule(const EscapeProblem& p, const Schedule& s, doub
         if (k < burns - 1 && !(v0 + x < ve * (1.0 + 1e-12)))
             return "burn " + str(k + 1) + " of " + str(burns) + " already escapes: V0 + x = " + str(v0 + x) + " >= VE " + str(ve);
     }
-    if (!(v0 + x >= ve * (1.0 - 1e-12)))
+    // Burn N reaches escape speed, to the solver's impulse tolerance (at V_inf = 0, x_N is
+    // exactly VE - V0 and may fall short of it by that tolerance).
+    if (!(v0 + x >= ve - impulseTolerance * impulseFor(p, vinf) - 1e-12 * v0))
         return "the last burn does not escape: V0 + x_N = " + str(v0 + x) + " < VE " + str(ve);
     if (!near(s.totalImpulse, x, sumTolerance))
         return "burns sum to " + str(x) + ", total impulse says " + str(s.totalImpulse);
