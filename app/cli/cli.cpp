@@ -702,7 +702,7 @@ int runTgo(const Context& context, QTextStream& out, QTextStream& err)
           [&] { return io::tgoCsvText(input, estimate, integrated, context.units); },
           [&] { return io::tgoTable(input, estimate, integrated, context.units); }});
     if (!estimate.usable) {
-        err << kProgram << ": no burn: " << reasonText(Status::NoSolution, estimate.reason) << '\n';
+        err << kProgram << ": tgo: " << reasonText(Status::NoSolution, estimate.reason) << '\n';
         err.flush();
         return ExitNoSchedule;
     }

@@ -713,7 +713,7 @@ QByteArray bestCsvText(const EscapeProblem& problem, const BestResult& result, d
 {
     const Display d{units};
     QByteArray text = scheduleCsvComments(problem, bestSchedule(result), d);
-    text += QStringLiteral("# best n_burns=%1 for required_transfer_time_h=%2\n")
+    text += QStringLiteral("# best: n_burns=%1,required_transfer_time_h=%2\n")
                 .arg(QString::number(result.burns), cnum(d.hours(requiredTransferTime)))
                 .toUtf8();
     for (const auto& candidate : result.candidates) {
@@ -839,7 +839,7 @@ QString optimumTable(const EscapeProblem& problem, const OptimumReport& report, 
                        QStringLiteral("T_s (h)"), QStringLiteral("residual"), QStringLiteral("iterations"),
                        QStringLiteral("max |ddV| (%1)").arg(d.speedUnit()), QStringLiteral("d loss (%1)").arg(d.speedUnit())});
     summary.setLeftAligned(0);
-    summary.addRow({QStringLiteral("recursion (3.2-19)"), QStringLiteral("Ok"), fixed(d.speed(recursion.gravityLoss), 4),
+    summary.addRow({QStringLiteral("recursion (3.2-19)"), statusText(report.recursion.status), fixed(d.speed(recursion.gravityLoss), 4),
                     fixed(d.hours(recursion.transferTime), 4), QStringLiteral("-"),
                     QString::number(report.recursion.iterations), QStringLiteral("-"), QStringLiteral("-")});
     auto row = [&](const QString& name, const ExactSolution& s) {
