@@ -3,6 +3,8 @@
 
 #include "cli_harness.h"
 
+#include "perigee/io/report.h"
+
 using namespace clitest;
 
 class TestCliSchedule : public QObject {
@@ -152,6 +154,21 @@ private slots:
         QCOMPARE(values.at("n_burns"), QStringLiteral("5"));
         CLI_VERIFY_NEAR(values.at("transfer_time_h").toDouble(), 27.02, 0.01);
         CLI_VERIFY_NEAR(values.at("gravity_loss").toDouble(), s.value("gravity_loss").toDouble(), 1e-9);
+    }
+
+    // The GUI's schedule export calls perigee::io::scheduleJsonText / scheduleCsvText: the same
+    // bytes as the CLI prints for the same problem (issue 4, "identical to the CLI's output").
+    void exportIdentity()
+    {
+        const perigee::CentralBody* body = perigee::findBody("thesis-earth");
+        QVERIFY(body);
+        const perigee::EscapeProblem problem{body->gravitationalParameter, body->radius + body->defaultAltitude, 0.1, 800.0};
+        const auto result = perigee::solveForVinf(problem, 5000 * kFoot, 5, -5000 * kFoot);
+        QVERIFY(result.ok() && result.schedule);
+        const Run j = run(QStringLiteral("--units thesis --format json schedule --vinf 5000 --burns 5 --lambda -5000"));
+        QCOMPARE(j.out.toUtf8(), perigee::io::scheduleJsonText(problem, *result.schedule, perigee::UnitSystem::Thesis));
+        const Run c = run(QStringLiteral("--units thesis --format csv schedule --vinf 5000 --burns 5 --lambda -5000"));
+        QCOMPARE(c.out.toUtf8(), perigee::io::scheduleCsvText(problem, *result.schedule, perigee::UnitSystem::Thesis));
     }
 
     void table()

@@ -22,7 +22,10 @@
 // GUI's exports are byte-identical by construction. Core results are SI; every function here
 // converts to the chosen UnitSystem (speeds m/s | ft/s, distances km | mi, lambda m | ft,
 // times always s or h as the key says). Non-finite numbers are never written: JSON gets
-// null, CSV an empty field, tables "-".
+// null, CSV an empty field, tables "-". Numbers carry 12 significant digits.
+// CSV: '#' comment lines first (key=value pairs of the totals), then a header whose column
+// names are the JSON keys with the unit appended where the unit system decides it
+// ("dv_ft_s", "radial_displacement_mi", "lambda_m"), then the rows.
 namespace perigee::io {
 
 enum class ReportFormat { Table, Json, Csv };
@@ -43,7 +46,9 @@ QJsonObject scheduleJson(const EscapeProblem& problem, const Schedule& schedule,
 // Exactly the bytes `perigee-cli schedule --format json` prints (indented, newline-terminated).
 QByteArray scheduleJsonText(const EscapeProblem& problem, const Schedule& schedule, UnitSystem units);
 // Exactly the bytes `perigee-cli schedule --format csv` prints: '#' comment lines with the
-// totals, then one row per burn with the coast that follows it (empty after the last burn).
+// totals, then one row per burn (k, dv_<u>, burn_time_s, start_mass_fraction,
+// correction_factor, radial_displacement_<u>, gravity_loss_<u>, short_burn_ok) with the coast
+// that follows it (coast_sma_<u>, coast_period_h; empty after the last burn).
 QByteArray scheduleCsvText(const EscapeProblem& problem, const Schedule& schedule, UnitSystem units);
 // Tab-separated burn table (header with units, one row per burn), for the clipboard.
 QByteArray scheduleTsvText(const EscapeProblem& problem, const Schedule& schedule, UnitSystem units);
@@ -113,8 +118,8 @@ QByteArray verifyCsvText(const EscapeProblem& problem, const Schedule& schedule,
 QString verifyTable(const EscapeProblem& problem, const Schedule& schedule,
                     const std::vector<VerificationResult>& results, UnitSystem units);
 
-// Trajectory CSV header and rows: steering, t_s, x, y, z (distance unit), vx, vy, vz (speed
-// unit), mass_fraction, thrusting (0|1).
+// Trajectory CSV header and rows: steering, t_s, x_<u>, y_<u>, z_<u> (distance unit),
+// vx_<u>, vy_<u>, vz_<u> (speed unit), mass_fraction, thrusting (0|1).
 QByteArray trajectoryCsvHeader(UnitSystem units);
 QByteArray trajectoryCsvRow(SteeringLaw law, const TrajectorySample& sample, UnitSystem units);
 
@@ -125,8 +130,8 @@ QByteArray trajectoryCsvRow(SteeringLaw law, const TrajectorySample& sample, Uni
 QJsonObject tgoJson(const CoppsInput& input, const CoppsEstimate& estimate, const CoppsIntegrated& integrated, UnitSystem units);
 QByteArray tgoCsvText(const CoppsInput& input, const CoppsEstimate& estimate, const CoppsIntegrated& integrated, UnitSystem units);
 QString tgoTable(const CoppsInput& input, const CoppsEstimate& estimate, const CoppsIntegrated& integrated, UnitSystem units);
-// Meter CSV: time_s, estimated_time_to_go_s, true_time_to_go_s, estimated_delta_v,
-// true_delta_v, velocity_to_be_gained (speed unit).
+// Meter CSV: time_s, estimated_time_to_go_s, true_time_to_go_s, estimated_delta_v_<u>,
+// true_delta_v_<u>, velocity_to_be_gained_<u> (speed unit).
 QByteArray meterCsvText(const std::vector<MeterSample>& samples, UnitSystem units);
 
 // ---- shared -------------------------------------------------------------------------------
