@@ -1,0 +1,116 @@
+// traceTradeoff (Singleton figures 4.7, 4.9): each curve's points re-evaluated by the model's
+// runRecursion/evaluateSchedule; traced through the fold of the lambda parametrisation; the
+// lower envelope cross-checked against bestForTransferTime, which solves each N separately.
+
+#include "perigee/constants.h"
+#include "perigee/tradeoff.h"
+
+#include <QtTest>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace perigee;
+
+namespace {
+const double ft = constants::foot;
+}
+
+class TestTradeoff : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void pointsAreSchedulesOfTheirCurve();
+    void tracesThroughTheFold();
+    void envelopeAgreesWithBest();
+    void singleBurnHasNoCurve();
+
+private:
+    TradeoffFamily m_family;
+};
+
+void TestTradeoff::initTestCase()
+{
+    m_family = traceTradeoff(appendixBProblem(), 5000.0 * ft, 4, 10, 80);
+    QCOMPARE(m_family.curves.size(), std::size_t(7));
+}
+
+void TestTradeoff::pointsAreSchedulesOfTheirCurve()
+{
+    const EscapeProblem p = appendixBProblem();
+    for (const auto& curve : m_family.curves) {
+        QVERIFY2(curve.status == Status::Ok, curve.reason.c_str());
+        QCOMPARE(curve.points.size(), std::size_t(80));
+        double previous = 0.0;
+        for (const auto& pt : curve.points) {
+            QVERIFY(pt.transferTime > previous); // ordered, and T_s(d_1) increasing
+            previous = pt.transferTime;
+            const RecursionResult rr = runRecursion(p, pt.firstImpulse, pt.lambda);
+            QCOMPARE(rr.stop, RecursionStop::Escaped);
+            QCOMPARE(static_cast<int>(rr.impulses.size()), curve.burns);
+            const Schedule s = evaluateSchedule(p, rr.impulses, pt.lambda);
+            QVERIFY(std::abs(s.vinf - 5000.0 * ft) < 1e-4);
+            QVERIFY(std::abs(s.transferTime - pt.transferTime) <= 1e-9 * s.transferTime);
+            QVERIFY(std::abs(s.gravityLoss - pt.gravityLoss) <= 1e-9 * s.gravityLoss);
+            QCOMPARE(pt.shortBurnOk, s.longestBurnTime < p.maxBurnTime());
+            QVERIFY(!pt.onEnvelope || pt.shortBurnOk);
+        }
+        // The curve spans the time-open schedule: lambda changes sign along it.
+        QVERIFY(curve.points.front().lambda > 0.0);
+        QVERIFY(curve.points.back().lambda < 0.0);
+    }
+}
+
+// N = 5, V_inf = 5000 ft/s: the fold near lambda = -6000 ft (issue 2) lies on the curve. Along
+// d_1, lambda falls past -6000 ft and rises again: a lambda-parametrised trace would stop there.
+void TestTradeoff::tracesThroughTheFold()
+{
+    const auto& curve = *std::find_if(m_family.curves.begin(), m_family.curves.end(), [](const auto& c) { return c.burns == 5; });
+    const auto lowest = std::min_element(curve.points.begin(), curve.points.end(),
+                                         [](const auto& a, const auto& b) { return a.lambda < b.lambda; });
+    QVERIFY(lowest->lambda < -6000.0 * ft);
+    QVERIFY(lowest != curve.points.begin() && lowest + 1 != curve.points.end());
+    QVERIFY(curve.points.back().lambda > lowest->lambda + 500.0 * ft);
+    // Loss rises on both sides of the time-open point (Figure 4.6's sketch).
+    const auto least = std::min_element(curve.points.begin(), curve.points.end(),
+                                        [](const auto& a, const auto& b) { return a.gravityLoss < b.gravityLoss; });
+    QVERIFY(least != curve.points.begin() && least + 1 != curve.points.end());
+    QVERIFY(std::abs(least->lambda) < 2000.0 * ft);
+}
+
+void TestTradeoff::envelopeAgreesWithBest()
+{
+    const EscapeProblem p = appendixBProblem();
+    int checked = 0;
+    for (const auto& curve : m_family.curves)
+        for (std::size_t i = 5; i < curve.points.size(); i += 15) {
+            const auto& pt = curve.points[i];
+            if (!pt.onEnvelope)
+                continue;
+            const BestResult best = bestForTransferTime(p, 5000.0 * ft, pt.transferTime, 4, 10);
+            QVERIFY2(best.ok(), best.reason.c_str());
+            // Best is the least loss over N at this T_s, so never above an envelope point.
+            QVERIFY2(best.best.schedule->gravityLoss <= pt.gravityLoss * (1.0 + 1e-9),
+                     qPrintable(QStringLiteral("N=%1 T_s=%2 h").arg(curve.burns).arg(pt.transferTime / 3600.0)));
+            // Same N, unless near a crossing, where the envelope's linear interpolation of the
+            // other curve between its points can misjudge by up to 0.5 %.
+            QVERIFY(best.burns == curve.burns || best.best.schedule->gravityLoss >= pt.gravityLoss * 0.995);
+            ++checked;
+        }
+    QVERIFY(checked >= 3);
+    int onEnvelope = 0;
+    for (const auto& curve : m_family.curves)
+        onEnvelope += static_cast<int>(std::count_if(curve.points.begin(), curve.points.end(), [](const auto& q) { return q.onEnvelope; }));
+    QVERIFY(onEnvelope > 0);
+}
+
+void TestTradeoff::singleBurnHasNoCurve()
+{
+    const TradeoffFamily f = traceTradeoff(appendixBProblem(), 5000.0 * ft, 1, 2, 10);
+    QCOMPARE(f.curves.front().status, Status::NoSolution);
+    QVERIFY(f.curves.front().points.empty());
+    QVERIFY(!f.curves.front().reason.empty());
+}
+
+QTEST_APPLESS_MAIN(TestTradeoff)
+#include "test_tradeoff.moc"
