@@ -174,12 +174,18 @@ void scanRoots(const Kernel& k, double lambda, int burns, double target, double 
     std::vector<double> xs(static_cast<std::size_t>(points));
     std::vector<double> fs(static_cast<std::size_t>(points));
     std::vector<char> completed(static_cast<std::size_t>(points));
-    for (int i = 0; i < points; ++i) {
-        const double x = lo + (hi - lo) * i / (points - 1);
-        const Run r = k.run(x, lambda, burns);
-        xs[static_cast<std::size_t>(i)] = x;
-        fs[static_cast<std::size_t>(i)] = k.excess(r, target);
-        completed[static_cast<std::size_t>(i)] = r.end == RunEnd::Completed;
+    for (int i = 0; i < points; i += 4) {
+        double batch[4];
+        Run runs[4];
+        for (int j = 0; j < 4; ++j)
+            batch[j] = lo + (hi - lo) * std::min(i + j, points - 1) / (points - 1);
+        k.run4(batch, lambda, burns, runs);
+        for (int j = 0; j < 4 && i + j < points; ++j) {
+            const auto u = static_cast<std::size_t>(i + j);
+            xs[u] = batch[j];
+            fs[u] = k.excess(runs[j], target);
+            completed[u] = runs[j].end == RunEnd::Completed;
+        }
     }
     evaluations += points;
     auto bracket = [&](double a, double b, double fa, double fb) {
@@ -256,8 +262,9 @@ std::vector<double> firstImpulseRoots(const Kernel& k, double lambda, int burns,
     // increasing, so x_N(lambda; d_1) <= x_N(0; d_1): every root lies above the time-open root.
     // The excess is not monotone here (the fold): scan densely up to the time-open right
     // edge, where the roots were all found in the thesis's cases, and coarsely beyond to VE - V0.
-    const double lo = timeOpenFirstImpulse(k, target, burns, evaluations);
-    const double edge = std::max(lo, timeOpenRightEdge(k, burns, evaluations));
+    // Both bounds only place the scan: a few bits suffice (the lower one taken from below).
+    const double lo = detail::timeOpenFirstImpulseBelow(k, target, burns, evaluations, 16);
+    const double edge = std::max(lo, timeOpenRightEdge(k, burns, evaluations, 16));
     if (edge > lo)
         scanRoots(k, lambda, burns, target, lo, edge, 40, roots, evaluations);
     if (k.gap > edge)

@@ -115,6 +115,63 @@ struct Kernel {
         return out;
     }
 
+    // Four independent runs interleaved step by step: the recursion is a chain of dependent
+    // exp/sqrt latencies, so running four chains at once lets the CPU overlap them (a scan).
+    void run4(const double* firstImpulses, double lambda, int burns, Run* out) const
+    {
+        double d[4], x[4] = {0, 0, 0, 0}, massRatio[4] = {1, 1, 1, 1};
+        bool active[4] = {true, true, true, true};
+        for (int j = 0; j < 4; ++j) {
+            d[j] = firstImpulses[j];
+            out[j] = Run{};
+        }
+        const double third = 1.0 / 3.0;
+        int running = 4;
+        for (int k = 1; k <= burns && running > 0; ++k) {
+            for (int j = 0; j < 4; ++j) {
+                if (!active[j])
+                    continue;
+                out[j].totalBefore = x[j];
+                x[j] += d[j];
+                out[j].steps = k;
+                out[j].total = x[j];
+                RunEnd end = RunEnd::Completed;
+                bool stop = k == burns;
+                if (!stop && x[j] > gap) {
+                    end = RunEnd::EarlyEscape;
+                    stop = true;
+                }
+                if (!stop && lambda != 0.0 && x[j] >= gap) {
+                    end = lambda > 0.0 ? RunEnd::EarlyEscape : RunEnd::NegativeRadicand;
+                    stop = true;
+                }
+                if (!stop) {
+                    const double r = std::exp(d[j] / c);
+                    massRatio[j] *= r;
+                    double radicand = third * (r * r + 2.0 * r) * d[j] * d[j]; // Singleton (3.2-19)
+                    if (lambda != 0.0) {
+                        const double a = accel0 * massRatio[j];
+                        radicand += third * lambda * a * a * periodSlope(x[j]);
+                    }
+                    if (!(radicand > 0.0)) {
+                        end = RunEnd::NegativeRadicand;
+                        stop = true;
+                    } else if (radicand == std::numeric_limits<double>::infinity()) {
+                        end = RunEnd::EarlyEscape;
+                        stop = true;
+                    } else {
+                        d[j] = std::sqrt(radicand);
+                    }
+                }
+                if (stop) {
+                    out[j].end = end;
+                    active[j] = false;
+                    --running;
+                }
+            }
+        }
+    }
+
     // x_N - target as a function continued across the places where the forced run stops:
     // after a negative radicand the impulse reached so far (continuous where d_N -> 0);
     // after an early escape a positive value (a root, if any, needs less impulse).
@@ -177,6 +234,22 @@ double refineRoot(F&& f, double a, double b, double fa, double fb, int& evaluati
     return 0.5 * (bracket.first + bracket.second);
 }
 
+// As refineRoot, but returns the final bracket (a bound on the root from either side).
+template <class F>
+std::pair<double, double> refineBracket(F&& f, double a, double b, double fa, double fb, int& evaluations, int bits)
+{
+    if (fa == 0.0)
+        return {a, a};
+    if (fb == 0.0)
+        return {b, b};
+    std::uintmax_t maxIter = 200;
+    auto counted = [&](double x) {
+        ++evaluations;
+        return f(x);
+    };
+    return boost::math::tools::toms748_solve(counted, a, b, fa, fb, boost::math::tools::eps_tolerance<double>(bits), maxIter);
+}
+
 
 // Smallest first impulse considered: d_1 -> 0 is a degenerate limit (a burn of no impulse).
 inline double firstImpulseFloor(const Kernel& k) { return 1e-9 * k.gap; }
@@ -184,7 +257,7 @@ inline double firstImpulseFloor(const Kernel& k) { return 1e-9 * k.gap; }
 // Time-open (lambda = 0) root of x_N(d_1) = target, run past escape so the function is
 // continuous and increasing in d_1 ((3.2-21): each impulse grows with the one before).
 // Returns the floor when even the smallest d_1 overshoots.
-inline double timeOpenFirstImpulse(const Kernel& k, double target, int burns, int& evaluations)
+inline double timeOpenFirstImpulse(const Kernel& k, double target, int burns, int& evaluations, int bits = 46)
 {
     auto f = [&](double d1) { return k.run(d1, 0.0, burns, nullptr, false).total - target; };
     const double lo = firstImpulseFloor(k);
@@ -196,16 +269,32 @@ inline double timeOpenFirstImpulse(const Kernel& k, double target, int burns, in
         return lo;
     if (fhi <= 0.0)
         return hi;
-    return refineRoot(f, lo, hi, flo, fhi, evaluations);
+    return refineRoot(f, lo, hi, flo, fhi, evaluations, bits);
+}
+
+// A lower bound on the time-open root, to a relative 2^-bits: the lambda < 0 scan's start.
+inline double timeOpenFirstImpulseBelow(const Kernel& k, double target, int burns, int& evaluations, int bits)
+{
+    auto f = [&](double d1) { return k.run(d1, 0.0, burns, nullptr, false).total - target; };
+    const double lo = firstImpulseFloor(k);
+    const double hi = std::max(target, lo * 2.0);
+    const double flo = f(lo);
+    const double fhi = f(hi);
+    evaluations += 2;
+    if (flo >= 0.0)
+        return lo;
+    if (fhi <= 0.0)
+        return hi;
+    return refineBracket(f, lo, hi, flo, fhi, evaluations, bits).first;
 }
 
 // Right edge of the time-open N family: x_{N-1}(d_1) = VE - V0 (an (N-1)-burn parabolic
 // escape), Singleton section 4.1. N >= 2.
-inline double timeOpenRightEdge(const Kernel& k, int burns, int& evaluations)
+inline double timeOpenRightEdge(const Kernel& k, int burns, int& evaluations, int bits = 46)
 {
     if (burns == 2)
         return k.gap;
-    return timeOpenFirstImpulse(k, k.gap, burns - 1, evaluations);
+    return timeOpenFirstImpulse(k, k.gap, burns - 1, evaluations, bits);
 }
 
 // A root candidate d_1 is a solution when the forced run completes N steps with

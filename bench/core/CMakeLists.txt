@@ -1,0 +1,1 @@
+perigee_add_bench(perigee-bench-core SOURCES bench_core.cpp LIBS perigee::core)

@@ -1,0 +1,78 @@
+// QBENCHMARK medians of the core solvers on the Appendix B case (V_inf = 5000 ft/s):
+// one schedule solve (time-open, and fixed lambda on either side), one T_s solve, one best-N
+// search, and a tradeoff family N = 4..10 of 200 points per curve.
+// Run: perigee-bench-core -median 9   (or `cmake --build build --target bench`)
+
+#include "perigee/constants.h"
+#include "perigee/solver.h"
+#include "perigee/tradeoff.h"
+
+#include <QtTest>
+
+using namespace perigee;
+
+namespace {
+const double ft = constants::foot;
+}
+
+class BenchCore : public QObject {
+    Q_OBJECT
+private slots:
+    void solveForVinfTimeOpen();
+    void solveForVinfNegativeLambdaFold();
+    void solveForVinfPositiveLambda();
+    void solveForTransferTime();
+    void bestForTransferTime();
+    void traceTradeoffFamily();
+};
+
+void BenchCore::solveForVinfTimeOpen()
+{
+    const EscapeProblem p = appendixBProblem();
+    double sink = 0.0;
+    QBENCHMARK { sink += perigee::solveForVinf(p, 5000.0 * ft, 5, 0.0).schedule->gravityLoss; }
+    QVERIFY(sink > 0.0);
+}
+
+void BenchCore::solveForVinfNegativeLambdaFold()
+{
+    const EscapeProblem p = appendixBProblem();
+    double sink = 0.0;
+    QBENCHMARK { sink += perigee::solveForVinf(p, 5000.0 * ft, 5, -5000.0 * ft).schedule->gravityLoss; }
+    QVERIFY(sink > 0.0);
+}
+
+void BenchCore::solveForVinfPositiveLambda()
+{
+    const EscapeProblem p = appendixBProblem();
+    double sink = 0.0;
+    QBENCHMARK { sink += perigee::solveForVinf(p, 5000.0 * ft, 5, 20000.0 * ft).schedule->gravityLoss; }
+    QVERIFY(sink > 0.0);
+}
+
+void BenchCore::solveForTransferTime()
+{
+    const EscapeProblem p = appendixBProblem();
+    double sink = 0.0;
+    QBENCHMARK { sink += perigee::solveForTransferTime(p, 5000.0 * ft, 5, 27.02 * constants::hour).schedule->gravityLoss; }
+    QVERIFY(sink > 0.0);
+}
+
+void BenchCore::bestForTransferTime()
+{
+    const EscapeProblem p = appendixBProblem();
+    int sink = 0;
+    QBENCHMARK { sink += perigee::bestForTransferTime(p, 5000.0 * ft, 30.0 * constants::hour).burns; }
+    QVERIFY(sink > 0);
+}
+
+void BenchCore::traceTradeoffFamily()
+{
+    const EscapeProblem p = appendixBProblem();
+    std::size_t sink = 0;
+    QBENCHMARK { sink += perigee::traceTradeoff(p, 5000.0 * ft, 4, 10, 200).curves.size(); }
+    QVERIFY(sink > 0);
+}
+
+QTEST_APPLESS_MAIN(BenchCore)
+#include "bench_core.moc"
