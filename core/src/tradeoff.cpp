@@ -26,19 +26,20 @@ std::string hours(double seconds)
 std::optional<double> lossAt(const TradeoffCurve& curve, double t)
 {
     const auto& p = curve.points;
-    for (std::size_t i = 0; i + 1 < p.size(); ++i) {
-        const auto& a = p[i];
-        const auto& b = p[i + 1];
-        if (!a.shortBurnOk || !b.shortBurnOk)
-            continue;
-        if (t < a.transferTime || t > b.transferTime)
-            continue;
-        if (b.transferTime == a.transferTime)
-            return std::min(a.gravityLoss, b.gravityLoss);
-        const double w = (t - a.transferTime) / (b.transferTime - a.transferTime);
-        return a.gravityLoss + w * (b.gravityLoss - a.gravityLoss);
-    }
-    return std::nullopt;
+    // Points are ordered by T_s: the segment holding t by binary search.
+    const auto after = std::lower_bound(p.begin(), p.end(), t, [](const TradeoffPoint& q, double v) { return q.transferTime < v; });
+    if (after == p.end())
+        return std::nullopt;
+    if (after->transferTime == t)
+        return after->shortBurnOk ? std::optional<double>(after->gravityLoss) : std::nullopt;
+    if (after == p.begin())
+        return std::nullopt;
+    const auto& a = *(after - 1);
+    const auto& b = *after;
+    if (!a.shortBurnOk || !b.shortBurnOk)
+        return std::nullopt;
+    const double w = (t - a.transferTime) / (b.transferTime - a.transferTime);
+    return a.gravityLoss + w * (b.gravityLoss - a.gravityLoss);
 }
 
 TradeoffCurve traceCurve(const EscapeProblem& problem, double vinf, int burns, int pointsPerCurve)
