@@ -260,6 +260,7 @@ void checkOptions(const PropagationOptions& options)
     requireInRange("samplesPerCoast", options.samplesPerCoast, 0, 100000);
     requireInRange("samplesPerBurn", options.samplesPerBurn, 0, 100000);
     requireInRange("timingOffset", options.timingOffset, -1.0e5, 1.0e5, "s");
+    requireInRange("departureTime", options.departureTime, 0.0, 1.0e9, "s");
 }
 
 // Robbins' loss of one burn under a steering law, and the thrust turn rate it implies.
@@ -310,6 +311,32 @@ VerificationResult fail(VerificationResult result, Status status, std::string re
     return result;
 }
 
+
+// The departure hyperbola dt after (r, v) (energy > 0, e > 1), by the hyperbolic anomaly:
+// e sinh F - F = n (t - t_p), e cosh F = 1 - r/a, e sinh F = r.v / sqrt(-mu a) (a < 0).
+OrbitState hyperbolaPropagate(double mu, const Vector3d& r0, const Vector3d& v0, double dt)
+{
+    const Osculating o = osculate(mu, r0, v0);
+    const double a = -mu / (2.0 * o.energy); // negative
+    const double e = o.eccentricity.norm();
+    const double n = std::sqrt(mu / -(a * a * a));
+    const double f0 = std::asinh(r0.dot(v0) / (std::sqrt(-mu * a) * e));
+    const double target = e * std::sinh(f0) - f0 + n * dt;
+    auto kepler = [&](double f) {
+        return std::make_tuple(e * std::sinh(f) - f - target, e * std::cosh(f) - 1.0, e * std::sinh(f));
+    };
+    // |F| <= asinh(|M|/(e-1)) since e sinh F - F >= (e-1) sinh F for F >= 0.
+    const double bound = std::asinh(std::abs(target) / (e - 1.0)) + 1.0;
+    std::uintmax_t iterations = 100;
+    const double f = boost::math::tools::halley_iterate(kepler, std::asinh(target / e), -bound, bound,
+                                                        std::numeric_limits<double>::digits - 4, iterations);
+    const Vector3d p = o.eccentricity / e;
+    const Vector3d q = o.angularMomentum.normalized().cross(p);
+    const double b = -a * std::sqrt(e * e - 1.0);
+    const double radius = -a * (e * std::cosh(f) - 1.0);
+    return {-a * (e - std::cosh(f)) * p + b * std::sinh(f) * q,
+            std::sqrt(-mu * a) / radius * (-std::sinh(f) * p + std::sqrt(e * e - 1.0) * std::cosh(f) * q)};
+}
 } // namespace
 
 OrbitState keplerPropagate(double mu, const OrbitState& state, double dt)
@@ -548,6 +575,17 @@ VerificationResult verifySchedule(const EscapeProblem& problem, const Schedule& 
     const Vector3d rFinal = positionOf(previous);
     const Vector3d vFinal = velocityOf(previous);
     const double finalEnergy = specificEnergy(1.0, rFinal, vFinal);
+    if (observer && options.sampleCoasts && options.samplesPerCoast > 0 && options.departureTime > 0.0 &&
+        osculate(1.0, rFinal, vFinal).eccentricity.norm() > 1.0) {
+        const double span = options.departureTime / timeUnit;
+        for (int i = 1; i <= options.samplesPerCoast; ++i) {
+            const double dt = span * i / options.samplesPerCoast;
+            const OrbitState s = hyperbolaPropagate(1.0, rFinal, vFinal, dt);
+            emit(previousTime + dt, {s.position.x(), s.position.y(), s.position.z(), s.velocity.x(), s.velocity.y(),
+                                     s.velocity.z(), previous[6]},
+                 false);
+        }
+    }
     result.finalVinf = std::sqrt(std::max(0.0, 2.0 * finalEnergy)) * speedUnit;
     result.propellantFraction = 1.0 - previous[6];
     result.totalTime = previousTime * timeUnit;

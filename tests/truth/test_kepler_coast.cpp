@@ -76,8 +76,11 @@ private slots:
         QVERIFY((s.position.cross(s.velocity) - h0).norm() < 1e-12 * h0.norm());
     }
 
-    // The coasts of the thesis's 5-burn trajectory, sampled through the observer: every
-    // sample of one coast has the energy and angular momentum of the coast's first sample.
+    // The coasts of the thesis's 5-burn trajectory and its departure hyperbola, sampled
+    // through the observer: every sample of one coast has the energy and angular momentum of
+    // the coast's first sample, and the velocities are the time derivative of the positions
+    // (central differences: error (h^2/6)|d3r/dt3| <= (h^2/6) 3 mu |v|/r^3, as
+    // |d/dt (mu r/r^3)| <= 3 mu |v|/r^3; checked to twice that).
     void verifiedCoastsConserve()
     {
         const EscapeProblem problem = appendixBProblem();
@@ -92,7 +95,8 @@ private slots:
         Vector3d h = Vector3d::Zero();
         bool inCoast = false;
         int checked = 0;
-        for (const TrajectorySample& s : samples) {
+        for (std::size_t i = 0; i < samples.size(); ++i) {
+            const TrajectorySample& s = samples[i];
             if (s.thrusting) {
                 inCoast = false;
                 continue;
@@ -108,9 +112,18 @@ private slots:
             }
             QVERIFY(std::abs(e - energy) < 1e-12 * std::abs(energy));
             QVERIFY((hs - h).norm() < 1e-12 * h.norm());
+            if (i + 1 < samples.size() && !samples[i + 1].thrusting && !samples[i - 1].thrusting) {
+                const double dt = samples[i + 1].time - samples[i - 1].time;
+                const Vector3d rate = (samples[i + 1].position - samples[i - 1].position) / dt;
+                const double half = 0.5 * dt;
+                const double bound = half * half / 6.0 * 3.0 * mu * s.velocity.norm() / std::pow(s.position.norm(), 3);
+                QVERIFY((rate - s.velocity).norm() < 2.0 * bound + 1e-9 * s.velocity.norm());
+            }
             ++checked;
         }
-        QCOMPARE(coasts, schedule.burnCount() - 1);
+        QCOMPARE(coasts, schedule.burnCount()); // N - 1 coasts and the departure
+        QVERIFY(energy > 0.0);                  // the last one is the hyperbola
+        QVERIFY(std::abs(std::sqrt(2.0 * energy) - schedule.vinf) < 1e-6);
         QVERIFY(checked > 100);
     }
 

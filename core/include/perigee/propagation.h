@@ -54,6 +54,9 @@ struct PropagationOptions {
     bool sampleCoasts = true;         // report Kepler coast samples to the observer
     int samplesPerCoast = 200;        // 0 .. 100000
     int samplesPerBurn = 100;         // dense-output samples per burn, 0 .. 100000
+    // The departure hyperbola after the last burn is sampled (samplesPerCoast points, by
+    // Kepler) for this long, s, 0 .. 1e9; 0: not sampled.
+    double departureTime = 6000.0;
 };
 
 // One state of the trajectory, as the observer receives it.
@@ -73,16 +76,22 @@ struct BurnVerification {
     double centroidTime = 0.0;         // s, thrust-acceleration centroid
     double burnTime = 0.0;             // s, as integrated (the last burn ends at target V_inf)
     double impulse = 0.0;              // c ln(m_start/m_end), m/s
-    // m/s: the impulse the burn's energy gain is worth at the parking radius R,
-    // sqrt(2(E_after + mu/R)) - sqrt(2(E_before + mu/R)); these telescope to Delta-V_I.
+    // m/s: the drop in the orbit's impulsive cost-to-go across the burn. The cost-to-go of an
+    // orbit is sqrt(2(E_t + mu/r_p)) - sqrt(2(E + mu/r_p)): the perigee impulse that would
+    // still take it to the target energy E_t = V_inf^2/2. It is Delta-V_I on the parking
+    // circle and 0 at the target, so the burns' drops sum to Delta-V_I. Measuring it at the
+    // osculating perigee r_p charges a burn for the perigee raise it leaves to later burns,
+    // as Robbins' per-burn term does.
     double impulsiveEquivalent = 0.0;
     double integratedLoss = 0.0;       // m/s: impulse - impulsiveEquivalent
-    double predictedLoss = 0.0;        // m/s: Robbins for the steering law, see .cpp
+    // m/s: Robbins for the steering law, from the schedule's impulse and burn time
+    // (primer: C_inf dV f Tb^2, 3.1-2; tangent and inertial: see predictBurn in the .cpp).
+    double predictedLoss = 0.0;
     double perigeeDisplacement = 0.0;  // m: perigee radius after minus before (outward +)
     double predictedDisplacement = 0.0;// m: (2.1-4) generalised: thrust turn rate x M2k
     double perigeeDrift = 0.0;         // rad: argument of perigee after minus before
-    double centroidAnomaly = 0.0;      // rad: osculating true anomaly at the centroid
-    int timingIterations = 0;          // placements tried until the centroid sat at perigee
+    double centroidAnomaly = 0.0;      // rad: true anomaly of the in-burn osculating orbit at the centroid
+    int timingIterations = 0;          // integrations of this burn until its placement settled
 };
 
 struct VerificationResult {
@@ -91,7 +100,7 @@ struct VerificationResult {
     SteeringLaw steering = SteeringLaw::Primer;
     double totalImpulse = 0.0;         // Delta-V_I of the schedule, m/s            (2.3-4)
     double predictedLoss = 0.0;        // Robbins for the steering law, m/s (primer: 3.1-2)
-    double integratedLoss = 0.0;       // c ln(m0/m_final) - Delta-V_I, m/s
+    double integratedLoss = 0.0;       // c ln(m0/m_final) - Delta-V_I, m/s (sum of the burns')
     double finalVinf = 0.0;            // m/s reached
     double propellantFraction = 0.0;   // 1 - m_final/m0
     double totalTime = 0.0;            // s from the start of burn 1 to the end of burn N
