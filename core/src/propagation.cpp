@@ -339,41 +339,74 @@ OrbitState hyperbolaPropagate(double mu, const Vector3d& r0, const Vector3d& v0,
 }
 } // namespace
 
-OrbitState keplerPropagate(double mu, const OrbitState& state, double dt)
+namespace {
+
+// An elliptic orbit's state after its eccentric anomaly has advanced by dE from (r0, v0), and
+// the time that takes: Kepler's equation in difference form,
+//   n dt = dE + e sinE0 (1 - cos dE) - e cosE0 sin dE,  e sinE0 = r.v/sqrt(mu a), e cosE0 = 1 - r/a,
+// with the f and g functions (exact for e = 0).
+struct EllipseGeometry {
+    double a = 0.0;
+    double n = 0.0;
+    double eSinE0 = 0.0;
+    double eCosE0 = 0.0;
+    double radius0 = 0.0;
+};
+
+EllipseGeometry ellipseOf(double mu, const OrbitState& state)
 {
-    requireAbove("mu", mu, 0.0, std::numeric_limits<double>::max(), "m^3/s^2");
-    const Vector3d& r0 = state.position;
-    const Vector3d& v0 = state.velocity;
-    const double radius0 = r0.norm();
-    const double energy = specificEnergy(mu, r0, v0);
-    if (!(energy < 0.0) || !std::isfinite(dt))
-        throw Error("keplerPropagate: the orbit must be elliptic (specific energy < 0) and dt finite");
-    const double a = -mu / (2.0 * energy);
-    const double n = std::sqrt(mu / (a * a * a));
-    const double sigmaTerm = r0.dot(v0) / std::sqrt(mu * a); // e sin E0
-    const double cosTerm = 1.0 - radius0 / a;                // e cos E0
-    const double e = std::hypot(sigmaTerm, cosTerm);
-    const double meanMotion = n * dt;
-    // Kepler's equation in difference form: n dt = dE + e sinE0 (1 - cos dE) - e cosE0 sin dE;
-    // its root lies within 2e of n dt, and its derivative r/a is positive.
+    EllipseGeometry g;
+    g.radius0 = state.position.norm();
+    g.a = -mu / (2.0 * specificEnergy(mu, state.position, state.velocity));
+    g.n = std::sqrt(mu / (g.a * g.a * g.a));
+    g.eSinE0 = state.position.dot(state.velocity) / std::sqrt(mu * g.a);
+    g.eCosE0 = 1.0 - g.radius0 / g.a;
+    return g;
+}
+
+double anomalyTime(const EllipseGeometry& g, double dE)
+{
+    return (dE + g.eSinE0 * (1.0 - std::cos(dE)) - g.eCosE0 * std::sin(dE)) / g.n;
+}
+
+OrbitState ellipseAt(double mu, const OrbitState& state, const EllipseGeometry& g, double dE, double dt)
+{
+    const double s = std::sin(dE);
+    const double c = std::cos(dE);
+    const double radius = g.a + (g.radius0 - g.a) * c + g.eSinE0 * g.a * s;
+    const double f = 1.0 - g.a / g.radius0 * (1.0 - c);
+    const double gg = dt - (dE - s) / g.n;
+    const double fDot = -std::sqrt(mu * g.a) * s / (radius * g.radius0);
+    const double gDot = 1.0 - g.a / radius * (1.0 - c);
+    return {f * state.position + gg * state.velocity, fDot * state.position + gDot * state.velocity};
+}
+
+// Solves the difference form for dE given dt: its root lies within 2e of n dt and its
+// derivative r/a is positive (Boost.Math Halley).
+double anomalyChange(const EllipseGeometry& g, double dt)
+{
+    const double meanMotion = g.n * dt;
     auto kepler = [&](double x) {
         const double s = std::sin(x);
         const double c = std::cos(x);
-        return std::make_tuple(x + sigmaTerm * (1.0 - c) - cosTerm * s - meanMotion, 1.0 + sigmaTerm * s - cosTerm * c,
-                               sigmaTerm * c + cosTerm * s);
+        return std::make_tuple(x + g.eSinE0 * (1.0 - c) - g.eCosE0 * s - meanMotion, 1.0 + g.eSinE0 * s - g.eCosE0 * c,
+                               g.eSinE0 * c + g.eCosE0 * s);
     };
-    const double margin = 2.0 * e + 1e-12 * (1.0 + std::abs(meanMotion));
+    const double margin = 2.0 * std::hypot(g.eSinE0, g.eCosE0) + 1e-12 * (1.0 + std::abs(meanMotion));
     std::uintmax_t iterations = 50;
-    const double dE = boost::math::tools::halley_iterate(kepler, meanMotion, meanMotion - margin, meanMotion + margin,
-                                                         std::numeric_limits<double>::digits - 4, iterations);
-    const double s = std::sin(dE);
-    const double c = std::cos(dE);
-    const double radius = a + (radius0 - a) * c + sigmaTerm * a * s;
-    const double f = 1.0 - a / radius0 * (1.0 - c);
-    const double g = dt - (dE - s) / n;
-    const double fDot = -std::sqrt(mu * a) * s / (radius * radius0);
-    const double gDot = 1.0 - a / radius * (1.0 - c);
-    return {f * r0 + g * v0, fDot * r0 + gDot * v0};
+    return boost::math::tools::halley_iterate(kepler, meanMotion, meanMotion - margin, meanMotion + margin,
+                                              std::numeric_limits<double>::digits - 4, iterations);
+}
+
+} // namespace
+
+OrbitState keplerPropagate(double mu, const OrbitState& state, double dt)
+{
+    requireAbove("mu", mu, 0.0, std::numeric_limits<double>::max(), "m^3/s^2");
+    if (!(specificEnergy(mu, state.position, state.velocity) < 0.0) || !std::isfinite(dt))
+        throw Error("keplerPropagate: the orbit must be elliptic (specific energy < 0) and dt finite");
+    const EllipseGeometry g = ellipseOf(mu, state);
+    return ellipseAt(mu, state, g, anomalyChange(g, dt), dt);
 }
 
 VerificationResult verifySchedule(const EscapeProblem& problem, const Schedule& schedule,
@@ -556,10 +589,15 @@ VerificationResult verifySchedule(const EscapeProblem& problem, const Schedule& 
 
         if (observer) {
             if (k > 0 && options.sampleCoasts && options.samplesPerCoast > 0) {
-                const double span = plan.startTime - previousTime;
+                // Uniform in eccentric anomaly (dense near perigee, where the orbit curves most);
+                // the time of each sample follows from Kepler's equation without solving it.
+                const OrbitState from{rPrev, vPrev};
+                const EllipseGeometry g = ellipseOf(1.0, from);
+                const double sweep = anomalyChange(g, plan.startTime - previousTime);
                 for (int i = 0; i < options.samplesPerCoast; ++i) {
-                    const double dt = span * i / options.samplesPerCoast;
-                    const OrbitState s = keplerPropagate(1.0, {rPrev, vPrev}, dt);
+                    const double dE = sweep * i / options.samplesPerCoast;
+                    const double dt = anomalyTime(g, dE);
+                    const OrbitState s = ellipseAt(1.0, from, g, dE, dt);
                     emit(previousTime + dt, {s.position.x(), s.position.y(), s.position.z(), s.velocity.x(),
                                              s.velocity.y(), s.velocity.z(), startMass},
                          false);

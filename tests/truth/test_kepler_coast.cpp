@@ -79,8 +79,8 @@ private slots:
     // The coasts of the thesis's 5-burn trajectory and its departure hyperbola, sampled
     // through the observer: every sample of one coast has the energy and angular momentum of
     // the coast's first sample, and the velocities are the time derivative of the positions
-    // (central differences: error (h^2/6)|d3r/dt3| <= (h^2/6) 3 mu |v|/r^3, as
-    // |d/dt (mu r/r^3)| <= 3 mu |v|/r^3; checked to twice that).
+    // (|d/dt (mu r/r^3)| <= 3 mu |v|/r^3 bounds the difference formula's error; checked to
+    // twice that). Coast samples are uniform in eccentric anomaly, so unequally spaced.
     void verifiedCoastsConserve()
     {
         const EscapeProblem problem = appendixBProblem();
@@ -113,10 +113,13 @@ private slots:
             QVERIFY(std::abs(e - energy) < 1e-12 * std::abs(energy));
             QVERIFY((hs - h).norm() < 1e-12 * h.norm());
             if (i + 1 < samples.size() && !samples[i + 1].thrusting && !samples[i - 1].thrusting) {
-                const double dt = samples[i + 1].time - samples[i - 1].time;
-                const Vector3d rate = (samples[i + 1].position - samples[i - 1].position) / dt;
-                const double half = 0.5 * dt;
-                const double bound = half * half / 6.0 * 3.0 * mu * s.velocity.norm() / std::pow(s.position.norm(), 3);
+                // Three-point derivative on unequal spacings h1, h2 (exact for quadratics):
+                // error (h1 h2/6)|d3r/dt3| <= (h1 h2/6) 3 mu |v|/r^3.
+                const double h1 = s.time - samples[i - 1].time;
+                const double h2 = samples[i + 1].time - s.time;
+                const Vector3d rate = (h1 * h1 * samples[i + 1].position - h2 * h2 * samples[i - 1].position -
+                                       (h1 * h1 - h2 * h2) * s.position) / (h1 * h2 * (h1 + h2));
+                const double bound = h1 * h2 / 6.0 * 3.0 * mu * s.velocity.norm() / std::pow(s.position.norm(), 3);
                 QVERIFY((rate - s.velocity).norm() < 2.0 * bound + 1e-9 * s.velocity.norm());
             }
             ++checked;
