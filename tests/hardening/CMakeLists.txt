@@ -22,3 +22,5 @@ perigee_add_test(test_property_schedule SOURCES test_property_schedule.cpp rando
 target_include_directories(test_property_schedule PRIVATE ${fuzz_dir})
 perigee_add_test(test_property_verify SOURCES test_property_verify.cpp random_cases.h ${fuzz_dir}/invariants.h LIBS perigee::core)
 target_include_directories(test_property_verify PRIVATE ${fuzz_dir})
+perigee_add_test(test_hardening_regressions SOURCES test_regressions.cpp ${fuzz_dir}/invariants.h LIBS perigee::core)
+target_include_directories(test_hardening_regressions PRIVATE ${fuzz_dir})

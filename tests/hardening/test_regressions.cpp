@@ -1,0 +1,126 @@
+// Inputs that the property tests or the fuzzers found breaking an invariant, kept exactly
+// (17 significant digits) so that each bug stays fixed. Each row says where it was found.
+// A row still open in its owner's code is marked QEXPECT_FAIL with the bug it shows; when the
+// fix lands the row XPASSes, which fails the test as a reminder to drop the mark.
+
+#include "invariants.h"
+
+#include "perigee/copps.h"
+#include "perigee/error.h"
+#include "perigee/optimum.h"
+#include "perigee/solver.h"
+
+#include <QtTest>
+
+using namespace perigee;
+
+Q_DECLARE_METATYPE(perigee::EscapeProblem)
+
+class TestHardeningRegressions : public QObject {
+    Q_OBJECT
+
+private slots:
+    void timeFixedSchedules_data();
+    void timeFixedSchedules();
+    void optimumSolutions_data();
+    void optimumSolutions();
+    void coppsEstimates_data();
+    void coppsEstimates();
+};
+
+void TestHardeningRegressions::timeFixedSchedules_data()
+{
+    QTest::addColumn<EscapeProblem>("problem");
+    QTest::addColumn<double>("vinf");
+    QTest::addColumn<int>("burns");
+    QTest::addColumn<double>("transferTime");
+    QTest::addColumn<QString>("openBug");
+    // test_property_schedule, timeFixedSchedulesMeetTheirTransferTime case 566: returned as
+    // Infeasible a lambda = 0 schedule whose last impulse is 1.345e7 m/s (Delta-V_I 1.35e7
+    // instead of 74501 m/s) and whose T_s is 11885 s, not the 11315.56 s requested.
+    QTest::newRow("property case 566")
+        << EscapeProblem{86856577520502704.0, 2684947.0400124174, 0.013637652695656402, 549.21054568998989}
+        << 746.04551302871619 << 31 << 11315.563541923866
+        << QStringLiteral("solveForTransferTime returns a schedule that is not on the V_inf curve");
+}
+
+void TestHardeningRegressions::timeFixedSchedules()
+{
+    QFETCH(EscapeProblem, problem);
+    QFETCH(double, vinf);
+    QFETCH(int, burns);
+    QFETCH(double, transferTime);
+    QFETCH(QString, openBug);
+    const ScheduleResult r = solveForTransferTime(problem, vinf, burns, transferTime);
+    const std::string broken = checks::checkScheduleResult(problem, r, vinf, burns, nullptr, transferTime);
+    if (!openBug.isEmpty())
+        QEXPECT_FAIL("", qPrintable(openBug), Continue);
+    QVERIFY2(broken.empty(), broken.c_str());
+}
+
+void TestHardeningRegressions::optimumSolutions_data()
+{
+    QTest::addColumn<EscapeProblem>("problem");
+    QTest::addColumn<double>("vinf");
+    QTest::addColumn<int>("burns");
+    QTest::addColumn<double>("transferTime"); // <= 0: time-open
+    // fuzz_solvers (fuzz/regressions/solvers/optimum-empty-svd), and the same crash (SIGSEGV,
+    // null address) in test_property_schedule's first run: a JacobiSVD of an empty matrix in
+    // solveSystem (optimum.cpp) for a case whose system has no unknowns. Fixed in optimum.cpp.
+    QTest::newRow("Appendix B N=1") << appendixBProblem() << 1524.0 << 1 << 0.0;
+    QTest::newRow("Appendix B N=1 time-fixed") << appendixBProblem() << 1524.0 << 1 << 72000.0;
+}
+
+void TestHardeningRegressions::optimumSolutions()
+{
+    QFETCH(EscapeProblem, problem);
+    QFETCH(double, vinf);
+    QFETCH(int, burns);
+    QFETCH(double, transferTime);
+    std::optional<double> t;
+    if (transferTime > 0.0)
+        t = transferTime;
+    const OptimumReport r = solveOptimum(problem, vinf, burns, t);
+    for (const std::string& broken : {checks::checkScheduleResult(problem, r.recursion, vinf, burns),
+                                      checks::checkExact(problem, r.firstOrder, vinf, burns, "first-order"),
+                                      checks::checkExact(problem, r.trueOptimum, vinf, burns, "true optimum")})
+        QVERIFY2(broken.empty(), broken.c_str());
+}
+
+void TestHardeningRegressions::coppsEstimates_data()
+{
+    QTest::addColumn<double>("vgz");
+    QTest::addColumn<double>("tau");
+    QTest::addColumn<double>("accel");
+    QTest::addColumn<QString>("openBug");
+    // fuzz_verify (fuzz/open/verify/copps-tiny-tau): tau = DBL_MIN passes validate(), then
+    // (K' - 1/tau)^2 overflows in estimateFromScalars (copps.cpp) and lambda_2 = -inf comes
+    // back in a result. Expected: finite outputs, and "no burn" (the propellant is gone at once).
+    QTest::newRow("tau = DBL_MIN") << 4375.0 << 2.2250738585072014e-308 << 1.0000002384186499
+                                   << QStringLiteral("copps: (K' - 1/tau)^2 overflows for tiny tau");
+}
+
+void TestHardeningRegressions::coppsEstimates()
+{
+    QFETCH(double, vgz);
+    QFETCH(double, tau);
+    QFETCH(double, accel);
+    QFETCH(QString, openBug);
+    CoppsInput in;
+    in.velocityToBeGained = Eigen::Vector3d(0.0, -0.0, vgz);
+    in.bVector = Eigen::Vector3d::Zero();
+    in.massTimeConstant = tau;
+    in.thrustAcceleration = accel;
+    std::string broken;
+    try {
+        broken = checks::checkCopps(in, estimateTimeToGo(in));
+    } catch (const Error&) {
+        // Refusing tau as out of range is a valid answer too.
+    }
+    if (!openBug.isEmpty())
+        QEXPECT_FAIL("", qPrintable(openBug), Continue);
+    QVERIFY2(broken.empty(), broken.c_str());
+}
+
+QTEST_APPLESS_MAIN(TestHardeningRegressions)
+#include "test_regressions.moc"
