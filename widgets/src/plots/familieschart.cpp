@@ -344,7 +344,7 @@ void FamiliesChart::rebuild()
     }
     lossPlot->yAxis->setLabel(plotstyle::axisLabel(tr("Gravity loss ΔV*"), u, Quantity::Speed));
     nTimePlot->yAxis->setLabel(plotstyle::axisLabel(tr("Transfer time T_s"), u, Quantity::Hours));
-    int maxN = 1;
+    int maxN = 1, minN = limits::maxBurns;
     for (std::size_t s = 0; s < m_data.byBurns.size(); ++s) {
         const BurnCountSeries& series = m_data.byBurns[s];
         const QColor colour = plotstyle::seriesColor(static_cast<int>(s));
@@ -358,6 +358,7 @@ void FamiliesChart::rebuild()
                 ox.append(pt.burns);
                 oy.append(i == 0 ? pt.gravityLoss / speed : pt.transferTime / hours);
                 maxN = std::max(maxN, pt.burns);
+                minN = std::min(minN, pt.burns);
             }
             for (const BurnCountPoint& pt : series.approximate) {
                 if (!pt.shortBurnOk)
@@ -365,6 +366,7 @@ void FamiliesChart::rebuild()
                 ax.append(pt.burns);
                 ay.append(i == 0 ? pt.gravityLoss / speed : pt.transferTime / hours);
                 maxN = std::max(maxN, pt.burns);
+                minN = std::min(minN, pt.burns);
             }
             QCPGraph* opt = p->addGraph();
             opt->setName(tr("V∞ = %1").arg(vinf));
@@ -383,7 +385,7 @@ void FamiliesChart::rebuild()
     }
     for (QCustomPlot* p : {lossPlot, nTimePlot}) {
         p->rescaleAxes();
-        p->xAxis->setRange(0.5, maxN + 0.5);
+        p->xAxis->setRange(std::min(minN, maxN) - 0.5, maxN + 0.5);
         p->yAxis->setRangeLower(0.0);
         p->yAxis->setRangeUpper(std::max(p->yAxis->range().upper * 1.1, 1e-6));
         p->legend->setVisible(p->graphCount() > 0);

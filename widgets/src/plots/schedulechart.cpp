@@ -198,7 +198,15 @@ void ScheduleChart::rebuild()
                                              plotstyle::quantity(s.gravityLoss, u, Quantity::Speed, 1),
                                              plotstyle::number(toDisplay(u, Quantity::Hours, s.transferTime), 2)));
     } else {
-        plotstyle::setTitle(m_plot, rows == 0 ? tr("Burn schedule (no schedule)") : tr("Burn schedules"));
+        QString title = rows == 0 ? tr("Burn schedule (no schedule)") : tr("Burn schedules");
+        if (rows > 1) {
+            const Schedule& first = m_rows.front().schedule;
+            title = tr("Burn schedules: N = %1, V∞ = %2, ΔV_I = %3")
+                        .arg(first.burnCount())
+                        .arg(plotstyle::quantity(first.vinf, u, Quantity::Speed, 0),
+                             plotstyle::quantity(first.totalImpulse, u, Quantity::Speed, 0));
+        }
+        plotstyle::setTitle(m_plot, title);
     }
 
     const QFont font = plotstyle::annotationFont();
@@ -237,7 +245,7 @@ void ScheduleChart::rebuild()
                 coast->setFont(font);
                 coast->setPositionAlignment(Qt::AlignHCenter | Qt::AlignBottom);
                 coast->position->setCoords(x1, y + barHalfHeight + coastLabelGap);
-                coast->setText(QStringLiteral("a%1 %2\nT%1 %3 h")
+                coast->setText(QStringLiteral("a%1 = %2\nT%1 = %3 h")
                                    .arg(c.index)
                                    .arg(plotstyle::quantity(c.semiMajorAxis, u, Quantity::Distance, 0),
                                         plotstyle::number(toDisplay(u, Quantity::Hours, c.period), 2)));

@@ -186,6 +186,25 @@ void TradeoffChart::rebuild()
         else { xr.expand(cx); yr.expand(cy); }
     }
     if (found) {
+        // Toward parabolic coasts T_s grows without bound (lambda -> -inf, and the time-open
+        // point itself for N near its escape limit); frame up to three times the median
+        // time-open transfer time (each curve's point nearest lambda = 0) so the knees, where
+        // the choice is made, stay readable. Zoom out for the rest.
+        std::vector<double> openTimes;
+        for (const TradeoffCurve& curve : m_family.curves) {
+            const TradeoffPoint* open = nullptr;
+            for (const TradeoffPoint& p : curve.points)
+                if (std::isfinite(p.transferTime) && (!open || std::abs(p.lambda) < std::abs(open->lambda)))
+                    open = &p;
+            if (open)
+                openTimes.push_back(open->transferTime / hours);
+        }
+        if (!openTimes.empty()) {
+            std::nth_element(openTimes.begin(), openTimes.begin() + openTimes.size() / 2, openTimes.end());
+            const double median = openTimes[openTimes.size() / 2];
+            if (median > 0)
+                yr.upper = std::min(yr.upper, 3.0 * median);
+        }
         const double px = std::max(xr.size() * 0.05, 1e-9), py = std::max(yr.size() * 0.05, 1e-9);
         m_plot->xAxis->setRange(std::max(0.0, xr.lower - px), xr.upper + px);
         m_plot->yAxis->setRange(std::max(0.0, yr.lower - py), yr.upper + py);

@@ -49,7 +49,7 @@ VerificationChart::VerificationChart(QWidget* parent) : PlotBase(parent), m_plot
     grid->addElement(1, 0, legendRow);
     legendRow->addElement(0, 0, m_plot->legend);
     m_plot->legend->setFillOrder(QCPLegend::foColumnsFirst);
-    m_plot->legend->setWrap(6);
+    m_plot->legend->setWrap(2); // a row per steering law: prediction | integration
     grid->setRowStretchFactors({1.0, 0.001});
     legendRow->setMargins(QMargins(0, 0, 0, 4));
     m_plot->legend->setLayer(QStringLiteral("legend"));
@@ -161,9 +161,9 @@ void VerificationChart::rebuild()
             bars->setSelectable(QCP::stNone);
             return bars;
         };
-        QCPBars* p = makeBars(m_perBurn, burnGroup, true, tr("%1 steering: predicted (Robbins)").arg(law));
+        QCPBars* p = makeBars(m_perBurn, burnGroup, true, tr("%1 steering, Robbins prediction").arg(law));
         p->setData(keys, predicted, true);
-        QCPBars* i = makeBars(m_perBurn, burnGroup, false, tr("%1 steering: integrated").arg(law));
+        QCPBars* i = makeBars(m_perBurn, burnGroup, false, tr("%1 steering, integrated").arg(law));
         i->setData(keys, integrated, true);
         QCPBars* pt = makeBars(m_total, totalGroup, true, QString());
         pt->setData({1.0}, {r->predictedLoss / speed}, true);

@@ -43,8 +43,9 @@ public:
     //  a_T = (F/m0) / (m_{k-1}/m0), the thrust acceleration at ignition (3.1-7);
     //  tau = c / a_T, the mass time constant m/|dm/dt| of an engine with mass flow F/c (Copps 14);
     //  V_g = Delta-V_Ik along the local horizontal (x): the impulse still to be gained;
-    //  b = |lambda-dot| Delta-V_Ik along the radial (y), so K' = 0 and K'' = |lambda-dot|
-    //      (2.3-8): the required-velocity direction turns at the primer rate.
+    //  b = K'' Delta-V_Ik along the radial (y), so K' = 0 and K'' = sqrt(6 C_inf) (3.1-3):
+    //      the rate that makes the memo's second-order loss, K''^2 dV Tb^2/6 for a linearly
+    //      falling v_g, equal Robbins' per-burn loss C_inf dV Tb^2 (3.1-2, f ~ 1).
     static CoppsInput vehicleDefaults(const EscapeProblem& problem, const Schedule& schedule, int burnNumber);
 
     CoppsInput input() const { return m_input; }

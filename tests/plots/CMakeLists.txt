@@ -1,0 +1,17 @@
+# Plot widget tests: one QtTest class per widget, headless. Numbers asserted come from the
+# thesis tables (tests/data), exact derivations stated in the test, or the core's own answer
+# for the same inputs when the test checks that the widget shows what the core says.
+foreach(t
+    test_plot_style
+    test_figure_export
+    test_schedule_chart
+    test_orbit_view
+    test_tradeoff_chart
+    test_families_chart
+    test_verification_chart
+    test_copps_panel
+    test_plot_gallery)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
+    perigee_add_test(${t} SOURCES ${t}.cpp plot_fixtures.h LIBS perigee::widgets)
+  endif()
+endforeach()
