@@ -1,6 +1,6 @@
 // QBENCHMARK medians of the core solvers on the Appendix B case (V_inf = 5000 ft/s):
 // one schedule solve (time-open, and fixed lambda on either side), one T_s solve, one best-N
-// search, and a tradeoff family N = 4..10 of 200 points per curve.
+// search, a tradeoff family N = 4..10 of 200 points per curve, and the family ranges N = 1..20.
 // Run: perigee-bench-core -median 9   (or `cmake --build build --target bench`)
 
 #include "perigee/constants.h"
@@ -24,6 +24,7 @@ private slots:
     void solveForTransferTime();
     void bestForTransferTime();
     void traceTradeoffFamily();
+    void familyRangesTimeOpen();
 };
 
 void BenchCore::solveForVinfTimeOpen()
@@ -71,6 +72,18 @@ void BenchCore::traceTradeoffFamily()
     const EscapeProblem p = appendixBProblem();
     std::size_t sink = 0;
     QBENCHMARK { sink += perigee::traceTradeoff(p, 5000.0 * ft, 4, 10, 200).curves.size(); }
+    QVERIFY(sink > 0);
+}
+
+// The CLI's `limits` and the GUI's family table: familyRange for N = 1..20, lambda = 0.
+void BenchCore::familyRangesTimeOpen()
+{
+    const EscapeProblem p = appendixBProblem();
+    int sink = 0;
+    QBENCHMARK {
+        for (int n = 1; n <= 20; ++n)
+            sink += perigee::familyRange(p, n, 0.0).exists ? 1 : 0;
+    }
     QVERIFY(sink > 0);
 }
 

@@ -376,7 +376,7 @@ FamilyRange familyRange(const EscapeProblem& problem, int burns, double lambda)
     out.maxVinf = 0.0;
     double shortMin = inf;
     double shortMax = -inf;
-    const int samples = 240;
+    const int samples = 120;
     for (const auto& [a, b] : pieces) {
         // Samples over the piece (the edges included), each short-burn change bisected, and the
         // largest V_inf refined by Brent around the best sample (the fold of lambda < 0).
@@ -395,7 +395,7 @@ FamilyRange familyRange(const EscapeProblem& problem, int burns, double lambda)
             }
             const bool s = shortAt(x);
             if (i > 0 && s != prevShort) {
-                const double e = s ? bisectEdge(shortAt, x, prevX) : bisectEdge(shortAt, prevX, x);
+                const double e = s ? bisectEdge(shortAt, x, prevX, 45) : bisectEdge(shortAt, prevX, x, 45);
                 const double ve = vinfAt(e);
                 shortMin = std::min(shortMin, ve);
                 shortMax = std::max(shortMax, ve);
