@@ -110,8 +110,16 @@ void TestSolverProperties::reachesRequiredVinfAcrossFamilies()
     const EscapeProblem p = appendixBProblem();
     const double lambda = lambdaFt * ft;
     const FamilyRange range = familyRange(p, burns, lambda);
-    if (!range.exists)
-        QSKIP("no family for this (N, lambda)");
+    if (!range.exists) {
+        // No family: confirm by brute force with the model's runRecursion.
+        const double gap = p.escapeSpeed() - p.circularSpeed();
+        for (int i = 1; i <= 20000; ++i) {
+            const RecursionResult rr = runRecursion(p, gap * i / 20000.0, lambda);
+            QVERIFY(rr.stop != RecursionStop::Escaped || static_cast<int>(rr.impulses.size()) != burns);
+        }
+        QCOMPARE(solveForVinf(p, 1000.0, burns, lambda).status, Status::OutOfRange);
+        return;
+    }
     const double top = std::min(range.maxVinf, 3.0 * p.escapeSpeed());
     int solved = 0;
     for (double frac : {0.0, 1e-6, 0.01, 0.2, 0.5, 0.8, 0.99}) {
