@@ -77,7 +77,7 @@ struct ScheduleResult {
     // the short-burn limit), so that callers can show it dimmed.
     std::optional<Schedule> schedule;
     std::vector<ScheduleCandidate> candidates; // every solution found, the returned one marked
-    int iterations = 0;
+    int iterations = 0;             // runs of the recursion (3.2-19) the solve used
     bool ok() const { return status == Status::Ok; }
 };
 
