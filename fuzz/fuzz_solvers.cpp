@@ -12,6 +12,8 @@
 #include "perigee/solver.h"
 #include "perigee/tradeoff.h"
 
+#include <algorithm>
+#include <climits>
 #include <cstdint>
 
 using namespace perigee;
@@ -24,6 +26,12 @@ void check(const std::string& message)
 {
     if (!message.empty())
         fail(message);
+}
+
+// lo + span, saturated to int (the fuzzer draws any int now and then).
+int upTo(int lo, int span)
+{
+    return static_cast<int>(std::clamp<long long>(static_cast<long long>(lo) + span, INT_MIN, INT_MAX));
 }
 
 void run(fuzz::FuzzInput& in)
@@ -52,14 +60,14 @@ void run(fuzz::FuzzInput& in)
     case 2: {
         const double t = periodScale * in.number(1e-3, 1e4);
         const int lo = in.integer(1, 12);
-        const int hi = lo + in.integer(0, 12);
+        const int hi = upTo(lo, in.integer(0, 12));
         const BestResult b = bestForTransferTime(p, vinf, t, lo, hi);
         check(checkBest(p, b, vinf, t, lo, hi));
         break;
     }
     case 3: {
         const int lo = in.integer(1, 12);
-        const int hi = lo + in.integer(0, 6);
+        const int hi = upTo(lo, in.integer(0, 6));
         const int points = in.integer(2, 60);
         const TradeoffFamily f = traceTradeoff(p, vinf, lo, hi, points);
         check(checkTradeoff(p, f));

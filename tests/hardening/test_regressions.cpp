@@ -90,25 +90,35 @@ void TestHardeningRegressions::optimumSolutions()
 void TestHardeningRegressions::coppsEstimates_data()
 {
     QTest::addColumn<double>("vgz");
+    QTest::addColumn<double>("by");
     QTest::addColumn<double>("tau");
     QTest::addColumn<double>("accel");
     QTest::addColumn<QString>("openBug");
     // fuzz_verify (fuzz/open/verify/copps-tiny-tau): tau = DBL_MIN passes validate(), then
     // (K' - 1/tau)^2 overflows in estimateFromScalars (copps.cpp) and lambda_2 = -inf comes
     // back in a result. Expected: finite outputs, and "no burn" (the propellant is gone at once).
-    QTest::newRow("tau = DBL_MIN") << 4375.0 << 2.2250738585072014e-308 << 1.0000002384186499
+    QTest::newRow("tau = DBL_MIN") << 4375.0 << 0.0 << 2.2250738585072014e-308 << 1.0000002384186499
                                    << QStringLiteral("copps: (K' - 1/tau)^2 overflows for tiny tau");
+    // fuzz_verify (fuzz/open/verify/copps-huge-b): |b| = 4e169 m/s^2 passes validate() (finite),
+    // then |b x V_g|^2 overflows to inf in coefficients() and K'' = inf comes back.
+    QTest::newRow("|b| = 4e169") << 900.00000049366668 << 3.9572873761675175e+169 << 9.9999999947697251
+                                 << 0.00010000000046918996 << QStringLiteral("copps: K''^2 overflows for huge b");
+    // fuzz_verify (fuzz/open/verify/copps-denormal-thrust): a_T = 6.8e-312 (denormal) passes
+    // validate(), then rho = v_g/a_T = inf. (The meter and tau = DBL_MAX: same class.)
+    QTest::newRow("a_T denormal") << 5000.0 << 0.0 << 1.7976931348623157e+308 << 6.7890602837195181e-312
+                                  << QStringLiteral("copps: v_g/a_T overflows for a denormal a_T");
 }
 
 void TestHardeningRegressions::coppsEstimates()
 {
     QFETCH(double, vgz);
+    QFETCH(double, by);
     QFETCH(double, tau);
     QFETCH(double, accel);
     QFETCH(QString, openBug);
     CoppsInput in;
     in.velocityToBeGained = Eigen::Vector3d(0.0, -0.0, vgz);
-    in.bVector = Eigen::Vector3d::Zero();
+    in.bVector = Eigen::Vector3d(0.0, by, 0.0);
     in.massTimeConstant = tau;
     in.thrustAcceleration = accel;
     std::string broken;
