@@ -15,8 +15,9 @@ struct CoppsInput {
     double massTimeConstant = 0.0;      // tau = m / |dm/dt| at ignition, s  (Copps eq. 14)
     double thrustAcceleration = 0.0;    // a_T at ignition, m/s^2
 
-    // Throws perigee::Error naming the parameter when a_T <= 0, tau <= 0, |V_g| = 0 or a
-    // value is not finite.
+    // Throws perigee::Error naming the parameter and its valid range when a value is not
+    // finite or out of range: |V_g| 1e-6 .. 1e8 m/s, |b| <= 1e6 m/s^2, tau 1e-6 .. 1e12 s,
+    // a_T 1e-9 .. 1e6 m/s^2 (so a_T <= 0, tau <= 0 and V_g = 0 are refused).
     void validate() const;
 };
 
