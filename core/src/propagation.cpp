@@ -416,7 +416,7 @@ VerificationResult verifySchedule(const EscapeProblem& problem, const Schedule& 
     checkOptions(options);
     if (schedule.burns.empty())
         throw Error("schedule has no burns: it must have 1 .. " + std::to_string(limits::maxBurns));
-    requireAbove("schedule.vinf", schedule.vinf, 0.0, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), "m/s");
+    requireInRange("schedule.vinf", schedule.vinf, 0.0, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), "m/s");
     for (const Burn& b : schedule.burns) {
         requireAbove("schedule burn time", b.burnTime, 0.0, 1.0e9, "s");
         requireAbove("schedule burn start mass fraction", b.startMassFraction, 0.0, 1.0);
