@@ -22,6 +22,7 @@
 #include <QDialogButtonBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -66,7 +67,8 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
     : QMainWindow(parent), m_options(options), m_model(new WorkbenchModel(this)), m_undo(new QUndoStack(this))
 {
     setObjectName(QStringLiteral("perigeeMainWindow"));
-    setWindowIcon(QIcon(QStringLiteral(":/perigee/perigee.svg")));
+    if (QFile::exists(QStringLiteral(":/perigee/perigee.svg")))
+        setWindowIcon(QIcon(QStringLiteral(":/perigee/perigee.svg")));
     buildUi();
     buildActions();
     connect(m_model, &WorkbenchModel::settingsChanged, this, &MainWindow::onSettingsChanged);
@@ -212,7 +214,7 @@ void MainWindow::buildActions()
     QAction* undoAct = m_undo->createUndoAction(this, tr("&Undo"));
     undoAct->setShortcut(QKeySequence::Undo);
     QAction* redoAct = m_undo->createRedoAction(this, tr("&Redo"));
-    redoAct->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::Key_Y)});
+    redoAct->setShortcut(QKeySequence::Redo);
     edit->addAction(undoAct);
     edit->addAction(redoAct);
     edit->addSeparator();

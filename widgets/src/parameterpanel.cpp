@@ -71,6 +71,8 @@ LinkedParameter::LinkedParameter(const QString& name, bool logarithmic, int deci
 
 void LinkedParameter::setRange(double minimum, double maximum)
 {
+    if (m_spin->minimum() == minimum && m_spin->maximum() == maximum)
+        return; // unchanged: leave the text (and a typing user's cursor) alone
     const QSignalBlocker a(m_spin);
     const QSignalBlocker b(m_slider);
     const double current = m_spin->value();
@@ -83,7 +85,9 @@ void LinkedParameter::setRange(double minimum, double maximum)
 
 void LinkedParameter::setSuffix(const QString& unit)
 {
-    m_spin->setSuffix(unit.isEmpty() ? QString() : QLatin1Char(' ') + unit);
+    const QString suffix = unit.isEmpty() ? QString() : QLatin1Char(' ') + unit;
+    if (m_spin->suffix() != suffix) // setSuffix rewrites the text, as setRange does
+        m_spin->setSuffix(suffix);
 }
 
 void LinkedParameter::setLabel(const QString& text) { m_label->setText(text); }
@@ -96,7 +100,11 @@ void LinkedParameter::setValue(double value)
         m_spin->setMinimum(value);
     if (value > m_spin->maximum())
         m_spin->setMaximum(value);
-    m_spin->setValue(value);
+    // Leave the text alone while it already says this value: rewriting it would move the
+    // cursor under a user who is typing.
+    const double step = std::pow(10.0, -m_spin->decimals());
+    if (std::fabs(m_spin->value() - value) > 0.5 * step)
+        m_spin->setValue(value);
     m_slider->setValue(toSlider(value));
 }
 

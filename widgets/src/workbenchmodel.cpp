@@ -309,6 +309,15 @@ void WorkbenchModel::onBackgroundFinished(QFutureWatcher<Background>* watcher, q
     emit busyChanged(false);
 }
 
+void WorkbenchModel::setBackgroundEnabled(bool enabled)
+{
+    m_backgroundEnabled = enabled;
+    if (!enabled) {
+        cancelBackground();
+        emit busyChanged(false);
+    }
+}
+
 bool WorkbenchModel::waitForBackground(int timeoutMs)
 {
     if (!m_backgroundEnabled)

@@ -82,7 +82,8 @@ public:
     // Delay before the heavy job starts after a change, so a dragged slider does not queue one
     // job per pixel.
     void setBackgroundDelay(int ms) { m_backgroundTimer.setInterval(ms); }
-    void setBackgroundEnabled(bool enabled) { m_backgroundEnabled = enabled; }
+    // Off: only the synchronous results (tests and benchmarks that want determinism).
+    void setBackgroundEnabled(bool enabled);
 
 signals:
     void settingsChanged();                 // one per change of settings()

@@ -1,0 +1,65 @@
+#pragma once
+
+// Shared by the GUI tests: a main window that neither reads nor writes the user's QSettings
+// and never asks questions, and the thesis's Figure 4.8 table.
+
+#include "perigee/constants.h"
+#include "perigee/widgets/mainwindow.h"
+
+#include <QFile>
+#include <QStringList>
+#include <QTest>
+
+#include <memory>
+#include <vector>
+
+namespace guitest {
+
+inline constexpr double kFoot = 0.3048; // m, exact (1959 agreement)
+
+inline std::unique_ptr<perigee::widgets::MainWindow> makeWindow(bool background = false)
+{
+    perigee::widgets::MainWindow::Options options;
+    options.useSettings = false;
+    options.confirmDiscard = false;
+    auto window = std::make_unique<perigee::widgets::MainWindow>(options);
+    window->model()->setBackgroundEnabled(background);
+    window->resize(1400, 900);
+    window->show();
+    if (!QTest::qWaitForWindowExposed(window.get()))
+        qWarning("window not exposed");
+    return window;
+}
+
+struct Figure48Row {
+    double lambdaFt, transferTimeH;
+    int k;
+    double impulseFps, burnTimeS, coastAxisMi, coastPeriodH;
+};
+
+// tests/data/figure-4.8.csv: Singleton Figure 4.8, the 5-burn schedule at V_inf = 5000 ft/s.
+inline std::vector<Figure48Row> figure48()
+{
+    std::vector<Figure48Row> rows;
+    QFile file(QStringLiteral(PERIGEE_TEST_DATA "/figure-4.8.csv"));
+    if (!file.open(QIODevice::ReadOnly))
+        return rows;
+    bool header = true;
+    while (!file.atEnd()) {
+        const QString line = QString::fromUtf8(file.readLine()).trimmed();
+        if (line.isEmpty() || line.startsWith(QLatin1Char('#')))
+            continue;
+        if (header) {
+            header = false;
+            continue;
+        }
+        const QStringList f = line.split(QLatin1Char(','));
+        if (f.size() < 7)
+            continue;
+        rows.push_back({f[0].toDouble(), f[1].toDouble(), f[2].toInt(), f[3].toDouble(), f[4].toDouble(),
+                        f[5].toDouble(), f[6].toDouble()});
+    }
+    return rows;
+}
+
+} // namespace guitest

@@ -1,0 +1,372 @@
+// The workbench driven like a user: sliders moved, values typed, modes and units switched, a
+// tradeoff curve clicked, undo and redo. What the plots hold is checked against the core's
+// answer for the same inputs and against Singleton's Figure 4.8.
+#include "gui_harness.h"
+
+#include "perigee/solver.h"
+#include "perigee/tradeoff.h"
+#include "perigee/widgets/familieschart.h"
+#include "perigee/widgets/orbitview.h"
+#include "perigee/widgets/parameterpanel.h"
+#include "perigee/widgets/schedulechart.h"
+#include "perigee/widgets/tradeoffchart.h"
+
+#include <qcustomplot.h>
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QRegularExpression>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QUndoStack>
+
+#include <cmath>
+
+using namespace perigee;
+using namespace perigee::widgets;
+using guitest::kFoot;
+
+namespace {
+void typeInto(QDoubleSpinBox* spin, const QString& text)
+{
+    spin->setFocus();
+    QTest::keyClick(spin, Qt::Key_A, Qt::ControlModifier);
+    QTest::keyClicks(spin, text);
+}
+
+void selectCombo(QComboBox* combo, int wanted)
+{
+    // Keyboard selection emits activated(), as a user's choice does.
+    combo->setFocus();
+    while (combo->currentIndex() < wanted)
+        QTest::keyClick(combo, Qt::Key_Down);
+    while (combo->currentIndex() > wanted)
+        QTest::keyClick(combo, Qt::Key_Up);
+}
+
+// The burn rectangles' x extents, which the schedule chart draws in display units.
+std::vector<std::pair<double, double>> burnExtents(const ScheduleChart* chart)
+{
+    std::vector<std::pair<double, double>> out;
+    for (int k = 0; k < chart->burnCount(0); ++k) {
+        const QCPItemRect* rect = chart->burnRect(0, k);
+        out.emplace_back(std::min(rect->topLeft->coords().x(), rect->bottomRight->coords().x()),
+                         std::max(rect->topLeft->coords().x(), rect->bottomRight->coords().x()));
+    }
+    return out;
+}
+
+void compareWithCore(const ScheduleChart* chart, const Schedule& core, double speedUnit)
+{
+    const auto extents = burnExtents(chart);
+    QCOMPARE(static_cast<int>(extents.size()), core.burnCount());
+    for (int k = 0; k < core.burnCount(); ++k) {
+        const Burn& b = core.burns[static_cast<std::size_t>(k)];
+        QVERIFY(std::fabs(extents[k].first - b.impulseBefore / speedUnit) < 1e-6 * core.totalImpulse);
+        QVERIFY(std::fabs(extents[k].second - (b.impulseBefore + b.impulse) / speedUnit) < 1e-6 * core.totalImpulse);
+    }
+}
+} // namespace
+
+class TestWorkbenchWindow : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void opensOnFigure48TimeOpenSchedule()
+    {
+        auto w = guitest::makeWindow();
+        const auto rows = guitest::figure48();
+        QVERIFY(!rows.empty());
+        const auto extents = burnExtents(w->scheduleChart());
+        QCOMPARE(static_cast<int>(extents.size()), 5);
+        int checked = 0;
+        for (const auto& row : rows) {
+            if (row.lambdaFt != 0.0)
+                continue;
+            // Figure 4.8 prints Delta-V_Ik to 4 figures: agree within 0.2 %.
+            const double width = extents[row.k - 1].second - extents[row.k - 1].first;
+            QVERIFY2(std::fabs(width - row.impulseFps) < 0.002 * row.impulseFps,
+                     qPrintable(QStringLiteral("burn %1: %2 vs %3 ft/s").arg(row.k).arg(width).arg(row.impulseFps)));
+            ++checked;
+        }
+        QCOMPARE(checked, 4);
+        QVERIFY(w->scheduleChart()->plot()->xAxis->label().contains(QStringLiteral("(ft/s)")));
+        QVERIFY(w->headlineLabel()->text().contains(QStringLiteral("22.9")));  // T_s = 22.98 h (Fig. 4.8)
+        QVERIFY(!w->problemLabel()->isVisible());
+        QVERIFY(!w->scheduleChart()->isStale());
+        QCOMPARE(w->orbitView()->coastCurves().size(), 4); // N - 1 coast ellipses
+    }
+
+    void typingIntoSpinBoxRecomputes()
+    {
+        auto w = guitest::makeWindow();
+        QSignalSpy changes(w->model(), &WorkbenchModel::settingsChanged);
+        typeInto(w->parameterPanel()->vinf()->spinBox(), QStringLiteral("6000"));
+        QVERIFY(changes.count() >= 1);
+        QCOMPARE(w->model()->settings().vinf, 6000.0 * kFoot);
+        const ScheduleResult core = solveForVinf(w->model()->settings().problem(), 6000.0 * kFoot, 5);
+        QVERIFY(core.ok());
+        compareWithCore(w->scheduleChart(), *core.schedule, kFoot);
+        QCOMPARE(w->parameterPanel()->vinf()->slider()->value() > 0, true);
+    }
+
+    void sliderRecomputesOnEveryStepAndMergesUndo()
+    {
+        auto w = guitest::makeWindow();
+        QSlider* slider = w->parameterPanel()->vinf()->slider();
+        QSignalSpy changes(w->model(), &WorkbenchModel::settingsChanged);
+        slider->setFocus();
+        for (int i = 0; i < 4; ++i)
+            QTest::keyClick(slider, Qt::Key_Right);
+        QCOMPARE(changes.count(), 4);                  // every step, not on release
+        QCOMPARE(w->undoStack()->count(), 1);          // one undo step for the drag
+        const double vinf = w->model()->settings().vinf;
+        QCOMPARE(w->parameterPanel()->vinf()->spinBox()->value(), std::round(vinf / kFoot * 10.0) / 10.0);
+        const ScheduleResult core = solveForVinf(w->model()->settings().problem(), vinf, 5);
+        QVERIFY(core.ok());
+        compareWithCore(w->scheduleChart(), *core.schedule, kFoot);
+        w->undoStack()->undo();
+        QCOMPARE(w->model()->settings().vinf, 5000.0 * kFoot);
+        QCOMPARE(w->parameterPanel()->vinf()->spinBox()->value(), 5000.0);
+    }
+
+    void unitsSwitchRelabelsEverything()
+    {
+        auto w = guitest::makeWindow();
+        QComboBox* units = w->parameterPanel()->unitsCombo();
+        selectCombo(units, units->findData(static_cast<int>(UnitSystem::SI)));
+        QCOMPARE(w->model()->settings().units, UnitSystem::SI);
+        QVERIFY(w->scheduleChart()->plot()->xAxis->label().contains(QStringLiteral("(m/s)")));
+        QVERIFY(w->tradeoffChart()->plot()->xAxis->label().contains(QStringLiteral("(m/s)")));
+        QVERIFY(w->tradeoffChart()->plot()->yAxis->label().contains(QStringLiteral("(h)")));
+        QVERIFY(w->orbitView()->plot()->xAxis->label().contains(QStringLiteral("(km)")));
+        QCOMPARE(w->parameterPanel()->vinf()->spinBox()->suffix(), QStringLiteral(" m/s"));
+        QCOMPARE(w->parameterPanel()->vinf()->spinBox()->value(), 1524.0); // 5000 ft/s = 1524 m/s exactly
+        QCOMPARE(w->parameterPanel()->altitude()->spinBox()->suffix(), QStringLiteral(" km"));
+        const ScheduleResult core = solveForVinf(w->model()->settings().problem(), 5000.0 * kFoot, 5);
+        compareWithCore(w->scheduleChart(), *core.schedule, 1.0);
+        QVERIFY(w->headlineLabel()->text().contains(QStringLiteral("m/s")));
+        QVERIFY(!w->headlineLabel()->text().contains(QStringLiteral("ft/s")));
+    }
+
+    void transferTimeModeSolvesLambda()
+    {
+        auto w = guitest::makeWindow();
+        QComboBox* mode = w->parameterPanel()->modeCombo();
+        selectCombo(mode, mode->findData(static_cast<int>(ScheduleMode::FixedTransferTime)));
+        QCOMPARE(w->model()->settings().mode, ScheduleMode::FixedTransferTime);
+        typeInto(w->parameterPanel()->transferTime()->spinBox(), QStringLiteral("27.02"));
+        QCOMPARE(w->model()->settings().transferTime, 27.02 * 3600.0);
+        const ScheduleResult core = solveForTransferTime(w->model()->settings().problem(), 5000.0 * kFoot, 5, 27.02 * 3600.0);
+        QVERIFY(core.ok());
+        const double lambdaFt = core.schedule->lambda / kFoot;
+        QVERIFY(std::fabs(w->parameterPanel()->lambda()->spinBox()->value() - lambdaFt) <= 0.5);
+        QVERIFY(w->parameterPanel()->lambda()->spinBox()->isReadOnly());
+        // Figure 4.8: T_s = 27.02 h is the lambda = -5000 ft schedule.
+        QVERIFY2(std::fabs(lambdaFt + 5000.0) < 100.0, qPrintable(QString::number(lambdaFt)));
+        QVERIFY(w->headlineLabel()->text().contains(QStringLiteral("solved lambda")));
+        compareWithCore(w->scheduleChart(), *core.schedule, kFoot);
+    }
+
+    void infeasibleInputsExplainAndDim()
+    {
+        auto w = guitest::makeWindow();
+        typeInto(w->parameterPanel()->burns()->spinBox(), QStringLiteral("2"));
+        QCOMPARE(w->model()->settings().burns, 2);
+        // Two burns of ~5.5 km/s each last far longer than Tb_max = 837.6 s (Table 3.1: N >= 4).
+        QVERIFY(w->problemLabel()->isVisibleTo(w.get()));
+        const QString text = w->problemLabel()->text();
+        QVERIFY2(text.contains(QStringLiteral("short-burn")) && text.contains(QStringLiteral("over")), qPrintable(text));
+        QVERIFY(!text.contains(QStringLiteral("nan"), Qt::CaseInsensitive));
+        QVERIFY(w->scheduleChart()->isStale());
+        QVERIFY(w->orbitView()->isStale());
+        QCOMPARE(w->scheduleChart()->burnCount(0), 5); // the last valid schedule stays visible
+        QVERIFY(!w->headlineLabel()->text().contains(QStringLiteral("nan"), Qt::CaseInsensitive));
+
+        typeInto(w->parameterPanel()->burns()->spinBox(), QStringLiteral("6"));
+        QVERIFY(!w->scheduleChart()->isStale());
+        QCOMPARE(w->scheduleChart()->burnCount(0), 6);
+        QVERIFY(!w->problemLabel()->isVisibleTo(w.get()));
+    }
+
+    void unreachableInputsNeverShowNaN_data()
+    {
+        QTest::addColumn<double>("vinfFps");
+        QTest::addColumn<double>("thrustToWeight");
+        QTest::addColumn<int>("burns");
+        QTest::newRow("fast departure") << 49000.0 << 0.1 << 5;
+        QTest::newRow("weak engine") << 5000.0 << 0.001 << 40;
+        QTest::newRow("parabolic") << 0.0 << 0.1 << 5;
+        QTest::newRow("strong engine one burn") << 5000.0 << 10.0 << 1;
+    }
+    void unreachableInputsNeverShowNaN()
+    {
+        QFETCH(double, vinfFps);
+        QFETCH(double, thrustToWeight);
+        QFETCH(int, burns);
+        // "nan" or "inf" as a word (not V_inf).
+        static const QRegularExpression notANumber(QStringLiteral("(?<![_A-Za-z])(nan|inf)(?![A-Za-z])"),
+                                                   QRegularExpression::CaseInsensitiveOption);
+        auto w = guitest::makeWindow();
+        WorkbenchSettings s = w->model()->settings();
+        s.vinf = vinfFps * kFoot;
+        s.thrustToWeight = thrustToWeight;
+        s.burns = burns;
+        w->applySettings(s, -1, QStringLiteral("test"));
+        const ScheduleResult core = solveForVinf(s.problem(), s.vinf, burns);
+        QCOMPARE(w->model()->results().scheduleOk, core.ok());
+        QCOMPARE(w->scheduleChart()->isStale(), !core.ok());
+        for (const QString& text : {w->headlineLabel()->text(), w->problemLabel()->text(), w->parameterPanel()->burnsInfo()->text()})
+            QVERIFY2(!text.contains(notANumber), qPrintable(text));
+        if (!core.ok())
+            QVERIFY(!w->problemLabel()->text().isEmpty());
+    }
+
+    void clickingTradeoffCurveSelectsItsBurns()
+    {
+        auto w = guitest::makeWindow();
+        TradeoffChart* chart = w->tradeoffChart();
+        QCustomPlot* plot = chart->plot();
+        plot->replot();
+        // A point of the 7-burn curve, from the core's family for the same inputs.
+        const WorkbenchResults& r = w->model()->results();
+        const TradeoffFamily core = traceTradeoff(r.problem, r.settings.vinf, r.tradeoffMinBurns, r.tradeoffMaxBurns,
+                                                  WorkbenchModel::coarseTradeoffPoints);
+        const TradeoffCurve* curve = nullptr;
+        for (const auto& c : core.curves)
+            if (c.burns == 7)
+                curve = &c;
+        QVERIFY(curve && curve->points.size() > 4);
+        const TradeoffPoint& p = curve->points[curve->points.size() / 2];
+        const QPoint pixel(static_cast<int>(std::lround(plot->xAxis->coordToPixel(p.gravityLoss / kFoot))),
+                           static_cast<int>(std::lround(plot->yAxis->coordToPixel(p.transferTime / 3600.0))));
+        QTest::mouseClick(plot, Qt::LeftButton, Qt::NoModifier, pixel);
+        QCOMPARE(w->model()->settings().burns, 7);
+        QVERIFY(std::fabs(w->model()->results().schedule.schedule->transferTime - p.transferTime) < 0.05 * p.transferTime);
+        QCOMPARE(w->parameterPanel()->burns()->spinBox()->value(), 7.0);
+    }
+
+    void undoAndRedoParameterChanges()
+    {
+        auto w = guitest::makeWindow();
+        const WorkbenchSettings start = w->model()->settings();
+        typeInto(w->parameterPanel()->burns()->spinBox(), QStringLiteral("7"));
+        typeInto(w->parameterPanel()->thrustToWeight()->spinBox(), QStringLiteral("0.2"));
+        QCOMPARE(w->model()->settings().thrustToWeight, 0.2);
+        QCOMPARE(w->undoStack()->count(), 2);
+        QVERIFY(w->isModified());
+        QVERIFY(w->isWindowModified());
+        w->scheduleChart()->setFocus(); // a spin box with focus would take Ctrl+Z for its own text
+        QTest::keySequence(w.get(), QKeySequence::Undo);
+        QCOMPARE(w->model()->settings().thrustToWeight, start.thrustToWeight);
+        QCOMPARE(w->model()->settings().burns, 7);
+        QCOMPARE(w->parameterPanel()->thrustToWeight()->spinBox()->value(), 0.1);
+        w->undoStack()->undo();
+        QVERIFY(w->model()->settings() == start);
+        QCOMPARE(w->scheduleChart()->burnCount(0), 5);
+        QVERIFY(!w->isModified());
+        QTest::keySequence(w.get(), QKeySequence::Redo);
+        QCOMPARE(w->model()->settings().burns, 7);
+        QCOMPARE(w->scheduleChart()->burnCount(0), 7);
+    }
+
+    void failedOpenChangesNothing()
+    {
+        auto w = guitest::makeWindow();
+        typeInto(w->parameterPanel()->burns()->spinBox(), QStringLiteral("6"));
+        const WorkbenchSettings before = w->model()->settings();
+        const int steps = w->undoStack()->count();
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("broken.perigee"));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(io::sessionToJson(io::appendixBSettings()).left(40));
+        file.close();
+        QVERIFY(!w->openSession(path).isEmpty());
+        QVERIFY(!w->openSession(dir.filePath(QStringLiteral("missing.perigee"))).isEmpty());
+        QVERIFY(w->model()->settings() == before);
+        QCOMPARE(w->undoStack()->count(), steps);
+        QVERIFY(w->currentFile().isEmpty());
+    }
+
+    void sessionSaveAndOpenRestoresTheWorkbench()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("s.perigee"));
+        WorkbenchSettings saved;
+        {
+            auto w = guitest::makeWindow();
+            typeInto(w->parameterPanel()->burns()->spinBox(), QStringLiteral("8"));
+            typeInto(w->parameterPanel()->specificImpulse()->spinBox(), QStringLiteral("900"));
+            QVERIFY(w->saveSession(path).isEmpty());
+            QVERIFY(!w->isModified());
+            saved = w->model()->settings();
+        }
+        auto w = guitest::makeWindow();
+        QVERIFY(w->openSession(path).isEmpty());
+        QVERIFY(w->model()->settings() == saved);
+        QCOMPARE(w->scheduleChart()->burnCount(0), 8);
+        QCOMPARE(w->parameterPanel()->specificImpulse()->spinBox()->value(), 900.0);
+        QVERIFY(w->recentFiles().contains(QFileInfo(path).absoluteFilePath()));
+        QVERIFY(w->windowTitle().contains(QStringLiteral("s.perigee")));
+    }
+
+    void corruptStoredSettingsAreIgnored()
+    {
+        {
+            QSettings settings;
+            settings.setValue(QStringLiteral("window/geometry"), QByteArray("garbage"));
+            settings.setValue(QStringLiteral("window/state"), QByteArray("\x01\x02\x03", 3));
+            settings.setValue(QStringLiteral("session/last"), QByteArray("{\"format\": \"perigee-session\", \"version\": 1, \"burns\": "));
+            settings.setValue(QStringLiteral("session/recent"), 42);
+        }
+        QTest::ignoreMessage(QtWarningMsg, QRegularExpression(QStringLiteral("ignoring the stored window geometry")));
+        QTest::ignoreMessage(QtWarningMsg, QRegularExpression(QStringLiteral("ignoring the stored window layout")));
+        QTest::ignoreMessage(QtWarningMsg, QRegularExpression(QStringLiteral("ignoring the stored last session")));
+        MainWindow w; // reads QSettings
+        w.model()->setBackgroundEnabled(false);
+        QVERIFY(w.model()->settings() == io::appendixBSettings());
+        QCOMPARE(w.scheduleChart()->burnCount(0), 5);
+        QSettings().clear();
+    }
+
+    void storedLastSessionIsRestored()
+    {
+        WorkbenchSettings s = io::appendixBSettings();
+        s.burns = 9;
+        QSettings().setValue(QStringLiteral("session/last"), io::sessionToJson(s));
+        MainWindow w;
+        w.model()->setBackgroundEnabled(false);
+        QCOMPARE(w.model()->settings().burns, 9);
+        QSettings().clear();
+    }
+
+    void backgroundResultsArriveForTheLatestInputsOnly()
+    {
+        auto w = guitest::makeWindow(true);
+        w->model()->setBackgroundDelay(0);
+        QSignalSpy delivered(w->model(), &WorkbenchModel::backgroundResultsChanged);
+        // Several changes in a row: only the last may deliver.
+        for (const char* n : {"6", "7", "8"})
+            typeInto(w->parameterPanel()->burns()->spinBox(), QString::fromLatin1(n));
+        QVERIFY(w->model()->waitForBackground(120000));
+        QVERIFY(delivered.count() >= 1);
+        const WorkbenchResults& r = w->model()->results();
+        QCOMPARE(r.settings.burns, 8);
+        QVERIFY(r.verificationDone);
+        QCOMPARE(static_cast<int>(r.verification.size()), 3);
+        QVERIFY(r.tradeoffFine);
+        for (const auto& v : r.verification)
+            if (v.ok())
+                QCOMPARE(static_cast<int>(v.burns.size()), 8);
+        QVERIFY(!w->orbitView()->burnArcCurves().isEmpty());
+    }
+};
+
+QTEST_MAIN(TestWorkbenchWindow)
+#include "test_workbench_window.moc"
