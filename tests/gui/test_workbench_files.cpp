@@ -1,0 +1,198 @@
+// Exports from the workbench: every figure in every format is a valid file, the schedule CSV
+// and JSON are byte-identical to what perigee-cli prints for the same inputs, the clipboard
+// holds the tab-separated table, and a failed export leaves the old file alone.
+#include "gui_harness.h"
+
+#include "cli.h"
+#include "perigee/io/report.h"
+#include "perigee/solver.h"
+#include "perigee/widgets/application.h"
+
+#include <QApplication>
+#include <QClipboard>
+#include <QDir>
+#include <QFile>
+#include <QImage>
+#include <QStandardPaths>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QXmlStreamReader>
+
+#include <set>
+
+using namespace perigee;
+using namespace perigee::widgets;
+
+namespace {
+QByteArray readAll(const QString& path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+int distinctColours(const QImage& image)
+{
+    std::set<QRgb> colours;
+    for (int y = 0; y < image.height(); y += 4)
+        for (int x = 0; x < image.width(); x += 4)
+            colours.insert(image.pixel(x, y));
+    return static_cast<int>(colours.size());
+}
+
+QString runCliText(const QStringList& args)
+{
+    QString out, err;
+    QTextStream o(&out), e(&err);
+    const int code = perigee::cli::runCli(args, o, e);
+    o.flush();
+    if (code != 0)
+        qWarning("perigee-cli failed (%d): %s", code, qPrintable(err));
+    return out;
+}
+} // namespace
+
+class TestWorkbenchFiles : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void everyFigureInEveryFormat()
+    {
+        auto w = guitest::makeWindow(true);
+        QVERIFY(w->model()->waitForBackground(120000));
+        QTemporaryDir dir;
+        const auto figures = w->figures();
+        QVERIFY(figures.size() >= 6);
+        for (const auto& [name, plot] : figures) {
+            Q_UNUSED(plot);
+            FigureExportOptions options;
+            options.width = 800;
+            options.height = 500;
+            options.resolution = 150.0;
+            const QString png = dir.filePath(name + QStringLiteral(".png"));
+            QVERIFY2(w->exportFigureTo(name, png, FigureFormat::Png, options).isEmpty(), qPrintable(name));
+            QImage image;
+            QVERIFY2(image.load(png), qPrintable(png));
+            QCOMPARE(image.width(), 800 * 150 / 96); // PNG: width * dpi / 96 px
+            QVERIFY2(distinctColours(image) > 3, qPrintable(name + QStringLiteral(" is blank")));
+
+            const QString pdf = dir.filePath(name + QStringLiteral(".pdf"));
+            QVERIFY2(w->exportFigureTo(name, pdf, FigureFormat::Pdf, options).isEmpty(), qPrintable(name));
+            QVERIFY(readAll(pdf).startsWith("%PDF"));
+
+            const QString svg = dir.filePath(name + QStringLiteral(".svg"));
+            QVERIFY2(w->exportFigureTo(name, svg, FigureFormat::Svg, options).isEmpty(), qPrintable(name));
+            QXmlStreamReader xml(readAll(svg));
+            bool sawSvg = false;
+            while (!xml.atEnd())
+                if (xml.readNext() == QXmlStreamReader::StartElement && xml.name() == QLatin1String("svg"))
+                    sawSvg = true;
+            QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
+            QVERIFY(sawSvg);
+        }
+        QVERIFY(!w->exportFigureTo(QStringLiteral("no-such-figure"), dir.filePath(QStringLiteral("x.png")), FigureFormat::Png).isEmpty());
+    }
+
+    void scheduleExportsEqualTheCli_data()
+    {
+        QTest::addColumn<QString>("units");
+        QTest::addColumn<int>("burns");
+        QTest::newRow("thesis N=5") << QStringLiteral("thesis") << 5;
+        QTest::newRow("si N=7") << QStringLiteral("si") << 7;
+    }
+    void scheduleExportsEqualTheCli()
+    {
+        QFETCH(QString, units);
+        QFETCH(int, burns);
+        auto w = guitest::makeWindow();
+        WorkbenchSettings s = w->model()->settings();
+        s.units = units == QLatin1String("si") ? UnitSystem::SI : UnitSystem::Thesis;
+        s.burns = burns;
+        w->applySettings(s, -1, QStringLiteral("test"));
+        const QString vinf = units == QLatin1String("si") ? QStringLiteral("1524") : QStringLiteral("5000");
+        QTemporaryDir dir;
+        for (const auto& [format, name] : {std::pair{io::ReportFormat::Csv, "csv"}, std::pair{io::ReportFormat::Json, "json"}}) {
+            const QString path = dir.filePath(QStringLiteral("schedule.") + QLatin1String(name));
+            QVERIFY(w->exportSchedule(path, format).isEmpty());
+            const QString expected = runCliText({QStringLiteral("--units"), units, QStringLiteral("--format"), QLatin1String(name),
+                                          QStringLiteral("schedule"), QStringLiteral("--vinf"), vinf, QStringLiteral("--burns"),
+                                          QString::number(burns)});
+            QVERIFY(!expected.isEmpty());
+            QCOMPARE(QString::fromUtf8(readAll(path)), expected);
+        }
+    }
+
+    void clipboardHoldsTheTabSeparatedTable()
+    {
+        auto w = guitest::makeWindow();
+        w->copySchedule();
+        const QString text = QApplication::clipboard()->text();
+        const ScheduleResult core = solveForVinf(w->model()->settings().problem(), w->model()->settings().vinf, 5);
+        QCOMPARE(text, QString::fromUtf8(io::scheduleTsvText(w->model()->settings().problem(), *core.schedule, UnitSystem::Thesis)));
+        const QStringList lines = text.trimmed().split(QLatin1Char('\n'));
+        QCOMPARE(lines.size(), 1 + 5); // header and one row per burn
+        QVERIFY(lines.first().contains(QLatin1Char('\t')));
+        QCOMPARE(w->scheduleTable()->rowCount(), 5);
+    }
+
+    void failedExportKeepsTheOldFile()
+    {
+        auto w = guitest::makeWindow();
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("old.csv"));
+        {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("precious\n");
+        }
+        QVERIFY(!w->exportSchedule(dir.path(), io::ReportFormat::Csv).isEmpty());                       // a directory
+        QVERIFY(!w->exportSchedule(dir.filePath(QStringLiteral("no/dir/x.csv")), io::ReportFormat::Csv).isEmpty());
+        QVERIFY(!w->exportFigureTo(QStringLiteral("schedule"), dir.path(), FigureFormat::Png).isEmpty());
+        QCOMPARE(readAll(path), QByteArray("precious\n"));
+        // Infeasible inputs: nothing to export, and the file is untouched.
+        WorkbenchSettings s = w->model()->settings();
+        s.burns = 2;
+        w->applySettings(s, -1, QStringLiteral("test"));
+        QVERIFY(!w->exportSchedule(path, io::ReportFormat::Csv).isEmpty());
+        QCOMPARE(readAll(path), QByteArray("precious\n"));
+    }
+
+    void exportAllWritesEveryFigureAndTheSchedule()
+    {
+        auto w = guitest::makeWindow(true);
+        QTemporaryDir dir;
+        QVERIFY(w->exportAll(dir.path()).isEmpty());
+        for (const auto& fig : w->figures()) {
+            QImage image;
+            QVERIFY2(image.load(dir.filePath(fig.first + QStringLiteral(".png"))), qPrintable(fig.first));
+            QVERIFY(readAll(dir.filePath(fig.first + QStringLiteral(".pdf"))).startsWith("%PDF"));
+        }
+        QVERIFY(!readAll(dir.filePath(QStringLiteral("schedule.csv"))).isEmpty());
+        QVERIFY(readAll(dir.filePath(QStringLiteral("schedule.json"))).startsWith("{"));
+    }
+
+    void screenshotRendersTheWindow()
+    {
+        auto w = guitest::makeWindow(true);
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("shot.png"));
+        QVERIFY(renderScreenshot(*w, path, QSize(1280, 800)).isEmpty());
+        QImage image;
+        QVERIFY(image.load(path));
+        QCOMPARE(image.size(), QSize(1280, 800));
+        QVERIFY(distinctColours(image) > 20);
+    }
+
+    void sizeOption()
+    {
+        QCOMPARE(parseSize(QStringLiteral("1600x1000")), QSize(1600, 1000));
+        QCOMPARE(parseSize(QStringLiteral("800X600")), QSize(800, 600));
+        QVERIFY(!parseSize(QStringLiteral("10x10")).isValid());
+        QVERIFY(!parseSize(QStringLiteral("99999x100")).isValid());
+        QVERIFY(!parseSize(QStringLiteral("wide")).isValid());
+        QVERIFY(!parseSize(QString()).isValid());
+    }
+};
+
+QTEST_MAIN(TestWorkbenchFiles)
+#include "test_workbench_files.moc"
