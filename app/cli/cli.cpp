@@ -44,15 +44,18 @@ public:
 };
 
 // CLI ranges not already fixed by core's perigee::limits (SI).
-constexpr double kMaxLambda = 1.0e9;          // m: |lambda|; the thesis's values are ~1e4 ft
-constexpr double kMaxTransferTimeHours = 1.0e5;
 constexpr int kMaxPoints = 10000;
 constexpr int kDefaultPoints = 100;
 constexpr double kMinTolerance = 1.0e-14;
 constexpr double kMaxTolerance = 1.0e-3;
-constexpr double kMaxCoppsSpeed = 1.0e6;      // m/s, |Vg|
+// Copps inputs: inside the ranges CoppsInput::validate() enforces (copps.cpp keeps them
+// private), so the message names the CLI option and its unit.
+constexpr double kMinCoppsSpeed = 1.0e-6;       // m/s, |Vg|
+constexpr double kMaxCoppsSpeed = 1.0e6;        // m/s, |Vg|
 constexpr double kMaxCoppsAcceleration = 1.0e4; // m/s^2, |b| and a_T
-constexpr double kMaxTau = 1.0e7;             // s
+constexpr double kMinCoppsAcceleration = 1.0e-9; // m/s^2, a_T
+constexpr double kMinTau = 1.0e-6;              // s
+constexpr double kMaxTau = 1.0e7;               // s
 constexpr int kDefaultBestMaxBurns = 40;      // bestForTransferTime's default range 1..40
 
 QString num(double value) { return QString::number(value, 'g', 6); }
@@ -435,12 +438,13 @@ int parseBurns(const Context& context, const QString& command)
 double parseTransferTime(const Context& context)
 {
     return parseQuantity(context, "transfer-time", QStringLiteral("the transfer time T_s"), Quantity::Hours, 0.0,
-                         kMaxTransferTimeHours * constants::hour, true);
+                         limits::maxTransferTime, true);
 }
 
 double parseLambda(const Context& context)
 {
-    return parseQuantity(context, "lambda", QStringLiteral("lambda"), Quantity::Lambda, -kMaxLambda, kMaxLambda);
+    return parseQuantity(context, "lambda", QStringLiteral("lambda"), Quantity::Lambda, -limits::maxLambdaMagnitude,
+                         limits::maxLambdaMagnitude);
 }
 
 // ---- output ---------------------------------------------------------------------------------
@@ -676,18 +680,18 @@ int runTgo(const Context& context, QTextStream& out, QTextStream& err)
     CoppsInput input;
     input.velocityToBeGained = parseVector(context, "vg", QStringLiteral("the velocity to be gained Vg"), Quantity::Speed);
     const double vgNorm = input.velocityToBeGained.norm();
-    if (vgNorm <= 0.0 || vgNorm > kMaxCoppsSpeed)
-        throw UsageError(QStringLiteral("--vg %1 is out of range: |Vg| must be in (0, %2] %3")
-                             .arg(context.text("vg"), num(kMaxCoppsSpeed / unitFactor(context.units, Quantity::Speed)),
-                                  context.unit(Quantity::Speed)));
+    if (vgNorm < kMinCoppsSpeed || vgNorm > kMaxCoppsSpeed)
+        throw UsageError(QStringLiteral("--vg %1 is out of range: |Vg| must be in [%2, %3] %4")
+                             .arg(context.text("vg"), num(kMinCoppsSpeed / unitFactor(context.units, Quantity::Speed)),
+                                  num(kMaxCoppsSpeed / unitFactor(context.units, Quantity::Speed)), context.unit(Quantity::Speed)));
     input.bVector = parseVector(context, "b", QStringLiteral("the b vector"), Quantity::Acceleration);
     if (input.bVector.norm() > kMaxCoppsAcceleration)
         throw UsageError(QStringLiteral("--b %1 is out of range: |b| must be in [0, %2] %3")
                              .arg(context.text("b"), num(kMaxCoppsAcceleration / unitFactor(context.units, Quantity::Acceleration)),
                                   context.unit(Quantity::Acceleration)));
-    input.massTimeConstant = parseQuantity(context, "tau", QStringLiteral("the mass time constant tau"), Quantity::Time, 0.0, kMaxTau, true);
-    input.thrustAcceleration = parseQuantity(context, "at", QStringLiteral("the thrust acceleration a_T"), Quantity::Acceleration, 0.0,
-                                             kMaxCoppsAcceleration, true);
+    input.massTimeConstant = parseQuantity(context, "tau", QStringLiteral("the mass time constant tau"), Quantity::Time, kMinTau, kMaxTau);
+    input.thrustAcceleration = parseQuantity(context, "at", QStringLiteral("the thrust acceleration a_T"), Quantity::Acceleration,
+                                             kMinCoppsAcceleration, kMaxCoppsAcceleration);
     const bool wantMeter = context.has("meter");
     if (wantMeter && context.text("meter").isEmpty())
         throw UsageError(QStringLiteral("--meter needs a file name"));
