@@ -1,0 +1,1 @@
+perigee_add_bench(perigee-bench-gui SOURCES bench_gui.cpp LIBS perigee::widgets)

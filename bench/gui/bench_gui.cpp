@@ -1,0 +1,66 @@
+// Slider change to replotted: one V_inf slider step of the real main window, offscreen, until
+// the schedule, orbit and tradeoff plots have all finished their replot. Includes the
+// synchronous model work (schedule, N ranges, coarse tradeoff family). Target: < 16 ms.
+#include "perigee/widgets/mainwindow.h"
+#include "perigee/widgets/orbitview.h"
+#include "perigee/widgets/parameterpanel.h"
+#include "perigee/widgets/schedulechart.h"
+#include "perigee/widgets/tradeoffchart.h"
+
+#include <qcustomplot.h>
+
+#include <QApplication>
+#include <QSlider>
+#include <QTest>
+
+using namespace perigee::widgets;
+
+class BenchWorkbench : public QObject {
+    Q_OBJECT
+private slots:
+    void sliderChangeToReplotted()
+    {
+        MainWindow::Options options;
+        options.useSettings = false;
+        options.confirmDiscard = false;
+        MainWindow window(options);
+        window.model()->setBackgroundEnabled(false); // the heavy job runs on another thread anyway
+        window.resize(1600, 1000);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QCustomPlot* plots[] = {window.scheduleChart()->plot(), window.orbitView()->plot(), window.tradeoffChart()->plot()};
+        int replotted = 0;
+        for (QCustomPlot* p : plots)
+            connect(p, &QCustomPlot::afterReplot, this, [&replotted] { ++replotted; });
+        QSlider* slider = window.parameterPanel()->vinf()->slider();
+        const int base = slider->value();
+        int step = 0;
+        QBENCHMARK {
+            replotted = 0;
+            // Alternate between neighbouring positions so every iteration is a real change.
+            slider->setValue(base + 1 + (step++ % 40));
+            while (replotted < 3)
+                QCoreApplication::processEvents(QEventLoop::AllEvents);
+        }
+        // Where the time goes: QCustomPlot's own average replot time per plot.
+        qInfo("replot ms: schedule %.1f, orbit %.1f, tradeoff %.1f", plots[0]->replotTime(true), plots[1]->replotTime(true),
+              plots[2]->replotTime(true));
+    }
+
+    // The synchronous model part alone (no widgets): what the 16 ms has to include.
+    void modelRecompute()
+    {
+        WorkbenchModel model;
+        model.setBackgroundEnabled(false);
+        WorkbenchSettings s = model.settings();
+        const double base = s.vinf;
+        int step = 0;
+        QBENCHMARK {
+            s.vinf = base + 1.0 + (step++ % 40);
+            model.setSettings(s);
+        }
+    }
+};
+
+QTEST_MAIN(BenchWorkbench)
+#include "bench_gui.moc"
