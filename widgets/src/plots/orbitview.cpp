@@ -212,7 +212,7 @@ void OrbitView::rebuild()
         {
             double sw = 0.0, stw = 0.0;
             double tc = 0.0;
-            for (std::size_t i = 1; i < m_samples.size() && m_samples[i - 1].thrusting; ++i) {
+            for (std::size_t i = 1; i < m_samples.size() && m_samples[i - 1].thrusting && m_samples[i].thrusting; ++i) {
                 const TrajectorySample& a = m_samples[i - 1];
                 const TrajectorySample& b = m_samples[i];
                 const double dt = b.time - a.time;
