@@ -179,7 +179,7 @@ void MainWindow::buildUi()
     m_progress->setTextVisible(true);
     m_progress->setVisible(false);
     statusBar()->addPermanentWidget(m_progress);
-    resize(1400, 900);
+    resize(1600, 1000);
 }
 
 void MainWindow::buildActions()
