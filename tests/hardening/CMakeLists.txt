@@ -24,3 +24,6 @@ perigee_add_test(test_property_verify SOURCES test_property_verify.cpp random_ca
 target_include_directories(test_property_verify PRIVATE ${fuzz_dir})
 perigee_add_test(test_hardening_regressions SOURCES test_regressions.cpp ${fuzz_dir}/invariants.h LIBS perigee::core)
 target_include_directories(test_hardening_regressions PRIVATE ${fuzz_dir})
+if(PERIGEE_BUILD_GUI)
+  perigee_add_test(test_workbench_abuse SOURCES test_workbench_abuse.cpp LIBS perigee::widgets)
+endif()
