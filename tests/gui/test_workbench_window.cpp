@@ -13,7 +13,11 @@
 
 #include <qcustomplot.h>
 
+#include <QAbstractButton>
+#include <QApplication>
 #include <QComboBox>
+#include <QMessageBox>
+#include <QTimer>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QRegularExpression>
@@ -273,6 +277,37 @@ private slots:
         QTest::keySequence(w.get(), QKeySequence::Redo);
         QCOMPARE(w->model()->settings().burns, 7);
         QCOMPARE(w->scheduleChart()->burnCount(0), 7);
+    }
+
+    void quittingWithUnsavedChangesAsksFirst()
+    {
+        MainWindow::Options options;
+        options.useSettings = false;
+        options.confirmDiscard = true;
+        MainWindow w(options);
+        w.model()->setBackgroundEnabled(false);
+        w.show();
+        QVERIFY(w.close()); // nothing changed: closes without asking
+        w.show();
+        typeInto(w.parameterPanel()->burns()->spinBox(), QStringLiteral("6"));
+        QVERIFY(w.isModified());
+        int asked = 0;
+        auto answer = [&asked](QMessageBox::StandardButton button) {
+            QTimer::singleShot(0, [&asked, button] {
+                for (QWidget* top : QApplication::topLevelWidgets())
+                    if (auto* box = qobject_cast<QMessageBox*>(top); box && box->isVisible()) {
+                        ++asked;
+                        box->button(button)->click();
+                    }
+            });
+        };
+        answer(QMessageBox::Cancel);
+        QVERIFY(!w.close()); // cancelled: still open, changes kept
+        QCOMPARE(asked, 1);
+        QCOMPARE(w.model()->settings().burns, 6);
+        answer(QMessageBox::Discard);
+        QVERIFY(w.close());
+        QCOMPARE(asked, 2);
     }
 
     void failedOpenChangesNothing()
