@@ -8,6 +8,7 @@
 #include "perigee/copps.h"
 #include "perigee/error.h"
 #include "perigee/optimum.h"
+#include "perigee/propagation.h"
 #include "perigee/solver.h"
 
 #include <QtTest>
@@ -24,6 +25,7 @@ private slots:
     void timeFixedSchedules();
     void optimumSolutions_data();
     void optimumSolutions();
+    void verifyParabolicEscape();
     void coppsEstimates_data();
     void coppsEstimates();
 };
@@ -87,6 +89,28 @@ void TestHardeningRegressions::optimumSolutions()
         QVERIFY2(broken.empty(), broken.c_str());
 }
 
+// test_property_verify case 22: solveForVinf returns schedules for V_inf = 0 (parabolic
+// escape, inside its documented range [0, 10 VE]), but verifySchedule throws perigee::Error
+// "schedule.vinf = 0 m/s is out of range: it must be > 0". Expected: an integration to the
+// parabolic energy, or a Status with a reason; not a precondition error on a solver's output.
+void TestHardeningRegressions::verifyParabolicEscape()
+{
+    const EscapeProblem p{50923587920073896.0, 36840079.533672146, 0.48677298870179375, 1571.1680949843458};
+    const ScheduleResult r = solveForVinf(p, 0.0, 3);
+    QVERIFY(r.schedule);
+    QString error;
+    VerificationResult v;
+    try {
+        v = verifySchedule(p, *r.schedule);
+    } catch (const Error& e) {
+        error = QString::fromUtf8(e.what());
+    }
+    QEXPECT_FAIL("", "verifySchedule refuses the V_inf = 0 schedules that solveForVinf returns", Continue);
+    QVERIFY2(error.isEmpty(), qPrintable(error));
+    if (error.isEmpty())
+        QVERIFY2(checks::checkVerification(p, *r.schedule, v).empty(), checks::checkVerification(p, *r.schedule, v).c_str());
+}
+
 void TestHardeningRegressions::coppsEstimates_data()
 {
     QTest::addColumn<double>("vgz");
@@ -94,19 +118,19 @@ void TestHardeningRegressions::coppsEstimates_data()
     QTest::addColumn<double>("tau");
     QTest::addColumn<double>("accel");
     QTest::addColumn<QString>("openBug");
-    // fuzz_verify (fuzz/open/verify/copps-tiny-tau): tau = DBL_MIN passes validate(), then
+    // fuzz_verify (fuzz/regressions/verify/copps-tiny-tau): tau = DBL_MIN passes validate(), then
     // (K' - 1/tau)^2 overflows in estimateFromScalars (copps.cpp) and lambda_2 = -inf comes
     // back in a result. Expected: finite outputs, and "no burn" (the propellant is gone at once).
     QTest::newRow("tau = DBL_MIN") << 4375.0 << 0.0 << 2.2250738585072014e-308 << 1.0000002384186499
-                                   << QStringLiteral("copps: (K' - 1/tau)^2 overflows for tiny tau");
-    // fuzz_verify (fuzz/open/verify/copps-huge-b): |b| = 4e169 m/s^2 passes validate() (finite),
+                                   << QString() /* fixed in 953f740: validate() bounds every input */;
+    // fuzz_verify (fuzz/regressions/verify/copps-huge-b): |b| = 4e169 m/s^2 passes validate() (finite),
     // then |b x V_g|^2 overflows to inf in coefficients() and K'' = inf comes back.
     QTest::newRow("|b| = 4e169") << 900.00000049366668 << 3.9572873761675175e+169 << 9.9999999947697251
-                                 << 0.00010000000046918996 << QStringLiteral("copps: K''^2 overflows for huge b");
-    // fuzz_verify (fuzz/open/verify/copps-denormal-thrust): a_T = 6.8e-312 (denormal) passes
+                                 << 0.00010000000046918996 << QString() /* fixed in 953f740: validate() bounds every input */;
+    // fuzz_verify (fuzz/regressions/verify/copps-denormal-thrust): a_T = 6.8e-312 (denormal) passes
     // validate(), then rho = v_g/a_T = inf. (The meter and tau = DBL_MAX: same class.)
     QTest::newRow("a_T denormal") << 5000.0 << 0.0 << 1.7976931348623157e+308 << 6.7890602837195181e-312
-                                  << QStringLiteral("copps: v_g/a_T overflows for a denormal a_T");
+                                  << QString() /* fixed in 953f740: validate() bounds every input */;
 }
 
 void TestHardeningRegressions::coppsEstimates()
