@@ -14,6 +14,7 @@
 #include <QFile>
 #include <QImage>
 #include <QStandardPaths>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QXmlStreamReader>
@@ -132,7 +133,11 @@ private slots:
         const QStringList lines = text.trimmed().split(QLatin1Char('\n'));
         QCOMPARE(lines.size(), 1 + 5); // header and one row per burn
         QVERIFY(lines.first().contains(QLatin1Char('\t')));
+        auto* tabs = w->findChild<QTabWidget*>(QStringLiteral("plotTabs"));
+        QVERIFY(tabs);
+        tabs->setCurrentWidget(w->scheduleTable()); // the table fills when shown
         QCOMPARE(w->scheduleTable()->rowCount(), 5);
+        QCOMPARE(w->scheduleTable()->item(0, 1)->text(), QString::number(core.schedule->burns[0].impulse / 0.3048, 'f', 1));
     }
 
     void failedExportKeepsTheOldFile()

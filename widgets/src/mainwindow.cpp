@@ -147,6 +147,13 @@ void MainWindow::buildUi()
     m_table->verticalHeader()->setVisible(false);
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     m_tabs->addTab(m_table, tr("Schedule &table"));
+    connect(m_tabs, &QTabWidget::currentChanged, this, [this] {
+        if (m_tableDirty && m_tabs->currentWidget() == m_table) {
+            m_forceTable = true;
+            updateTable();
+            m_forceTable = false;
+        }
+    });
 
     auto* vertical = new QSplitter(Qt::Vertical);
     vertical->setObjectName(QStringLiteral("mainSplitter"));
@@ -310,8 +317,10 @@ void MainWindow::onResultsChanged()
     if (r.scheduleOk) {
         const Schedule& s = *r.schedule.schedule;
         m_scheduleChart->setSchedule(r.problem, s, units);
+        // The integrated arcs belong to the old inputs: drop them (they return from the worker).
+        if (!m_orbitView->burnArcCurves().isEmpty())
+            m_orbitView->setTrajectory({});
         m_orbitView->setGeometry(r.problem, s, units);
-        m_orbitView->setTrajectory({});
     }
     m_scheduleChart->setStale(!r.scheduleOk);
     m_orbitView->setStale(!r.scheduleOk);
@@ -367,6 +376,9 @@ void MainWindow::updateTable()
 {
     const auto& last = m_model->lastValid();
     m_table->setEnabled(m_model->results().scheduleOk);
+    m_tableDirty = !m_table->isVisible() && !m_forceTable;
+    if (m_tableDirty)
+        return; // filled when its tab is shown
     if (!last || !last->schedule.schedule)
         return;
     const Schedule& s = *last->schedule.schedule;

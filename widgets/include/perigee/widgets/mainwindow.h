@@ -122,6 +122,8 @@ private:
     QStringList m_recent;
     UnitSystem m_shownUnits = UnitSystem::Thesis;
     const void* m_shownFamilies = nullptr;
+    bool m_tableDirty = false;
+    bool m_forceTable = false;
 };
 
 } // namespace perigee::widgets
