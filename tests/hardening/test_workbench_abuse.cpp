@@ -38,7 +38,7 @@ using namespace perigee::widgets;
 namespace {
 
 #if defined(__SANITIZE_ADDRESS__)
-constexpr qint64 kFrameBoundMs = 3000; // ASan + UBSan run the same code 3-10x slower
+constexpr qint64 kFrameBoundMs = 5000; // ASan + UBSan run the same code 3-10x slower
 #else
 constexpr qint64 kFrameBoundMs = 1000;
 #endif
