@@ -13,7 +13,12 @@ endfunction()
 
 file(GLOB areas LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 list(SORT areas)
+# Areas that need the widgets library are skipped when the GUI is not built.
+set(gui_areas gui plots)
 foreach(area ${areas})
+  if(NOT PERIGEE_BUILD_GUI AND area IN_LIST gui_areas)
+    continue()
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

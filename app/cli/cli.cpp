@@ -182,7 +182,7 @@ const QList<Command>& commands()
           valueOption(QStringLiteral("steering"), QStringLiteral("Steering law: primer (default), tangent, inertial or all."),
                       QStringLiteral("LAW")),
           valueOption(QStringLiteral("tolerance"),
-                      QStringLiteral("Integrator relative tolerance, %1 to %2. Default 1e-10.").arg(num(kMinTolerance), num(kMaxTolerance)),
+                      QStringLiteral("Integrator relative tolerance, %1 to %2. Default %3.").arg(num(kMinTolerance), num(kMaxTolerance), num(PropagationOptions{}.relativeTolerance)),
                       QStringLiteral("X")),
           valueOption(QStringLiteral("trajectory"),
                       QStringLiteral("Write the sampled trajectory as CSV: steering, t, position, velocity, mass, "
