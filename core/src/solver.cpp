@@ -615,10 +615,13 @@ ScheduleResult solveForTransferTime(const EscapeProblem& problem, double vinf, i
     }
     double d1 = 0.0;
     bool found = false;
+    // The point that met T_s is kept: evaluating t.at(d1) again starts lambdaRoot from a warm
+    // guess that can miss the root, leaving an invalid point with lambda = 0.
+    CurvePoint root;
     if (flo < 50.0 && (flo <= 0.0) && fhi >= 0.0) {
         d1 = refineRoot(f, lo, hi, flo, fhi, t.evaluations, 44);
-        const CurvePoint p = t.at(d1);
-        found = p.valid && std::abs(p.summary.transferTime - transferTime) <= 1e-7 * transferTime;
+        root = t.at(d1);
+        found = root.valid && std::abs(root.summary.transferTime - transferTime) <= 1e-7 * transferTime;
     }
     out.iterations = t.evaluations;
     if (!found) {
@@ -635,8 +638,7 @@ ScheduleResult solveForTransferTime(const EscapeProblem& problem, double vinf, i
         }
         return out;
     }
-    const CurvePoint p = t.at(d1);
-    out.candidates.push_back(makeCandidate(problem, t.k, d1, p.lambda, burns));
+    out.candidates.push_back(makeCandidate(problem, t.k, d1, root.lambda, burns));
     choose(out);
     return out;
 }
