@@ -43,7 +43,7 @@ void TestHardeningRegressions::timeFixedSchedules_data()
     QTest::newRow("property case 566")
         << EscapeProblem{86856577520502704.0, 2684947.0400124174, 0.013637652695656402, 549.21054568998989}
         << 746.04551302871619 << 31 << 11315.563541923866
-        << QStringLiteral("solveForTransferTime returns a schedule that is not on the V_inf curve");
+        << QString(); // fixed: solveForTransferTime keeps the curve point that met T_s
 }
 
 void TestHardeningRegressions::timeFixedSchedules()
