@@ -46,9 +46,8 @@ void TestVerifyProperties::verificationsAreValid()
         const EscapeProblem p = gen.problem();
         const double vinf = gen.vinf(approximateLimits(p, 0.0).maxVinf, p.escapeSpeed());
         const int burns = gen.integer(1, 8);
-        // verifySchedule refuses schedule.vinf = 0 (a perigee::Error) although solveForVinf
-        // returns schedules for V_inf = 0: an open contract mismatch kept as a row of
-        // test_hardening_regressions; the exact-zero draws are left to that row.
+        // V_inf = 0 exactly (verifySchedule used to refuse it) is covered by the
+        // verifyParabolicEscape row of test_hardening_regressions.
         if (vinf == 0.0)
             continue;
         const ScheduleResult r = solveForVinf(p, vinf, burns);

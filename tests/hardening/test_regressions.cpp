@@ -93,6 +93,7 @@ void TestHardeningRegressions::optimumSolutions()
 // escape, inside its documented range [0, 10 VE]), but verifySchedule throws perigee::Error
 // "schedule.vinf = 0 m/s is out of range: it must be > 0". Expected: an integration to the
 // parabolic energy, or a Status with a reason; not a precondition error on a solver's output.
+// Fixed by the truth owner (verify accepts V_inf = 0).
 void TestHardeningRegressions::verifyParabolicEscape()
 {
     const EscapeProblem p{50923587920073896.0, 36840079.533672146, 0.48677298870179375, 1571.1680949843458};
@@ -105,7 +106,6 @@ void TestHardeningRegressions::verifyParabolicEscape()
     } catch (const Error& e) {
         error = QString::fromUtf8(e.what());
     }
-    QEXPECT_FAIL("", "verifySchedule refuses the V_inf = 0 schedules that solveForVinf returns", Continue);
     QVERIFY2(error.isEmpty(), qPrintable(error));
     if (error.isEmpty())
         QVERIFY2(checks::checkVerification(p, *r.schedule, v).empty(), checks::checkVerification(p, *r.schedule, v).c_str());
