@@ -4,6 +4,8 @@
 
 #include <QVBoxLayout>
 
+#include <functional>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -15,7 +17,9 @@ namespace {
 // Fixed margins make the axis rect's size known before layout, so equal aspect can be set in
 // beforeReplot for any viewport (widget resize, savePng/savePdf/toPainter at another size).
 const QMargins plotMargins(78, 12, 16, 48);
-constexpr int conicPoints = 721;
+constexpr int closedPoints = 241; // odd: E = pi (apogee) is a sample
+constexpr int openPoints = 241;
+constexpr int compactLegendWidth = 560; // px: narrower plots get short legend entries
 const double nan = std::numeric_limits<double>::quiet_NaN();
 
 QCPCurve* makeCurve(QCustomPlot* plot, const QPen& pen, const QString& name)
@@ -28,21 +32,53 @@ QCPCurve* makeCurve(QCustomPlot* plot, const QPen& pen, const QString& name)
 }
 
 // Conic with focus at the origin, perigee on +x: r = p / (1 + e cos(theta)), Singleton Fig. 1.1.
+// Closed orbits (e < 1) are sampled uniformly in eccentric anomaly E (x = a (cos E - e),
+// y = b sin E), which spaces points evenly along both ends of a long ellipse, so far fewer
+// points look as smooth as a dense sampling in true anomaly; the open branch in theta.
 void fillConic(QCPCurve* curve, double p, double e, double thetaFrom, double thetaTo, double scale)
 {
-    QVector<double> t(conicPoints), x(conicPoints), y(conicPoints);
-    for (int i = 0; i < conicPoints; ++i) {
-        const double theta = thetaFrom + (thetaTo - thetaFrom) * i / (conicPoints - 1);
-        const double r = p / (1.0 + e * std::cos(theta));
-        t[i] = i;
-        x[i] = r * std::cos(theta) / scale;
-        y[i] = r * std::sin(theta) / scale;
+    const bool closed = e < 1.0 && thetaTo - thetaFrom >= 2.0 * std::numbers::pi - 1e-12;
+    const int n = closed ? closedPoints : openPoints;
+    QVector<QCPCurveData> data(n);
+    const double a = closed ? p / (1.0 - e * e) : 0.0;
+    const double b = closed ? a * std::sqrt(1.0 - e * e) : 0.0;
+    for (int i = 0; i < n; ++i) {
+        const double u = thetaFrom + (thetaTo - thetaFrom) * i / (n - 1);
+        double x = 0.0, y = 0.0;
+        if (closed) {
+            x = a * (std::cos(u) - e);
+            y = b * std::sin(u);
+        } else {
+            const double r = p / (1.0 + e * std::cos(u));
+            x = r * std::cos(u);
+            y = r * std::sin(u);
+        }
+        data[i] = QCPCurveData(i, x / scale, y / scale);
     }
-    curve->setData(t, x, y, true);
+    curve->data()->set(data, true);
 }
+
+// QCustomPlot renders exports (savePng, savePdf, toPainter) through draw() at the export's
+// viewport without a replot, so beforeReplot never sees that size; this hook lets the orbit
+// view set the equal-aspect ranges for the export viewport and restore its own afterwards.
+class AspectPlot : public QCustomPlot {
+public:
+    using QCustomPlot::QCustomPlot;
+    std::function<void()> beforeDraw, afterDraw;
+
+protected:
+    void draw(QCPPainter* painter) override
+    {
+        if (beforeDraw)
+            beforeDraw();
+        QCustomPlot::draw(painter);
+        if (afterDraw)
+            afterDraw();
+    }
+};
 } // namespace
 
-OrbitView::OrbitView(QWidget* parent) : PlotBase(parent), m_plot(new QCustomPlot(this))
+OrbitView::OrbitView(QWidget* parent) : PlotBase(parent), m_plot(new AspectPlot(this))
 {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -54,8 +90,33 @@ OrbitView::OrbitView(QWidget* parent) : PlotBase(parent), m_plot(new QCustomPlot
     m_plot->axisRect()->setMargins(plotMargins);
     m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
     m_plot->legend->setVisible(true);
-    m_plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+    // The hyperbola leaves through the upper left and the coasts fill the left and the bottom:
+    // the upper right is the emptiest corner. A small font and a see-through fill keep the
+    // legend from hiding the orbits in a small pane.
+    m_plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+    QFont legendFont = plotstyle::baseFont();
+    legendFont.setPointSizeF(7.5);
+    m_plot->legend->setFont(legendFont);
+    m_plot->legend->setBrush(QColor(255, 255, 255, 170));
+    m_plot->legend->setIconSize(18, 9);
+    m_plot->legend->setRowSpacing(0);
+    m_plot->installEventFilter(this);
+    m_plot->legend->setMargins(QMargins(5, 3, 5, 3));
     connect(m_plot, &QCustomPlot::beforeReplot, this, &OrbitView::keepEqualAspect);
+    auto* aspect = static_cast<AspectPlot*>(m_plot);
+    aspect->beforeDraw = [this] {
+        m_savedX = m_plot->xAxis->range();
+        m_savedY = m_plot->yAxis->range();
+        m_savedLastX = m_lastX;
+        m_savedLastY = m_lastY;
+        keepEqualAspect();
+    };
+    aspect->afterDraw = [this] {
+        m_plot->xAxis->setRange(m_savedX);
+        m_plot->yAxis->setRange(m_savedY);
+        m_lastX = m_savedLastX;
+        m_lastY = m_savedLastY;
+    };
     rebuild();
 }
 
@@ -85,6 +146,15 @@ void OrbitView::clear()
     m_hasSchedule = false;
     m_samples.clear();
     refresh();
+}
+
+bool OrbitView::eventFilter(QObject* watched, QEvent* event)
+{
+    if (watched == m_plot && event->type() == QEvent::Resize && (m_plot->width() < compactLegendWidth) != m_compactLegend) {
+        m_reframe = false; // keep the user's view
+        refresh();
+    }
+    return PlotBase::eventFilter(watched, event);
 }
 
 void OrbitView::resetView()
@@ -153,8 +223,62 @@ void OrbitView::frameAll()
     m_lastY = m_plot->yAxis->range();
 }
 
+bool OrbitView::updateInPlace()
+{
+    // Same plottables as last time (a slider moved within one N): new data and names only.
+    if (!m_hasSchedule || !m_samples.empty() || !m_parking || !m_hyperbola || !m_arcs.isEmpty() || m_coastPath
+        || m_builtUnits != m_units || m_coasts.size() != static_cast<int>(m_schedule.coasts.size()))
+        return false;
+    fillOrbits();
+    if (m_reframe || m_box.isEmpty())
+        frameAll();
+    m_reframe = true;
+    return true;
+}
+
+void OrbitView::fillOrbits()
+{
+    const UnitSystem u = m_units;
+    const double scale = unitFactor(u, Quantity::Distance);
+    const double mu = m_problem.gravitationalParameter;
+    const double radius = m_problem.parkingRadius;
+    // A small pane gets short legend entries (the schedule chart prints each coast's a and T).
+    m_compactLegend = m_plot->width() < compactLegendWidth;
+    const bool full = !m_compactLegend;
+    m_parking->setName(full ? tr("Parking orbit, R = %1").arg(plotstyle::quantity(radius, u, Quantity::Distance, 0)) : tr("Parking orbit"));
+    fillConic(m_parking, radius, 0.0, 0.0, 2.0 * std::numbers::pi, scale);
+    const int coastCount = static_cast<int>(m_schedule.coasts.size());
+    for (int k = 0; k < coastCount; ++k) {
+        const Coast& c = m_schedule.coasts[static_cast<std::size_t>(k)];
+        // Perigee at R: e = 1 - R/a, p = a (1 - e^2).
+        const double e = 1.0 - radius / c.semiMajorAxis;
+        const double p = c.semiMajorAxis * (1.0 - e * e);
+        QCPCurve* curve = m_coasts[k];
+        curve->setName(full && coastCount <= 8 ? tr("Coast %1: a = %2, T = %3 h")
+                                             .arg(c.index)
+                                             .arg(plotstyle::quantity(c.semiMajorAxis, u, Quantity::Distance, 0),
+                                                  plotstyle::number(c.period / 3600.0, 2))
+                                       : tr("Coast %1").arg(c.index));
+        fillConic(curve, p, e, 0.0, 2.0 * std::numbers::pi, scale);
+    }
+    // Departure hyperbola (parabola at V_inf = 0) with perigee at R, drawn out to the
+    // largest apogee (or 3 R): e = 1 + R V_inf^2 / mu, p = R (1 + e).
+    const double vinf = std::max(m_schedule.vinf, 0.0);
+    const double e = 1.0 + radius * vinf * vinf / mu;
+    const double p = radius * (1.0 + e);
+    double reach = 3.0 * radius;
+    for (const Coast& c : m_schedule.coasts)
+        reach = std::max(reach, (2.0 * c.semiMajorAxis - radius) * 1.05); // apogee 2a - R
+    const double cosEnd = std::clamp((p / reach - 1.0) / e, -1.0, 1.0);
+    m_hyperbola->setName(full ? tr("Departure, V∞ = %1").arg(plotstyle::quantity(vinf, u, Quantity::Speed, 0)) : tr("Departure"));
+    fillConic(m_hyperbola, p, e, 0.0, std::acos(cosEnd), scale);
+}
+
 void OrbitView::rebuild()
 {
+    if (updateInPlace())
+        return;
+    m_builtUnits = m_units;
     m_plot->clearPlottables();
     m_parking = nullptr;
     m_hyperbola = nullptr;
@@ -167,42 +291,17 @@ void OrbitView::rebuild()
     m_plot->yAxis->setLabel(plotstyle::axisLabel(QStringLiteral("y"), u, Quantity::Distance));
 
     if (m_hasSchedule) {
-        const double mu = m_problem.gravitationalParameter;
-        const double radius = m_problem.parkingRadius;
-        m_parking = makeCurve(m_plot, QPen(QColor(60, 60, 60), 1.6),
-                              tr("Parking orbit, R = %1").arg(plotstyle::quantity(radius, u, Quantity::Distance, 0)));
-        fillConic(m_parking, radius, 0.0, 0.0, 2.0 * std::numbers::pi, scale);
+        m_parking = makeCurve(m_plot, QPen(QColor(60, 60, 60), 1.6), QString());
         m_parking->setBrush(QColor(230, 236, 245));
-
         const int coastCount = static_cast<int>(m_schedule.coasts.size());
         for (int k = 0; k < coastCount; ++k) {
-            const Coast& c = m_schedule.coasts[static_cast<std::size_t>(k)];
-            // Perigee at R: e = 1 - R/a, p = a (1 - e^2).
-            const double e = 1.0 - radius / c.semiMajorAxis;
-            const double p = c.semiMajorAxis * (1.0 - e * e);
-            const QString name = coastCount <= 8
-                ? tr("Coast %1: a = %2, T = %3 h").arg(c.index).arg(plotstyle::quantity(c.semiMajorAxis, u, Quantity::Distance, 0),
-                                                                      plotstyle::number(c.period / 3600.0, 2))
-                : tr("Coast %1").arg(c.index);
-            auto* curve = makeCurve(m_plot, QPen(plotstyle::seriesColor(k), 1.4), name);
-            fillConic(curve, p, e, 0.0, 2.0 * std::numbers::pi, scale);
+            auto* curve = makeCurve(m_plot, QPen(plotstyle::seriesColor(k), 1.4), QString());
             if (coastCount > 8 && k > 0 && k < coastCount - 1)
                 curve->removeFromLegend();
             m_coasts.append(curve);
         }
-
-        // Departure hyperbola (parabola at V_inf = 0) with perigee at R, drawn out to the
-        // largest apogee (or 3 R): e = 1 + R V_inf^2 / mu, p = R (1 + e).
-        const double vinf = std::max(m_schedule.vinf, 0.0);
-        const double e = 1.0 + radius * vinf * vinf / mu;
-        const double p = radius * (1.0 + e);
-        double reach = 3.0 * radius;
-        for (const Coast& c : m_schedule.coasts)
-            reach = std::max(reach, (2.0 * c.semiMajorAxis - radius) * 1.05); // apogee 2a - R
-        const double cosEnd = std::clamp((p / reach - 1.0) / e, -1.0, 1.0);
-        m_hyperbola = makeCurve(m_plot, QPen(QColor(0, 0, 0), 2.0, Qt::DashLine),
-                                tr("Departure, V∞ = %1").arg(plotstyle::quantity(vinf, u, Quantity::Speed, 0)));
-        fillConic(m_hyperbola, p, e, 0.0, std::acos(cosEnd), scale);
+        m_hyperbola = makeCurve(m_plot, QPen(QColor(0, 0, 0), 2.0, Qt::DashLine), QString());
+        fillOrbits();
     }
 
     if (!m_samples.empty()) {
@@ -249,7 +348,7 @@ void OrbitView::rebuild()
                 return;
             }
             ++burnNumber;
-            auto* arc = makeCurve(m_plot, QPen(QColor(214, 39, 40), 3.2), tr("Integrated burn arcs"));
+            auto* arc = makeCurve(m_plot, QPen(QColor(214, 39, 40), 3.2), m_compactLegend ? tr("Burn arcs") : tr("Integrated burn arcs"));
             arc->setData(at, ax, ay, true);
             if (burnNumber > 1)
                 arc->removeFromLegend();
@@ -271,7 +370,7 @@ void OrbitView::rebuild()
         }
         flushArc();
         if (ct.size() >= 2) {
-            m_coastPath = makeCurve(m_plot, QPen(QColor(120, 120, 120), 1.0, Qt::DotLine), tr("Integrated coasts"));
+            m_coastPath = makeCurve(m_plot, QPen(QColor(120, 120, 120), 1.0, Qt::DotLine), m_compactLegend ? tr("Coasts (integrated)") : tr("Integrated coasts"));
             m_coastPath->setData(ct, cx, cy, true);
         }
     }

@@ -51,10 +51,13 @@ public:
 
 protected:
     void rebuild() override;
+    bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
     void keepEqualAspect();
     void frameAll();
+    bool updateInPlace();
+    void fillOrbits();
 
     QCustomPlot* m_plot = nullptr;
     EscapeProblem m_problem;
@@ -68,6 +71,9 @@ private:
     QCPCurve* m_coastPath = nullptr;
     QRectF m_box;                  // the region that must stay visible, display units
     QCPRange m_lastX, m_lastY;     // ranges as last set by keepEqualAspect
+    QCPRange m_savedX, m_savedY, m_savedLastX, m_savedLastY; // the screen's, kept across an export
+    UnitSystem m_builtUnits = UnitSystem::SI;
+    bool m_compactLegend = false;
     bool m_reframe = true;         // next rebuild frames every curve
 };
 
