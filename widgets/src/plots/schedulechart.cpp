@@ -153,8 +153,10 @@ void ScheduleChart::onMouseMove(QMouseEvent* event)
 
 bool ScheduleChart::eventFilter(QObject* watched, QEvent* event)
 {
-    if (watched == m_plot && event->type() == QEvent::Resize)
+    if (watched == m_plot && event->type() == QEvent::Resize) {
         updateLabelVisibility();
+        updateTitle();
+    }
     return PlotBase::eventFilter(watched, event);
 }
 
@@ -170,6 +172,34 @@ void ScheduleChart::updateLabelVisibility()
         label.item->setVisible(label.dataWidth * pixelsPerUnit >= label.textWidth);
     for (const Label& label : m_coastLabels)
         label.item->setVisible(label.dataWidth * pixelsPerUnit >= label.textWidth);
+}
+
+void ScheduleChart::updateTitle()
+{
+    // Too wide for the chart: wrap at the ", " between quantities (greedy), eliding only a
+    // single quantity that still does not fit, so a narrow chart keeps every number visible.
+    const QFontMetricsF metrics(plotstyle::titleFont());
+    const double room = std::max(40, m_plot->width() - 16);
+    QString shown = m_title;
+    if (metrics.horizontalAdvance(m_title) > room) {
+        const QStringList parts = m_title.split(QStringLiteral(", "));
+        QStringList lines;
+        QString line;
+        for (const QString& part : parts) {
+            const QString candidate = line.isEmpty() ? part : line + QStringLiteral(", ") + part;
+            if (line.isEmpty() || metrics.horizontalAdvance(candidate + QLatin1Char(',')) <= room) {
+                line = candidate;
+            } else {
+                lines.append(line + QLatin1Char(','));
+                line = part;
+            }
+        }
+        lines.append(line);
+        for (QString& l : lines)
+            l = metrics.elidedText(l, Qt::ElideRight, room);
+        shown = lines.join(QLatin1Char('\n'));
+    }
+    plotstyle::setTitle(m_plot, shown);
 }
 
 void ScheduleChart::rebuild()
@@ -191,7 +221,7 @@ void ScheduleChart::rebuild()
 
     if (rows == 1) {
         const Schedule& s = m_rows.front().schedule;
-        plotstyle::setTitle(m_plot, tr("Burn schedule: N = %1, V∞ = %2, ΔV_I = %3, ΔV* = %4, T_s = %5 h")
+        m_title = (tr("Burn schedule: N = %1, V∞ = %2, ΔV_I = %3, ΔV* = %4, T_s = %5 h")
                                         .arg(s.burnCount())
                                         .arg(plotstyle::quantity(s.vinf, u, Quantity::Speed, 0),
                                              plotstyle::quantity(s.totalImpulse, u, Quantity::Speed, 0),
@@ -206,8 +236,9 @@ void ScheduleChart::rebuild()
                         .arg(plotstyle::quantity(first.vinf, u, Quantity::Speed, 0),
                              plotstyle::quantity(first.totalImpulse, u, Quantity::Speed, 0));
         }
-        plotstyle::setTitle(m_plot, title);
+        m_title = title;
     }
+    updateTitle();
 
     const QFont font = plotstyle::annotationFont();
     for (int r = 0; r < rows; ++r) {

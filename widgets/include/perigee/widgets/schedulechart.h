@@ -67,6 +67,8 @@ private:
     std::vector<Label> m_burnLabels;
     std::vector<Label> m_coastLabels;
     QString m_hoverText;
+    QString m_title; // full title; shown elided to the plot's width
+    void updateTitle();
 };
 
 } // namespace perigee::widgets
