@@ -44,6 +44,14 @@ void TradeoffChart::setFamily(const TradeoffFamily& family, UnitSystem units)
 void TradeoffChart::setCurrentPoint(int burns, double transferTime, double gravityLoss)
 {
     m_currentPoint = Current{burns, transferTime, gravityLoss};
+    if (m_current) {
+        // Only the marker moves: no need to rebuild the family's curves.
+        m_current->setName(tr("Current: N = %1").arg(burns));
+        m_current->data()->clear();
+        m_current->addData(0.0, gravityLoss / unitFactor(m_units, Quantity::Speed), transferTime / unitFactor(m_units, Quantity::Hours));
+        queueReplot();
+        return;
+    }
     refresh();
 }
 
