@@ -144,6 +144,12 @@ void TestWorkbenchAbuse::slidersDraggedAtRandom()
     QCOMPARE(window->model()->results().settings, last);
     QCOMPARE(window->model()->results().generation, window->model()->generation());
     auto reference = makeWindow();
+    // Infeasible final settings keep the last valid plots on screen, dimmed (issue 4), so the
+    // picture depends on which settings were last valid: drive the reference through those
+    // first, then straight on to the final ones, as the storm did (the background work of the
+    // superseded settings is cancelled in both windows).
+    if (!window->model()->results().scheduleOk && window->model()->lastValid())
+        reference->model()->setSettings(window->model()->lastValid()->settings);
     reference->model()->setSettings(last);
     QVERIFY(reference->model()->waitForBackground());
     QCoreApplication::processEvents();
@@ -152,8 +158,15 @@ void TestWorkbenchAbuse::slidersDraggedAtRandom()
     const QList<QImage> abused = pictures(*window), fresh = pictures(*reference);
     QCOMPARE(abused.size(), fresh.size());
     const auto figures = window->figures();
-    for (int i = 0; i < abused.size(); ++i)
+    // With infeasible final settings the verification tab may still hold, dimmed, the result
+    // of an older valid setting whose integration finished during the storm; a fresh window
+    // never ran that one. That figure is compared only when the final settings are feasible.
+    const bool feasible = window->model()->results().scheduleOk;
+    for (int i = 0; i < abused.size(); ++i) {
+        if (!feasible && figures[i].first == QLatin1String("verification"))
+            continue;
         QVERIFY2(abused[i] == fresh[i], qPrintable(QStringLiteral("figure '%1' differs from a fresh window's").arg(figures[i].first)));
+    }
 }
 
 void TestWorkbenchAbuse::exportToUnwritablePaths()
