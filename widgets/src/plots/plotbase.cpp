@@ -2,12 +2,14 @@
 
 #include <qcustomplot.h>
 
+#include <QEvent>
 #include <QGraphicsOpacityEffect>
 
 namespace perigee::widgets {
 
 namespace {
 constexpr double staleOpacity = 0.35;
+constexpr const char* replotWhenShown = "perigeeReplotWhenShown";
 }
 
 PlotBase::PlotBase(QWidget* parent) : QWidget(parent) {}
@@ -39,8 +41,31 @@ void PlotBase::refresh()
 
 void PlotBase::queueReplot()
 {
-    for (QCustomPlot* plot : plots())
+    // A plot in a window on screen but itself hidden (another tab) is replotted when it is
+    // shown: a slider change then paints only what the user can see. Exports render through
+    // QCustomPlot::draw and do not depend on the last replot.
+    for (QCustomPlot* plot : plots()) {
+        if (!plot->isVisible() && plot->window()->isVisible()) {
+            if (!plot->property(replotWhenShown).toBool()) {
+                plot->setProperty(replotWhenShown, true);
+                plot->installEventFilter(this);
+            }
+            continue;
+        }
         plot->replot(QCustomPlot::rpQueuedReplot);
+    }
+}
+
+bool PlotBase::eventFilter(QObject* watched, QEvent* event)
+{
+    if (event->type() == QEvent::Show) {
+        auto* plot = qobject_cast<QCustomPlot*>(watched);
+        if (plot && plot->property(replotWhenShown).toBool()) {
+            plot->setProperty(replotWhenShown, false);
+            plot->replot(QCustomPlot::rpQueuedReplot);
+        }
+    }
+    return QWidget::eventFilter(watched, event);
 }
 
 QList<QWidget*> PlotBase::dimTargets() const

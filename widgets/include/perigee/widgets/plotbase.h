@@ -43,6 +43,8 @@ protected:
     void queueReplot();
     // Widgets dimmed by setStale (default: plots()).
     virtual QList<QWidget*> dimTargets() const;
+    // Replots a plot whose replot was held back while it was hidden.
+    bool eventFilter(QObject* watched, QEvent* event) override;
 
     UnitSystem m_units = UnitSystem::SI;
 
