@@ -312,7 +312,10 @@ void MainWindow::onResultsChanged()
     m_problem->setText(problem);
     m_problem->setVisible(!problem.isEmpty());
     m_headline->setText(r.scheduleOk ? m_model->headline() : tr("No valid schedule: plots show the last valid inputs, dimmed."));
-    m_headline->setStyleSheet(r.scheduleOk ? QString() : QStringLiteral("color: #8a1c12;"));
+    // Only on a change: setting a style sheet re-polishes the label and repaints around it.
+    const QString headlineStyle = r.scheduleOk ? QString() : QStringLiteral("color: #8a1c12;");
+    if (m_headline->styleSheet() != headlineStyle)
+        m_headline->setStyleSheet(headlineStyle);
 
     if (r.scheduleOk) {
         const Schedule& s = *r.schedule.schedule;
