@@ -10,6 +10,7 @@
 #include <qcustomplot.h>
 
 #include <QApplication>
+#include <QHash>
 #include <QSlider>
 #include <QTest>
 
@@ -32,6 +33,11 @@ private slots:
         int replotted = 0;
         for (QCustomPlot* p : plots)
             connect(p, &QCustomPlot::afterReplot, this, [&replotted] { ++replotted; });
+        // Every plot in the window, to report which ones replot per change (hidden ones should not).
+        QHash<QString, int> replotsByPlot;
+        const QList<QCustomPlot*> all = window.findChildren<QCustomPlot*>();
+        for (QCustomPlot* p : all)
+            connect(p, &QCustomPlot::afterReplot, this, [&replotsByPlot, p] { ++replotsByPlot[p->objectName()]; });
         QSlider* slider = window.parameterPanel()->vinf()->slider();
         const int base = slider->value();
         int step = 0;
@@ -43,6 +49,10 @@ private slots:
                 QCoreApplication::processEvents(QEventLoop::AllEvents);
         }
         // Where the time goes: QCustomPlot's own average replot time per plot.
+        QStringList counts;
+        for (auto it = replotsByPlot.cbegin(); it != replotsByPlot.cend(); ++it)
+            counts << QStringLiteral("%1 %2").arg(it.key().isEmpty() ? QStringLiteral("?") : it.key()).arg(it.value());
+        qInfo("replots over %d changes: %s", step, qPrintable(counts.join(QStringLiteral(", "))));
         qInfo("replot ms: schedule %.1f, orbit %.1f, tradeoff %.1f", plots[0]->replotTime(true), plots[1]->replotTime(true),
               plots[2]->replotTime(true));
     }
