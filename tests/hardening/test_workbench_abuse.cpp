@@ -237,7 +237,8 @@ void TestWorkbenchAbuse::corruptSettingsAreIgnored()
     {
         QFile f(file);
         QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write(QByteArray("\xff\xfe[window\x00]\ngeometry=@ByteArray(\x10\x20\nstate=\x7f", 44));
+        static const char garbage[] = "\xff\xfe[window\x00]\ngeometry=@ByteArray(\x10\x20\nstate=\x7f";
+        f.write(garbage, sizeof garbage - 1); // the embedded NUL is part of the garbage
     }
     {
         auto window = makeWindow(true);

@@ -94,7 +94,12 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
     updateTitle();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+    // QUndoStack emits cleanChanged from its own destructor, which runs after ours (in
+    // QObject's deleteChildren): by then this is no longer a MainWindow (UBSan: vptr).
+    m_undo->disconnect(this);
+}
 
 void MainWindow::buildUi()
 {
