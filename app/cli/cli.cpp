@@ -184,6 +184,13 @@ const QList<Command>& commands()
           valueOption(QStringLiteral("tolerance"),
                       QStringLiteral("Integrator relative tolerance, %1 to %2. Default %3.").arg(num(kMinTolerance), num(kMaxTolerance), num(PropagationOptions{}.relativeTolerance)),
                       QStringLiteral("X")),
+          valueOption(QStringLiteral("max-evaluations"),
+                      QStringLiteral("Budget of right-hand-side evaluations per steering law, %1 to %2. Default %3; past "
+                                     "it the integration stops as not converged (a burn spanning thousands of revolutions).")
+                          .arg(num(static_cast<double>(limits::minFunctionEvaluations)),
+                               num(static_cast<double>(limits::maxFunctionEvaluations)),
+                               num(static_cast<double>(PropagationOptions{}.maxFunctionEvaluations))),
+                      QStringLiteral("N")),
           valueOption(QStringLiteral("trajectory"),
                       QStringLiteral("Write the sampled trajectory as CSV: steering, t, position, velocity, mass, "
                                      "thrusting, in the chosen units."),
@@ -638,6 +645,10 @@ int runVerify(const Context& context, QTextStream& out)
     if (context.has("tolerance"))
         options.relativeTolerance =
             parsePlain(context, "tolerance", QStringLiteral("the relative tolerance"), kMinTolerance, kMaxTolerance);
+    if (context.has("max-evaluations"))
+        options.maxFunctionEvaluations = static_cast<long>(std::llround(
+            parsePlain(context, "max-evaluations", QStringLiteral("the evaluation budget"),
+                       static_cast<double>(limits::minFunctionEvaluations), static_cast<double>(limits::maxFunctionEvaluations))));
     const bool wantTrajectory = context.has("trajectory");
     if (wantTrajectory && context.text("trajectory").isEmpty())
         throw UsageError(QStringLiteral("--trajectory needs a file name"));

@@ -165,6 +165,7 @@ struct BurnPlan {
 
 struct BurnRun {
     bool ok = false;
+    bool overBudget = false; // stopped at Integrator::maxEvaluations
     std::string reason;
     double endTime = 0.0;
     PoweredState end{};
@@ -178,6 +179,7 @@ struct Integrator {
     double absoluteTolerance = 0.0;
     double relativeTolerance = 0.0;
     long evaluations = 0;
+    long maxEvaluations = 0;
 
     BurnRun run(const BurnPlan& plan)
     {
@@ -198,6 +200,14 @@ struct Integrator {
         double previousGap = energyAt(plan.start) - plan.targetEnergy;
         PoweredState probe{};
         while (true) {
+            if (evaluations > maxEvaluations) {
+                out.overBudget = true;
+                out.reason = "the integration used its budget of " + std::to_string(maxEvaluations) +
+                             " right-hand-side evaluations (maxFunctionEvaluations) at " +
+                             std::to_string(static_cast<long long>((stepper.current_time() - t0) / (2.0 * constants::pi))) +
+                             " parking-orbit revolutions into the burn";
+                return out;
+            }
             const auto [tOld, tNew] = stepper.do_step(rhs);
             double endTime = -1.0;
             if (!plan.toTargetEnergy) {
@@ -261,6 +271,8 @@ void checkOptions(const PropagationOptions& options)
     requireInRange("samplesPerBurn", options.samplesPerBurn, 0, 100000);
     requireInRange("timingOffset", options.timingOffset, -1.0e5, 1.0e5, "s");
     requireInRange("departureTime", options.departureTime, 0.0, 1.0e9, "s");
+    requireInRange("maxFunctionEvaluations", static_cast<double>(options.maxFunctionEvaluations),
+                   static_cast<double>(limits::minFunctionEvaluations), static_cast<double>(limits::maxFunctionEvaluations));
 }
 
 // Robbins' loss of one burn under a steering law, and the thrust turn rate it implies.
@@ -304,8 +316,9 @@ BurnPrediction predictBurn(const EscapeProblem& problem, const Burn& burn, doubl
     return p;
 }
 
-VerificationResult fail(VerificationResult result, Status status, std::string reason)
+VerificationResult fail(VerificationResult result, Status status, std::string reason, long evaluations = 0)
 {
+    result.functionEvaluations = evaluations;
     result.status = status;
     result.reason = std::move(reason);
     return result;
@@ -435,6 +448,7 @@ VerificationResult verifySchedule(const EscapeProblem& problem, const Schedule& 
     integrator.initialAcceleration = problem.initialAcceleration() * timeUnit / speedUnit;
     integrator.exhaustVelocity = exhaust;
     integrator.relativeTolerance = options.relativeTolerance;
+    integrator.maxEvaluations = options.maxFunctionEvaluations;
     integrator.absoluteTolerance = options.absoluteTolerance > 0.0 ? options.absoluteTolerance : options.relativeTolerance;
     const double primer = primerRate(problem, schedule.vinf) * timeUnit;
     const double targetEnergy = 0.5 * std::pow(schedule.vinf / speedUnit, 2);
@@ -526,7 +540,8 @@ VerificationResult verifySchedule(const EscapeProblem& problem, const Schedule& 
             plan.steering = ThrustSteering{options.steering, horizontal, radial, centroidTime, primer};
             run = integrator.run(plan);
             if (!run.ok)
-                return fail(result, Status::NoSolution, "burn " + std::to_string(k + 1) + ": " + run.reason);
+                return fail(result, run.overBudget ? Status::NotConverged : Status::NoSolution,
+                            "burn " + std::to_string(k + 1) + ": " + run.reason, integrator.evaluations);
 
             const Vector3d rc = positionOf(run.centroid);
             const Vector3d vc = velocityOf(run.centroid);

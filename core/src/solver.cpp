@@ -422,11 +422,19 @@ FamilyRange familyRange(const EscapeProblem& problem, int burns, double lambda)
     // An edge where x_N passes VE - V0 is a parabolic escape: the family reaches V_inf -> 0.
     if (out.minVinf < 1e-6 * k.ve)
         out.minVinf = 0.0;
+    if (out.minVinf > cap) {
+        // Every schedule of the family overshoots the V_inf input limit (a huge lambda > 0 or
+        // a tiny c): none can be asked for, so the family does not exist for the solvers.
+        out.exists = false;
+        out.beyondVinfLimit = true;
+        out.maxVinf = out.minVinf;
+        return out;
+    }
     if (out.maxVinf > cap || (lambda > 0.0 && pieces.back().second < k.gap)) {
         out.maxVinf = std::min(out.maxVinf, cap);
         out.maxVinfCapped = out.maxVinf >= cap || lambda > 0.0;
     }
-    if (shortMax >= shortMin) {
+    if (shortMax >= shortMin && shortMin <= cap) {
         out.minVinfShortBurn = shortMin < 1e-6 * k.ve ? 0.0 : shortMin;
         out.maxVinfShortBurn = std::min(shortMax, cap);
     }
@@ -435,6 +443,8 @@ FamilyRange familyRange(const EscapeProblem& problem, int burns, double lambda)
 
 std::string describeVinfRange(const FamilyRange& range)
 {
+    if (range.beyondVinfLimit)
+        return "V_inf from " + speedText(range.minVinf) + " up, all above the V_inf input limit";
     if (!range.exists)
         return "no first impulse gives exactly " + std::to_string(range.burns) + " burns";
     std::string text = "V_inf from " + format("%.1f", range.minVinf) + " to " + format("%.1f m/s", range.maxVinf) +

@@ -39,6 +39,7 @@ private:
             {"transfer-time", "optimum --vinf 1000 --burns 5", numbers},
             {"tolerance", "verify --vinf 1000 --burns 5", numbers},
             {"steering", "verify --vinf 1000 --burns 5", {"sideways", "", "nan"}},
+            {"max-evaluations", "verify --vinf 1000 --burns 5", {"0", "99", "-1", "nan", "inf", "1e11", "abc", ""}},
             {"tau", "tgo --vg 100,0,0 --b 0,0,0 --at 1", numbers + QStringList{"1e-300"}},
             {"at", "tgo --vg 100,0,0 --b 0,0,0 --tau 100", numbers + QStringList{"1e-300"}},
             {"vg", "tgo --b 0,0,0 --tau 100 --at 1", {"0,0,0", "1e-300,0,0", "nan,0,0", "inf,0,0", "1e300,0,0", "1,2", "1,2,3,4", "abc", ""}},

@@ -121,6 +121,17 @@ private slots:
         QCOMPARE(r.code, 3);
         QVERIFY(!QFile::exists(path));
     }
+
+    // Appendix B's 5 burns need ~800 right-hand-side evaluations (test_hardening_regressions):
+    // a budget of 100 stops the integration, which is an answer the CLI cannot give (exit 3),
+    // saying which budget ran out.
+    void evaluationBudgetExits3()
+    {
+        const Run r = run(QStringLiteral("--units thesis verify --vinf 5000 --burns 5 --max-evaluations 100"));
+        QCOMPARE(r.code, 3);
+        QVERIFY2(r.err.contains(QLatin1String("maxFunctionEvaluations")), qPrintable(r.err));
+        QCOMPARE(run(QStringLiteral("--units thesis verify --vinf 5000 --burns 5 --max-evaluations 100000")).code, 0);
+    }
 };
 
 QTEST_GUILESS_MAIN(TestCliVerify)

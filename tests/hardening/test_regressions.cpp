@@ -5,6 +5,7 @@
 
 #include "invariants.h"
 
+#include "perigee/constants.h"
 #include "perigee/copps.h"
 #include "perigee/error.h"
 #include "perigee/optimum.h"
@@ -26,6 +27,9 @@ private slots:
     void optimumSolutions_data();
     void optimumSolutions();
     void verifyParabolicEscape();
+    void familyBeyondVinfLimit();
+    void verifyStopsAtItsBudget();
+    void verifyBudgetBinds();
     void coppsEstimates_data();
     void coppsEstimates();
 };
@@ -109,6 +113,85 @@ void TestHardeningRegressions::verifyParabolicEscape()
     QVERIFY2(error.isEmpty(), qPrintable(error));
     if (error.isEmpty())
         QVERIFY2(checks::checkVerification(p, *r.schedule, v).empty(), checks::checkVerification(p, *r.schedule, v).c_str());
+}
+
+// fuzz_solvers, fuzz/regressions/solvers/familyrange-minvinf-gt-maxvinf: familyRange returned
+// minVinf = 68368 m/s > maxVinf = 44106 m/s (the V_inf limit 10 VE, to which it capped the max).
+// The lambda > 0 term alone bounds the second impulse from below: with F/m_1 >= F/m0 and
+// dT/dx increasing, (3.2-19) gives d_2^2 >= (lambda/3) (F/m0)^2 dT/dx(0), and Kepler's third law
+// at the circle gives dT/dv = 6 pi V0 R^2.5 / mu^1.5. Every 2-burn schedule of this lambda leaves
+// faster than vis-viva at V0 + d_2 allows, above the limit: the family exists for no V_inf asked.
+void TestHardeningRegressions::familyBeyondVinfLimit()
+{
+    const EscapeProblem p{390138051956764.12, 40109782.96631451, 0.10000000000000001, 18.215968663777151};
+    const double lambda = 171608926.26270652;
+    const double mu = p.gravitationalParameter, r = p.parkingRadius;
+    const double v0 = std::sqrt(mu / r), ve = std::sqrt(2.0 * mu / r);
+    const double a0 = p.thrustToWeight * 9.80665;
+    const double periodSlope = 6.0 * M_PI * v0 * std::pow(r, 2.5) / std::pow(mu, 1.5);
+    const double secondImpulseFloor = std::sqrt(lambda / 3.0 * a0 * a0 * periodSlope);
+    const double vinfFloor = std::sqrt(std::pow(v0 + secondImpulseFloor, 2) - ve * ve);
+    const double vinfLimit = 10.0 * ve;
+    QVERIFY(vinfFloor > vinfLimit); // the premise: no 2-burn schedule reaches an accepted V_inf
+
+    const FamilyRange range = familyRange(p, 2, lambda);
+    QVERIFY(!range.exists);
+    QVERIFY(range.beyondVinfLimit);
+    QVERIFY(range.minVinf <= range.maxVinf);
+    QVERIFY2(range.minVinf >= vinfFloor * (1.0 - 1e-12), qPrintable(QString::number(range.minVinf)));
+    QVERIFY(!range.minVinfShortBurn && !range.maxVinfShortBurn);
+    const std::string text = describeVinfRange(range);
+    QVERIFY2(text.find("above the V_inf input limit") != std::string::npos, text.c_str());
+
+    const ScheduleResult s = solveForVinf(p, 0.5 * vinfLimit, 2, lambda);
+    QVERIFY2(s.status == Status::OutOfRange, s.reason.c_str());
+    QVERIFY(!s.schedule);
+    QVERIFY2(s.reason.find("above the V_inf input limit") != std::string::npos, s.reason.c_str());
+}
+
+// fuzz_verify, fuzz/regressions/verify/verify-timeout-61s: verifySchedule ran for over 60 s.
+// Burn 1 (11029 m/s at F/W = 5.5e-4, c = 7845 m/s) lasts (c/a0)(1 - exp(-dV/c)) = 1.09e6 s,
+// about 73 000 revolutions of the 15 s parking orbit: past any sensible step count. It must
+// end NotConverged, with a reason naming the budget, within one step of the budget.
+void TestHardeningRegressions::verifyStopsAtItsBudget()
+{
+    const EscapeProblem p{398587932628992.06, 131072.0, 0.00055268855167418525, 800.0};
+    const double v0 = std::sqrt(p.gravitationalParameter / p.parkingRadius);
+    const Schedule schedule = evaluateSchedule(p, std::vector<double>{0.2 * v0, 0.15 * v0, 0.1 * v0}, 0.0);
+    const double c = 800.0 * 9.80665, a0 = p.thrustToWeight * 9.80665;
+    const double burnTime = c / a0 * -std::expm1(-schedule.burns[0].impulse / c);
+    const double period = 2.0 * M_PI * std::sqrt(std::pow(p.parkingRadius, 3) / p.gravitationalParameter);
+    QVERIFY(burnTime / period > 5e4); // the premise: tens of thousands of revolutions in one burn
+
+    PropagationOptions options;
+    options.samplesPerBurn = 10;
+    const VerificationResult v = verifySchedule(p, schedule, options, [](const TrajectorySample&) {});
+    QVERIFY2(v.status == Status::NotConverged, v.reason.c_str());
+    QVERIFY2(v.reason.find("maxFunctionEvaluations") != std::string::npos, v.reason.c_str());
+    // Dormand-Prince 5(4) with FSAL costs 6 evaluations a step (7 on a rejected first try).
+    QVERIFY(v.functionEvaluations > options.maxFunctionEvaluations);
+    QVERIFY(v.functionEvaluations <= options.maxFunctionEvaluations + 7);
+}
+
+// The budget binds on an ordinary schedule too: a budget of half what the full Appendix B run
+// used must stop it, NotConverged, within one Dormand-Prince step (7 evaluations) of the budget.
+void TestHardeningRegressions::verifyBudgetBinds()
+{
+    const EscapeProblem p = appendixBProblem();
+    const ScheduleResult r = solveForVinf(p, 5000.0 * constants::foot, 5); // Appendix B: 5000 ft/s, 5 burns
+    QVERIFY(r.schedule);
+    const VerificationResult full = verifySchedule(p, *r.schedule);
+    QVERIFY(full.ok());
+    qInfo("Appendix B verify: %ld evaluations", full.functionEvaluations);
+    PropagationOptions tight;
+    tight.maxFunctionEvaluations = std::max(100L, full.functionEvaluations / 2);
+    QVERIFY(tight.maxFunctionEvaluations < full.functionEvaluations);
+    const VerificationResult cut = verifySchedule(p, *r.schedule, tight);
+    QVERIFY2(cut.status == Status::NotConverged, cut.reason.c_str());
+    QVERIFY(cut.functionEvaluations <= tight.maxFunctionEvaluations + 7);
+    PropagationOptions bad;
+    bad.maxFunctionEvaluations = 10; // below the range 1e2 .. 1e10
+    QVERIFY_THROWS_EXCEPTION(Error, verifySchedule(p, *r.schedule, bad));
 }
 
 void TestHardeningRegressions::coppsEstimates_data()

@@ -39,6 +39,11 @@ enum class PerigeeTiming {
     OsculatingAtCentroid,
 };
 
+namespace limits {
+inline constexpr long minFunctionEvaluations = 100;              // PropagationOptions::maxFunctionEvaluations
+inline constexpr long maxFunctionEvaluations = 10'000'000'000;
+} // namespace limits
+
 struct PropagationOptions {
     SteeringLaw steering = SteeringLaw::Primer;
     PerigeeTiming timing = PerigeeTiming::CoastPerigee;
@@ -57,6 +62,11 @@ struct PropagationOptions {
     // The departure hyperbola after the last burn is sampled (samplesPerCoast points, by
     // Kepler) for this long, s, 0 .. 1e9; 0: not sampled.
     double departureTime = 6000.0;
+    // Budget of right-hand-side evaluations for the whole schedule, within limits::min/maxFunctionEvaluations. A burn that
+    // spans thousands of parking-orbit revolutions (a tiny F/W on a low orbit) would need
+    // hundreds of steps per revolution; past the budget the result is NotConverged, naming the
+    // burn and how many revolutions it got through. Appendix B's case needs ~800; 1e7 is ~0.5 s.
+    long maxFunctionEvaluations = 10'000'000;
 };
 
 // One state of the trajectory, as the observer receives it.

@@ -18,7 +18,7 @@ namespace perigee {
 struct FamilyRange {
     int burns = 0;
     double lambda = 0.0;            // m
-    bool exists = false;            // some first impulse gives exactly N burns
+    bool exists = false;            // some first impulse gives exactly N burns within the V_inf input limit
     double firstImpulseMin = 0.0;   // m/s
     double firstImpulseMax = 0.0;   // m/s
     double minVinf = 0.0;           // m/s (0 when the family reaches parabolic escape)
@@ -30,6 +30,9 @@ struct FamilyRange {
     // For lambda > 0 the last impulse grows without bound as x_{N-1} -> VE - V0, and for N = 1
     // d_1 is free: maxVinf is then capped at the V_inf input limit (limits::maxVinfOverEscapeSpeed VE).
     bool maxVinfCapped = false;
+    // Some first impulse gives exactly N burns, but every such schedule leaves faster than the
+    // V_inf input limit: exists is false, and minVinf = maxVinf holds the least V_inf [m/s].
+    bool beyondVinfLimit = false;
     // The first-impulse intervals of exactly N burns, m/s (one for lambda >= 0; the union of
     // all pieces found for lambda < 0). firstImpulseMin/Max span them.
     std::vector<std::pair<double, double>> firstImpulseIntervals;
