@@ -165,11 +165,11 @@ inline std::string checkScheduleResult(const EscapeProblem& p, const ScheduleRes
     case Status::Ok:
     case Status::Infeasible: {
         if (!res.schedule)
-            return std::string(toString(res.status)) + " without a schedule";
+            return std::string(statusName(res.status)) + " without a schedule";
         if (res.status == Status::Infeasible && res.reason.empty())
             return "Infeasible without a reason";
         if (std::string e = checkSchedule(p, *res.schedule, vinf, burns); !e.empty())
-            return std::string(toString(res.status)) + " schedule: " + e;
+            return std::string(statusName(res.status)) + " schedule: " + e;
         if (res.status == Status::Ok && !res.schedule->shortBurnOk)
             return "Ok but a burn breaks the short-burn limit";
         if (lambda && !near(res.schedule->lambda, *lambda, 1e-12, 1e-300))
@@ -186,7 +186,7 @@ inline std::string checkScheduleResult(const EscapeProblem& p, const ScheduleRes
     }
     default:
         if (res.reason.empty())
-            return std::string(toString(res.status)) + " without a reason";
+            return std::string(statusName(res.status)) + " without a reason";
         return {};
     }
 }
@@ -205,7 +205,7 @@ inline std::string checkBest(const EscapeProblem& p, const BestResult& best, dou
     if (best.burns < minBurns || best.burns > maxBurns)
         return "best N " + str(best.burns) + " outside [" + str(minBurns) + ", " + str(maxBurns) + "]";
     if (!best.best.ok())
-        return "best Ok but its schedule is " + std::string(toString(best.best.status));
+        return "best Ok but its schedule is " + std::string(statusName(best.best.status));
     if (std::string e = checkScheduleResult(p, best.best, vinf, best.burns, nullptr, transferTime); !e.empty())
         return "best schedule: " + e;
     for (const BestCandidate& c : best.candidates)

@@ -677,7 +677,7 @@ int runVerify(const Context& context, QTextStream& out)
     if (!anyOk) {
         QStringList reasons;
         for (const auto& r : results)
-            reasons << QStringLiteral("%1: %2").arg(QString::fromLatin1(toString(r.steering)), reasonText(r.status, r.reason));
+            reasons << QStringLiteral("%1: %2").arg(QString::fromLatin1(steeringLawName(r.steering)), reasonText(r.status, r.reason));
         throw NoAnswer(QStringLiteral("no integrated trajectory reached V_inf: %1").arg(reasons.join(QStringLiteral("; "))));
     }
     return ExitOk;

@@ -30,7 +30,7 @@ void requireAbove(const char* parameter, double value, double lo, double hi, con
         throw Error(rangeMessage(parameter, value, lo, hi, unit, true));
 }
 
-const char* toString(Status status)
+const char* statusName(Status status)
 {
     switch (status) {
     case Status::Ok: return "ok";

@@ -23,7 +23,7 @@ namespace perigee {
 
 using Eigen::Vector3d;
 
-const char* toString(SteeringLaw law)
+const char* steeringLawName(SteeringLaw law)
 {
     switch (law) {
     case SteeringLaw::Primer: return "primer";

@@ -36,7 +36,7 @@ const char* unitName(UnitSystem system, Quantity quantity)
     return "";
 }
 
-const char* toString(UnitSystem system) { return system == UnitSystem::SI ? "si" : "thesis"; }
+const char* unitSystemName(UnitSystem system) { return system == UnitSystem::SI ? "si" : "thesis"; }
 
 UnitSystem unitSystemFromString(const std::string& text)
 {

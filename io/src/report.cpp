@@ -272,7 +272,7 @@ QByteArray scheduleCsvComments(const EscapeProblem& problem, const Schedule& sch
 {
     QByteArray text;
     text += QStringLiteral("# perigee schedule, units %1: mu %2, distances %3, speeds %4, lambda %5, times s or h as named\n")
-                .arg(QString::fromLatin1(toString(d.system)), d.muUnit(), d.distanceUnit(), d.speedUnit(), d.lambdaUnit())
+                .arg(QString::fromLatin1(unitSystemName(d.system)), d.muUnit(), d.distanceUnit(), d.speedUnit(), d.lambdaUnit())
                 .toUtf8();
     text += QStringLiteral("# mu=%1,parking_radius=%2,fw=%3,isp_s=%4\n")
                 .arg(cnum(d.mu(problem.gravitationalParameter)), cnum(d.distance(problem.parkingRadius)),
@@ -291,12 +291,12 @@ QByteArray scheduleCsvComments(const EscapeProblem& problem, const Schedule& sch
 QJsonObject withUnits(UnitSystem units)
 {
     QJsonObject object;
-    object[QStringLiteral("unit_system")] = QString::fromLatin1(toString(units));
+    object[QStringLiteral("unit_system")] = QString::fromLatin1(unitSystemName(units));
     object[QStringLiteral("units")] = unitsJson(units);
     return object;
 }
 
-QString statusText(Status status) { return QString::fromLatin1(toString(status)); }
+QString statusText(Status status) { return QString::fromLatin1(statusName(status)); }
 
 QJsonObject exactJson(const ExactSolution& solution, const Display& d)
 {
@@ -321,7 +321,7 @@ QJsonObject exactJson(const ExactSolution& solution, const Display& d)
 
 } // namespace
 
-const char* toString(ReportFormat format)
+const char* reportFormatName(ReportFormat format)
 {
     switch (format) {
     case ReportFormat::Table: return "table";
@@ -504,7 +504,7 @@ QByteArray limitsCsvText(const EscapeProblem& problem, const LimitsReport& repor
     const auto& a = report.approximate;
     auto optInt = [](const std::optional<int>& v) { return v ? QString::number(*v) : QString(); };
     QByteArray text;
-    text += QStringLiteral("# perigee limits, units %1: speeds %2\n").arg(QString::fromLatin1(toString(units)), d.speedUnit()).toUtf8();
+    text += QStringLiteral("# perigee limits, units %1: speeds %2\n").arg(QString::fromLatin1(unitSystemName(units)), d.speedUnit()).toUtf8();
     text += QStringLiteral("# mu=%1,parking_radius=%2,fw=%3,isp_s=%4\n")
                 .arg(cnum(d.mu(problem.gravitationalParameter)), cnum(d.distance(problem.parkingRadius)),
                      cnum(problem.thrustToWeight), cnum(problem.specificImpulse))
@@ -618,7 +618,7 @@ QByteArray tradeoffCsvText(const EscapeProblem& problem, const TradeoffFamily& f
     const Display d{units};
     QByteArray text;
     text += QStringLiteral("# perigee tradeoff, units %1: vinf=%2 %3\n")
-                .arg(QString::fromLatin1(toString(units)), cnum(d.speed(family.vinf)), d.speedUnit())
+                .arg(QString::fromLatin1(unitSystemName(units)), cnum(d.speed(family.vinf)), d.speedUnit())
                 .toUtf8();
     text += QStringLiteral("# mu=%1,parking_radius=%2,fw=%3,isp_s=%4\n")
                 .arg(cnum(d.mu(problem.gravitationalParameter)), cnum(d.distance(problem.parkingRadius)),
@@ -788,7 +788,7 @@ QByteArray optimumCsvText(const EscapeProblem& problem, const OptimumReport& rep
     const Display d{units};
     const Schedule& recursion = recursionSchedule(report);
     QByteArray text;
-    text += QStringLiteral("# perigee optimum, units %1: speeds %2\n").arg(QString::fromLatin1(toString(units)), d.speedUnit()).toUtf8();
+    text += QStringLiteral("# perigee optimum, units %1: speeds %2\n").arg(QString::fromLatin1(unitSystemName(units)), d.speedUnit()).toUtf8();
     text += QStringLiteral("# mu=%1,parking_radius=%2,fw=%3,isp_s=%4\n")
                 .arg(cnum(d.mu(problem.gravitationalParameter)), cnum(d.distance(problem.parkingRadius)),
                      cnum(problem.thrustToWeight), cnum(problem.specificImpulse))
@@ -907,7 +907,7 @@ QJsonObject verifyJson(const EscapeProblem& problem, const Schedule& schedule,
             burns.append(b);
         }
         r[QStringLiteral("burns")] = burns;
-        steering[QString::fromLatin1(toString(result.steering))] = r;
+        steering[QString::fromLatin1(steeringLawName(result.steering))] = r;
     }
     object[QStringLiteral("steering")] = steering;
     return object;
@@ -919,7 +919,7 @@ QByteArray verifyCsvText(const EscapeProblem& problem, const Schedule& schedule,
     const Display d{units};
     QByteArray text;
     text += QStringLiteral("# perigee verify, units %1: speeds %2, distances %3\n")
-                .arg(QString::fromLatin1(toString(units)), d.speedUnit(), d.distanceUnit())
+                .arg(QString::fromLatin1(unitSystemName(units)), d.speedUnit(), d.distanceUnit())
                 .toUtf8();
     text += QStringLiteral("# mu=%1,parking_radius=%2,fw=%3,isp_s=%4\n")
                 .arg(cnum(d.mu(problem.gravitationalParameter)), cnum(d.distance(problem.parkingRadius)),
@@ -932,7 +932,7 @@ QByteArray verifyCsvText(const EscapeProblem& problem, const Schedule& schedule,
     for (const auto& result : results)
         text += QStringLiteral("# %1: status=%2,integrated_loss=%3,predicted_loss=%4,final_vinf=%5,propellant_fraction=%6,"
                                "function_evaluations=%7%8\n")
-                    .arg(QString::fromLatin1(toString(result.steering)), statusText(result.status),
+                    .arg(QString::fromLatin1(steeringLawName(result.steering)), statusText(result.status),
                          cnum(d.speed(result.integratedLoss)), cnum(d.speed(result.predictedLoss)),
                          cnum(d.speed(result.finalVinf)), cnum(result.propellantFraction),
                          QString::number(result.functionEvaluations),
@@ -946,7 +946,7 @@ QByteArray verifyCsvText(const EscapeProblem& problem, const Schedule& schedule,
                      QStringLiteral("perigee_drift_deg")});
     for (const auto& result : results)
         for (const auto& burn : result.burns)
-            text += csvLine({QString::fromLatin1(toString(result.steering)), QString::number(burn.index), cnum(burn.burnTime),
+            text += csvLine({QString::fromLatin1(steeringLawName(result.steering)), QString::number(burn.index), cnum(burn.burnTime),
                              cnum(d.speed(burn.integratedLoss)), cnum(d.speed(burn.predictedLoss)),
                              cnum(d.distance(burn.perigeeDisplacement)), cnum(d.distance(burn.predictedDisplacement)),
                              cnum(burn.perigeeDrift * 180.0 / constants::pi)});
@@ -969,17 +969,17 @@ QString verifyTable(const EscapeProblem& problem, const Schedule& schedule,
                        QStringLiteral("propellant"), QStringLiteral("RHS evals")});
     summary.setLeftAligned(0);
     for (const auto& result : results)
-        summary.addRow({QString::fromLatin1(toString(result.steering)), statusText(result.status),
+        summary.addRow({QString::fromLatin1(steeringLawName(result.steering)), statusText(result.status),
                         fixed(d.speed(result.integratedLoss), 3), fixed(d.speed(result.predictedLoss), 3),
                         fixed(d.speed(result.finalVinf), 2), fixed(result.propellantFraction, 5),
                         QString::number(result.functionEvaluations)});
     text += summary.render();
     for (const auto& result : results) {
         if (!result.reason.empty())
-            text += QStringLiteral("  %1: %2\n").arg(QString::fromLatin1(toString(result.steering)), QString::fromStdString(result.reason));
+            text += QStringLiteral("  %1: %2\n").arg(QString::fromLatin1(steeringLawName(result.steering)), QString::fromStdString(result.reason));
         if (result.burns.empty())
             continue;
-        text += QStringLiteral("\n%1 steering, per burn:\n").arg(QString::fromLatin1(toString(result.steering)));
+        text += QStringLiteral("\n%1 steering, per burn:\n").arg(QString::fromLatin1(steeringLawName(result.steering)));
         TextTable burns({QStringLiteral("k"), QStringLiteral("Tb (s)"), QStringLiteral("integrated (%1)").arg(d.speedUnit()),
                          QStringLiteral("predicted (%1)").arg(d.speedUnit()),
                          QStringLiteral("perigee shift (%1)").arg(d.distanceUnit()),
@@ -1007,7 +1007,7 @@ QByteArray trajectoryCsvHeader(UnitSystem units)
 QByteArray trajectoryCsvRow(SteeringLaw law, const TrajectorySample& sample, UnitSystem units)
 {
     const Display d{units};
-    return csvLine({QString::fromLatin1(toString(law)), cnum(sample.time), cnum(d.distance(sample.position.x())),
+    return csvLine({QString::fromLatin1(steeringLawName(law)), cnum(sample.time), cnum(d.distance(sample.position.x())),
                     cnum(d.distance(sample.position.y())), cnum(d.distance(sample.position.z())),
                     cnum(d.speed(sample.velocity.x())), cnum(d.speed(sample.velocity.y())),
                     cnum(d.speed(sample.velocity.z())), cnum(sample.massFraction),
@@ -1055,7 +1055,7 @@ QByteArray tgoCsvText(const CoppsInput& input, const CoppsEstimate& estimate, co
     Q_UNUSED(input);
     const Display d{units};
     const QString speed = columnUnit(d.speedUnit());
-    QByteArray text = QStringLiteral("# perigee tgo, units %1: speeds %2\n").arg(QString::fromLatin1(toString(units)), d.speedUnit()).toUtf8();
+    QByteArray text = QStringLiteral("# perigee tgo, units %1: speeds %2\n").arg(QString::fromLatin1(unitSystemName(units)), d.speedUnit()).toUtf8();
     text += csvLine({QStringLiteral("burn_time_s"), QStringLiteral("delta_v_") + speed, QStringLiteral("usable"),
                      QStringLiteral("reason"), QStringLiteral("integrated_completed"),
                      QStringLiteral("integrated_burn_time_s"), QStringLiteral("integrated_delta_v_") + speed});

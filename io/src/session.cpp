@@ -131,7 +131,7 @@ private:
 ScheduleMode modeFromString(const std::string& text)
 {
     for (ScheduleMode m : {ScheduleMode::TimeOpen, ScheduleMode::FixedLambda, ScheduleMode::FixedTransferTime})
-        if (text == toString(m))
+        if (text == scheduleModeName(m))
             return m;
     throw Error("session field 'mode' = '" + text + "' is not a mode: use time-open, fixed-lambda or transfer-time");
 }
@@ -146,7 +146,7 @@ SteeringLaw steeringFromString(const std::string& text)
 
 } // namespace
 
-const char* toString(ScheduleMode mode)
+const char* scheduleModeName(ScheduleMode mode)
 {
     switch (mode) {
     case ScheduleMode::TimeOpen: return "time-open";
@@ -209,10 +209,10 @@ QByteArray sessionToJson(const WorkbenchSettings& s)
     o[key::isp] = s.specificImpulse;
     o[key::vinf] = s.vinf;
     o[key::burns] = s.burns;
-    o[key::mode] = toString(s.mode);
+    o[key::mode] = scheduleModeName(s.mode);
     o[key::lambda] = s.lambda;
     o[key::transferTime] = s.transferTime;
-    o[key::units] = toString(s.units);
+    o[key::units] = unitSystemName(s.units);
     o[key::steering] = steeringName(s.steering);
     o[key::tradeoffMin] = s.tradeoffMinBurns;
     o[key::tradeoffMax] = s.tradeoffMaxBurns;
@@ -262,7 +262,7 @@ SessionLoad sessionFromJson(const QByteArray& json)
         s.lambda = r.number(key::lambda, false, s.lambda);
         s.transferTime = r.number(key::transferTime, false, s.transferTime);
         try {
-            s.units = unitSystemFromString(r.text(key::units, false, toString(s.units)));
+            s.units = unitSystemFromString(r.text(key::units, false, unitSystemName(s.units)));
         } catch (const Error& e) {
             throw Error(std::string("session field 'units': ") + e.what());
         }

@@ -31,7 +31,7 @@ QString statusCounts(const std::map<Status, int>& counts)
 {
     QStringList parts;
     for (const auto& [status, n] : counts)
-        parts << QStringLiteral("%1 %2").arg(QString::fromLatin1(toString(status))).arg(n);
+        parts << QStringLiteral("%1 %2").arg(QString::fromLatin1(statusName(status))).arg(n);
     return parts.join(QStringLiteral(", "));
 }
 

@@ -58,7 +58,7 @@ void TestVerifyProperties::verificationsAreValid()
         options.samplesPerBurn = 0;
         options.samplesPerCoast = 0;
         options.sampleCoasts = false;
-        const std::string where = "case " + std::to_string(i) + ": " + describe(p, vinf, burns) + " " + toString(options.steering);
+        const std::string where = "case " + std::to_string(i) + ": " + describe(p, vinf, burns) + " " + steeringLawName(options.steering);
         VerificationResult v;
         try {
             v = verifySchedule(p, *r.schedule, options);
@@ -77,7 +77,7 @@ void TestVerifyProperties::verificationsAreValid()
     }
     QStringList parts;
     for (const auto& [s, n] : counts)
-        parts << QStringLiteral("%1 %2").arg(QString::fromLatin1(toString(s))).arg(n);
+        parts << QStringLiteral("%1 %2").arg(QString::fromLatin1(statusName(s))).arg(n);
     qInfo("%d draws, %d verified Ok in %lld ms: %s", cases, verified, timer.elapsed(), qPrintable(parts.join(QStringLiteral(", "))));
     QVERIFY(verified > cases / 10);
 }

@@ -77,7 +77,7 @@ private slots:
         o.steering = steering;
         const VerificationResult r = verifySchedule(problem, schedule, o);
         QVERIFY(r.ok());
-        qInfo("%s: integrated %.3f ft/s, predicted %.3f ft/s (%+.2f %%)", toString(steering),
+        qInfo("%s: integrated %.3f ft/s, predicted %.3f ft/s (%+.2f %%)", steeringLawName(steering),
               r.integratedLoss / constants::foot, expected.loss / constants::foot,
               100.0 * (r.integratedLoss / expected.loss - 1.0));
         QVERIFY(std::abs(r.predictedLoss / expected.loss - 1.0) < 1e-12);
@@ -116,7 +116,7 @@ private slots:
                 QVERIFY(r.ok());
                 miss[i++] = std::abs(r.integratedLoss / derive(problem, schedule, law).loss - 1.0);
             }
-            qInfo("%s: relative miss %.4f at F/W 0.1, %.4f at F/W 0.2", toString(law), miss[0], miss[1]);
+            qInfo("%s: relative miss %.4f at F/W 0.1, %.4f at F/W 0.2", steeringLawName(law), miss[0], miss[1]);
             QVERIFY(miss[1] < miss[0] / 2.5);
             QVERIFY(miss[1] < 0.01);
         }

@@ -18,7 +18,7 @@ private slots:
         QTest::addColumn<double>("tolerance");
         for (SteeringLaw law : {SteeringLaw::Primer, SteeringLaw::Tangent, SteeringLaw::Inertial})
             for (double tol : {PropagationOptions{}.relativeTolerance, 1e-8, 1e-10})
-                QTest::newRow(qPrintable(QString("%1 %2").arg(toString(law)).arg(tol))) << static_cast<int>(law) << tol;
+                QTest::newRow(qPrintable(QString("%1 %2").arg(steeringLawName(law)).arg(tol))) << static_cast<int>(law) << tol;
     }
     void halving()
     {

@@ -67,7 +67,7 @@ private slots:
         QVERIFY(messageOf([] { steeringLawFromString("sideways"); }).contains("steering"));
         QCOMPARE(steeringLawFromString("Tangent"), SteeringLaw::Tangent);
         for (SteeringLaw law : {SteeringLaw::Primer, SteeringLaw::Tangent, SteeringLaw::Inertial})
-            QCOMPARE(steeringLawFromString(toString(law)), law);
+            QCOMPARE(steeringLawFromString(steeringLawName(law)), law);
     }
 
     // A schedule whose burns escape before the last one: a status, not an exception or NaN.

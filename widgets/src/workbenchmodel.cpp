@@ -239,7 +239,7 @@ void WorkbenchModel::startBackground()
             for (SteeringLaw law : laws) {
                 if (promise.isCanceled())
                     return;
-                promise.setProgressValueAndText(done, QStringLiteral("integrating the %1 burns").arg(QString::fromLatin1(toString(law))));
+                promise.setProgressValueAndText(done, QStringLiteral("integrating the %1 burns").arg(QString::fromLatin1(steeringLawName(law))));
                 PropagationOptions options;
                 options.steering = law;
                 TrajectoryObserver observer;

@@ -14,6 +14,8 @@ enum class Status {
     NotConverged, // an iteration stopped before meeting its tolerance
 };
 
-const char* toString(Status status);
+// "ok", "out_of_range", ... The enum-to-text functions of Perigee are named xxxName, not
+// toString: QTest's QCOMPARE finds a toString by ADL and delete[]s the char* it returns.
+const char* statusName(Status status);
 
 } // namespace perigee

@@ -24,7 +24,7 @@ enum class SteeringLaw {
     Inertial, // fixed in inertial space: the local horizontal at the centroid
 };
 
-const char* toString(SteeringLaw law);              // "primer" | "tangent" | "inertial"
+const char* steeringLawName(SteeringLaw law); // "primer" | "tangent" | "inertial"
 SteeringLaw steeringLawFromString(const std::string& text); // throws perigee::Error
 
 // Where a burn's thrust-acceleration centroid goes (burns 2..N; from the parking circle every

@@ -23,7 +23,7 @@ const char* unitName(UnitSystem system, Quantity quantity);
 inline double toDisplay(UnitSystem s, Quantity q, double si) { return si / unitFactor(s, q); }
 inline double fromDisplay(UnitSystem s, Quantity q, double shown) { return shown * unitFactor(s, q); }
 
-const char* toString(UnitSystem system);              // "si" | "thesis"
+const char* unitSystemName(UnitSystem system); // "si" | "thesis"
 // Throws perigee::Error for anything but "si" or "thesis".
 UnitSystem unitSystemFromString(const std::string& text);
 

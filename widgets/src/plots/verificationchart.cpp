@@ -120,7 +120,7 @@ void VerificationChart::rebuild()
             shown.push_back(&r);
             maxBurns = std::max(maxBurns, static_cast<int>(r.burns.size()));
         } else {
-            m_notes += QStringLiteral("%1: %2\n").arg(QString::fromUtf8(toString(r.steering)), QString::fromStdString(r.reason));
+            m_notes += QStringLiteral("%1: %2\n").arg(QString::fromUtf8(steeringLawName(r.steering)), QString::fromStdString(r.reason));
         }
     }
     m_notes = m_notes.trimmed();
@@ -142,7 +142,7 @@ void VerificationChart::rebuild()
     double maxBurnLoss = 0.0, maxTotal = 0.0;
     for (const VerificationResult* r : shown) {
         const QColor colour = lawColor(r->steering);
-        const QString law = QString::fromUtf8(toString(r->steering));
+        const QString law = QString::fromUtf8(steeringLawName(r->steering));
         QVector<double> keys, predicted, integrated;
         for (const BurnVerification& b : r->burns) {
             keys.append(b.index);

@@ -31,7 +31,7 @@ namespace perigee::io {
 enum class ReportFormat { Table, Json, Csv };
 
 // "table" | "json" | "csv"
-const char* toString(ReportFormat format);
+const char* reportFormatName(ReportFormat format);
 // Empty when `text` names no format.
 std::optional<ReportFormat> reportFormatFromString(const QString& text);
 

@@ -20,7 +20,7 @@ enum class ScheduleMode {
     FixedTransferTime, // the user sets the transfer time; lambda is solved
 };
 
-const char* toString(ScheduleMode mode); // "time-open" | "fixed-lambda" | "transfer-time"
+const char* scheduleModeName(ScheduleMode mode); // "time-open" | "fixed-lambda" | "transfer-time"
 
 struct WorkbenchSettings {
     std::string bodyKey = "thesis-earth";   // a perigee::centralBodies() key, or "custom"
