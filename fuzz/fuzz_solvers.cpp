@@ -68,7 +68,12 @@ void run(fuzz::FuzzInput& in)
     case 3: {
         const int lo = in.integer(1, 12);
         const int hi = upTo(lo, in.integer(0, 6));
-        const int points = in.integer(2, 60);
+        int points = in.integer(2, 60);
+        // A valid request's work grows as curves x points (a 175 x 23 000 family takes minutes
+        // of honest work): keep valid requests to 20 000 points so that a timeout means a hang.
+        const long long curves = static_cast<long long>(hi) - lo + 1;
+        if (points >= 2 && lo >= 1 && curves >= 1 && hi <= limits::maxBurns && curves * points > 20000)
+            points = static_cast<int>(std::max(2LL, 20000 / curves));
         const TradeoffFamily f = traceTradeoff(p, vinf, lo, hi, points);
         check(checkTradeoff(p, f));
         break;

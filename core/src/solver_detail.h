@@ -320,10 +320,12 @@ double bisectEdge(P&& inside, double in, double out, int iterations = 60)
     return in;
 }
 
-// lambda at which the run from d1 reaches the target total impulse in exactly N burns.
-// x_N grows with lambda at fixed d_1 (each radicand does, directly), so the excess continued
-// across the stops is increasing in lambda: expand from the guess until it changes sign, then
-// TOMS 748.
+// lambda at which the run from d1 reaches the target total impulse in exactly N burns, the
+// first met expanding from `guess` by `step` (x3 a try) toward the sign change, then TOMS 748.
+// Each radicand of (3.2-19) grows with lambda directly, but for lambda < 0 also falls through
+// dT/dx(x_k), which grows with x_k: the excess need not be monotone in lambda, and a d_1 can
+// have several roots (one curve's branches). A step small against |guess| keeps a warm trace
+// on its own branch; from guess = 0 it finds the root nearest the time-open schedule.
 inline std::optional<double> lambdaRoot(const Kernel& k, double d1, double target, int burns, double guess, double step,
                                  int& evaluations)
 {
@@ -336,9 +338,9 @@ inline std::optional<double> lambdaRoot(const Kernel& k, double d1, double targe
     const double dir = fa < 0.0 ? 1.0 : -1.0;
     double b = a;
     double fb = fa;
-    for (int i = 0; i < 60; ++i) {
+    for (int i = 0; i < 800; ++i) { // 3^800 spans any step from DBL_MIN to the lambda limit
         b = a + dir * step;
-        if (std::abs(b) > limits::maxLambdaMagnitude)
+        if (!(std::abs(b) <= limits::maxLambdaMagnitude))
             return std::nullopt;
         fb = f(b);
         ++evaluations;
@@ -369,25 +371,29 @@ struct CurveTracer {
     double vinf;
     double target;
     int burns;
-    double lambdaScale;
+    double lambdaScale; // m: Kernel::lambdaScale at the mass of the last burn
     double lastLambda = 0.0;
     bool warm = false;
     int evaluations = 0;
     std::array<double, limits::maxBurns> impulses{};
 
     CurveTracer(const EscapeProblem& p, double v, int n)
-        : problem(p), k(p), vinf(v), target(requiredImpulse(p, v)), burns(n), lambdaScale(k.lambdaScale())
+        : problem(p), k(p), vinf(v), target(requiredImpulse(p, v)), burns(n),
+          lambdaScale(k.lambdaScale() * std::exp(-2.0 * target / k.c))
     {
     }
 
     CurvePoint at(double d1)
     {
         CurvePoint pt;
-        const double guess = warm ? lastLambda : 0.0;
-        const double step = warm ? std::max(0.02 * std::abs(lastLambda), 1e-5 * lambdaScale) : 1e-3 * lambdaScale;
-        auto lambda = lambdaRoot(k, d1, target, burns, guess, step, evaluations);
+        // The first step: 2 % of the last lambda when warm (the next point's root moves less
+        // on a dense trace), else a millionth of the scale at which the lambda term is
+        // comparable with gap^2 at the last burn (F/m_N = e^{Delta-V_I/c} F/m0).
+        const double coldStep = std::max(1e-6 * lambdaScale, std::numeric_limits<double>::min());
+        const double step = warm ? std::max(0.02 * std::abs(lastLambda), coldStep) : coldStep;
+        auto lambda = lambdaRoot(k, d1, target, burns, warm ? lastLambda : 0.0, step, evaluations);
         if (!lambda && warm) // the warm guess can sit past a stop of the recursion: start afresh
-            lambda = lambdaRoot(k, d1, target, burns, 0.0, 1e-3 * lambdaScale, evaluations);
+            lambda = lambdaRoot(k, d1, target, burns, 0.0, coldStep, evaluations);
         if (!lambda)
             return pt;
         lastLambda = *lambda;

@@ -107,7 +107,11 @@ TradeoffCurve traceCurve(const EscapeProblem& problem, double vinf, int burns, i
     for (int i = 0; i < pointsPerCurve; ++i) {
         const double d1 = lo + (hi - lo) * i / (pointsPerCurve - 1);
         const detail::CurvePoint p = t.at(d1);
-        if (!p.valid)
+        // Past 2 x the time-open T_s only where d_1 does not parametrise the curve: with an
+        // extreme mass ratio the curve can fold back in d_1 (an S: three lambdas at one d_1),
+        // and the warm trace, unable to turn, goes on along the far branch. Its points are
+        // true schedules, and T_s still grows along them, but the curve ends at 2 x T_open.
+        if (!p.valid || p.summary.transferTime > 1.001 * timeHigh)
             continue;
         TradeoffPoint pt;
         pt.lambda = p.lambda;

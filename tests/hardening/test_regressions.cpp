@@ -11,6 +11,7 @@
 #include "perigee/optimum.h"
 #include "perigee/propagation.h"
 #include "perigee/solver.h"
+#include "perigee/tradeoff.h"
 
 #include <QtTest>
 
@@ -28,6 +29,7 @@ private slots:
     void optimumSolutions();
     void verifyParabolicEscape();
     void familyBeyondVinfLimit();
+    void tradeoffCurveStaysOnItsBranch();
     void verifyStopsAtItsBudget();
     void verifyBudgetBinds();
     void coppsEstimates_data();
@@ -147,6 +149,34 @@ void TestHardeningRegressions::familyBeyondVinfLimit()
     QVERIFY2(s.status == Status::OutOfRange, s.reason.c_str());
     QVERIFY(!s.schedule);
     QVERIFY2(s.reason.find("above the V_inf input limit") != std::string::npos, s.reason.c_str());
+}
+
+// fuzz_solvers, fuzz/regressions/solvers/tradeoff-branch-jump: with c = 188 m/s the mass ratio
+// reaches e^17 by burn 32, so lambda ~ -2e-4 m matters while the first-perigee lambda scale is
+// 6 km. Near the end of the curve x_N(lambda) = Delta-V_I has three roots at one d_1 (for
+// lambda < 0 the excess is not monotone: dT/dx grows with x_k; the curve is an S in d_1). The
+// warm start stepped 0.06 m, past all three, and points hopped between branches: T_s 205 645 s,
+// then 533 603 s, then 205 739 s. The thesis's curves (Figures 4.7, 4.9) have T_s increasing
+// along each N-curve; so must this one, over all its points, up to 2 x the time-open T_s.
+void TestHardeningRegressions::tradeoffCurveStaysOnItsBranch()
+{
+    const EscapeProblem p{398600441799999.94, 6778100.0, 2.7322800310752551, 19.156039216645674};
+    const double vinf = 587.90084018009691;
+    const TradeoffFamily f = traceTradeoff(p, vinf, 32, 32, 23003);
+    QCOMPARE(f.curves.size(), std::size_t(1));
+    const TradeoffCurve& c = f.curves.front();
+    QVERIFY(c.points.size() > 20000);
+    for (std::size_t i = 1; i < c.points.size(); ++i) {
+        QVERIFY2(c.points[i].transferTime > c.points[i - 1].transferTime,
+                 qPrintable(QStringLiteral("point %1: T_s %2 s after %3 s").arg(i).arg(c.points[i].transferTime, 0, 'f', 0)
+                                .arg(c.points[i - 1].transferTime, 0, 'f', 0)));
+        QVERIFY(c.points[i].firstImpulse > c.points[i - 1].firstImpulse);
+    }
+    // The curve ends where T_s is twice the time-open T_s (traceTradeoff's contract).
+    const ScheduleResult open = solveForVinf(p, vinf, 32);
+    QVERIFY(open.schedule);
+    QVERIFY2(c.points.back().transferTime <= 2.0 * open.schedule->transferTime * 1.001,
+             qPrintable(QStringLiteral("last T_s %1 s, time-open %2 s").arg(c.points.back().transferTime).arg(open.schedule->transferTime)));
 }
 
 // fuzz_verify, fuzz/regressions/verify/verify-timeout-61s: verifySchedule ran for over 60 s.

@@ -37,7 +37,10 @@ struct TradeoffFamily {
 // uniformly from where the longest burn reaches 1.2 Tb_max (or d_1 = d_1,open/20) to where
 // T_s reaches twice the time-open T_s. The envelope is taken over short-burn points only: a
 // point is on it when no other curve's short-burn part has less loss at the same T_s
-// (linear interpolation along that curve). Throws perigee::Error for invalid input.
+// (linear interpolation along that curve). Where the curve folds back in d_1 (seen only for
+// extreme mass ratios, e.g. Isp 19 s, N = 32: three lambdas at one d_1), the points jump from
+// the near branch to the far one, so the fold's own segment is missing but T_s still increases.
+// Throws perigee::Error for invalid input.
 TradeoffFamily traceTradeoff(const EscapeProblem& problem, double vinf, int minBurns, int maxBurns, int pointsPerCurve);
 
 struct BestCandidate {
