@@ -12,6 +12,7 @@
 #include "perigee/widgets/figureexport.h"
 #include "perigee/widgets/mainwindow.h"
 #include "perigee/widgets/parameterpanel.h"
+#include "perigee/widgets/verificationchart.h"
 
 #include <QComboBox>
 #include <QDir>
@@ -79,6 +80,7 @@ class TestWorkbenchAbuse : public QObject {
 private slots:
     void initTestCase();
     void slidersDraggedAtRandom();
+    void infeasibleSettingsNeverShowAnOlderIntegration();
     void exportToUnwritablePaths();
     void corruptSettingsAreIgnored();
     void newerSessionOpensWhatItUnderstands();
@@ -148,8 +150,14 @@ void TestWorkbenchAbuse::slidersDraggedAtRandom()
     // picture depends on which settings were last valid: drive the reference through those
     // first, then straight on to the final ones, as the storm did (the background work of the
     // superseded settings is cancelled in both windows).
-    if (!window->model()->results().scheduleOk && window->model()->lastValid())
+    // When the storm's last valid settings finished their background work (integration and
+    // fine tradeoff) before being superseded, the dimmed plots show it: let the reference
+    // finish it too.
+    if (!window->model()->results().scheduleOk && window->model()->lastValid()) {
         reference->model()->setSettings(window->model()->lastValid()->settings);
+        if (window->model()->lastValid()->verificationDone)
+            QVERIFY(reference->model()->waitForBackground());
+    }
     reference->model()->setSettings(last);
     QVERIFY(reference->model()->waitForBackground());
     QCoreApplication::processEvents();
@@ -158,15 +166,58 @@ void TestWorkbenchAbuse::slidersDraggedAtRandom()
     const QList<QImage> abused = pictures(*window), fresh = pictures(*reference);
     QCOMPARE(abused.size(), fresh.size());
     const auto figures = window->figures();
-    // With infeasible final settings the verification tab may still hold, dimmed, the result
-    // of an older valid setting whose integration finished during the storm; a fresh window
-    // never ran that one. That figure is compared only when the final settings are feasible.
-    const bool feasible = window->model()->results().scheduleOk;
+    qInfo("final settings %s; last valid settings' background %s", window->model()->results().scheduleOk ? "feasible" : "infeasible",
+          window->model()->lastValid() && window->model()->lastValid()->verificationDone ? "finished" : "not finished");
     for (int i = 0; i < abused.size(); ++i) {
-        if (!feasible && figures[i].first == QLatin1String("verification"))
-            continue;
         QVERIFY2(abused[i] == fresh[i], qPrintable(QStringLiteral("figure '%1' differs from a fresh window's").arg(figures[i].first)));
     }
+}
+
+// Infeasible settings dim the plots on the last valid settings (issue 4). The verification
+// chart must then show the last valid settings' integration when it finished, and nothing when
+// it did not: never the integration of an older setting that happened to finish earlier.
+// Appendix B with N = 1 is infeasible: one burn of the whole Delta-V_I lasts far over Tb_max.
+void TestWorkbenchAbuse::infeasibleSettingsNeverShowAnOlderIntegration()
+{
+    auto window = makeWindow();
+    WorkbenchModel* model = window->model();
+    auto picture = [&window] {
+        for (const auto& [stem, plot] : window->figures())
+            if (stem == QLatin1String("verification"))
+                return plot->toPixmap(800, 600, 1.0).toImage();
+        return QImage();
+    };
+    QVERIFY(model->waitForBackground());
+    QVERIFY(model->results().scheduleOk);
+    QVERIFY(window->verificationChart()->integratedBars(0)); // Appendix B, integrated
+    io::WorkbenchSettings valid = model->settings();
+    valid.vinf *= 1.1;
+    io::WorkbenchSettings infeasible = valid;
+    infeasible.burns = 1;
+
+    // The new valid settings are superseded before their integration starts.
+    model->setSettings(valid);
+    model->setSettings(infeasible);
+    QVERIFY(model->waitForBackground());
+    QCoreApplication::processEvents();
+    QVERIFY(!model->results().scheduleOk);
+    QVERIFY(model->lastValid() && !model->lastValid()->verificationDone);
+    QVERIFY2(!window->verificationChart()->integratedBars(0), "the chart still shows Appendix B's integration");
+
+    // The same valid settings, integrated this time, then infeasible again: their integration stays.
+    model->setSettings(valid);
+    QVERIFY(model->waitForBackground());
+    const QImage integrated = picture();
+    QVERIFY(!integrated.isNull());
+    model->setSettings(infeasible);
+    QVERIFY(model->waitForBackground());
+    QCoreApplication::processEvents();
+    QVERIFY(window->verificationChart()->integratedBars(0));
+    QVERIFY(model->lastValid() && model->lastValid()->verificationDone);
+    QCOMPARE(model->lastValid()->settings, valid);
+    // The same figure (the export has no dimming), dimmed on screen.
+    QCOMPARE(picture(), integrated);
+    QVERIFY(window->verificationChart()->isStale());
 }
 
 void TestWorkbenchAbuse::exportToUnwritablePaths()

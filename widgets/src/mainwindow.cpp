@@ -343,6 +343,20 @@ void MainWindow::onResultsChanged()
     m_shownFamilies = r.families.get();
     m_familiesChart->setStale(!r.inputsValid || !r.families);
     m_verificationChart->setStale(true);
+    if (!r.scheduleOk) {
+        // Dimmed, like the other plots, on the last valid settings' integration, or empty when
+        // theirs did not finish: never an older setting's.
+        const auto& last = m_model->lastValid();
+        const bool integrated = last && last->verificationDone && !last->verification.empty();
+        const quint64 shown = integrated ? last->generation : 0;
+        if (shown != m_shownVerification) {
+            if (integrated)
+                m_verificationChart->setResults(last->problem, *last->schedule.schedule, last->verification, units);
+            else
+                m_verificationChart->clear();
+            m_shownVerification = shown;
+        }
+    }
     if (r.scheduleOk)
         m_coppsPanel->setSchedule(r.problem, *r.schedule.schedule, r.settings.coppsBurn, units);
     m_coppsPanel->setStale(!r.scheduleOk);
@@ -367,6 +381,7 @@ void MainWindow::onBackgroundResults()
     if (r.scheduleOk && !r.verification.empty()) {
         m_verificationChart->setResults(r.problem, *r.schedule.schedule, r.verification, units);
         m_verificationChart->setStale(false);
+        m_shownVerification = r.generation;
     }
     Q_UNUSED(units);
 }

@@ -122,6 +122,7 @@ private:
     QStringList m_recent;
     UnitSystem m_shownUnits = UnitSystem::Thesis;
     const void* m_shownFamilies = nullptr;
+    quint64 m_shownVerification = 0; // generation of the results the verification chart shows; 0: none
     bool m_tableDirty = false;
     bool m_forceTable = false;
 };
