@@ -46,16 +46,6 @@ public:
 // CLI ranges not already fixed by core's perigee::limits (SI).
 constexpr int kMaxPoints = 10000;
 constexpr int kDefaultPoints = 100;
-constexpr double kMinTolerance = 1.0e-14;
-constexpr double kMaxTolerance = 1.0e-3;
-// Copps inputs: inside the ranges CoppsInput::validate() enforces (copps.cpp keeps them
-// private), so the message names the CLI option and its unit.
-constexpr double kMinCoppsSpeed = 1.0e-6;       // m/s, |Vg|
-constexpr double kMaxCoppsSpeed = 1.0e6;        // m/s, |Vg|
-constexpr double kMaxCoppsAcceleration = 1.0e4; // m/s^2, |b| and a_T
-constexpr double kMinCoppsAcceleration = 1.0e-9; // m/s^2, a_T
-constexpr double kMinTau = 1.0e-6;              // s
-constexpr double kMaxTau = 1.0e7;               // s
 constexpr int kDefaultBestMaxBurns = 40;      // bestForTransferTime's default range 1..40
 
 QString num(double value) { return QString::number(value, 'g', 6); }
@@ -182,7 +172,7 @@ const QList<Command>& commands()
           valueOption(QStringLiteral("steering"), QStringLiteral("Steering law: primer (default), tangent, inertial or all."),
                       QStringLiteral("LAW")),
           valueOption(QStringLiteral("tolerance"),
-                      QStringLiteral("Integrator relative tolerance, %1 to %2. Default %3.").arg(num(kMinTolerance), num(kMaxTolerance), num(PropagationOptions{}.relativeTolerance)),
+                      QStringLiteral("Integrator relative tolerance, %1 to %2. Default %3.").arg(num(limits::minRelativeTolerance), num(limits::maxRelativeTolerance), num(PropagationOptions{}.relativeTolerance)),
                       QStringLiteral("X")),
           valueOption(QStringLiteral("max-evaluations"),
                       QStringLiteral("Budget of right-hand-side evaluations per steering law, %1 to %2. Default %3; past "
@@ -644,7 +634,7 @@ int runVerify(const Context& context, QTextStream& out)
     PropagationOptions options;
     if (context.has("tolerance"))
         options.relativeTolerance =
-            parsePlain(context, "tolerance", QStringLiteral("the relative tolerance"), kMinTolerance, kMaxTolerance);
+            parsePlain(context, "tolerance", QStringLiteral("the relative tolerance"), limits::minRelativeTolerance, limits::maxRelativeTolerance);
     if (context.has("max-evaluations"))
         options.maxFunctionEvaluations = static_cast<long>(std::llround(
             parsePlain(context, "max-evaluations", QStringLiteral("the evaluation budget"),
@@ -691,18 +681,18 @@ int runTgo(const Context& context, QTextStream& out, QTextStream& err)
     CoppsInput input;
     input.velocityToBeGained = parseVector(context, "vg", QStringLiteral("the velocity to be gained Vg"), Quantity::Speed);
     const double vgNorm = input.velocityToBeGained.norm();
-    if (vgNorm < kMinCoppsSpeed || vgNorm > kMaxCoppsSpeed)
+    if (vgNorm < limits::minCoppsSpeed || vgNorm > limits::maxCoppsSpeed)
         throw UsageError(QStringLiteral("--vg %1 is out of range: |Vg| must be in [%2, %3] %4")
-                             .arg(context.text("vg"), num(kMinCoppsSpeed / unitFactor(context.units, Quantity::Speed)),
-                                  num(kMaxCoppsSpeed / unitFactor(context.units, Quantity::Speed)), context.unit(Quantity::Speed)));
+                             .arg(context.text("vg"), num(limits::minCoppsSpeed / unitFactor(context.units, Quantity::Speed)),
+                                  num(limits::maxCoppsSpeed / unitFactor(context.units, Quantity::Speed)), context.unit(Quantity::Speed)));
     input.bVector = parseVector(context, "b", QStringLiteral("the b vector"), Quantity::Acceleration);
-    if (input.bVector.norm() > kMaxCoppsAcceleration)
+    if (input.bVector.norm() > limits::maxCoppsB)
         throw UsageError(QStringLiteral("--b %1 is out of range: |b| must be in [0, %2] %3")
-                             .arg(context.text("b"), num(kMaxCoppsAcceleration / unitFactor(context.units, Quantity::Acceleration)),
+                             .arg(context.text("b"), num(limits::maxCoppsB / unitFactor(context.units, Quantity::Acceleration)),
                                   context.unit(Quantity::Acceleration)));
-    input.massTimeConstant = parseQuantity(context, "tau", QStringLiteral("the mass time constant tau"), Quantity::Time, kMinTau, kMaxTau);
+    input.massTimeConstant = parseQuantity(context, "tau", QStringLiteral("the mass time constant tau"), Quantity::Time, limits::minMassTimeConstant, limits::maxMassTimeConstant);
     input.thrustAcceleration = parseQuantity(context, "at", QStringLiteral("the thrust acceleration a_T"), Quantity::Acceleration,
-                                             kMinCoppsAcceleration, kMaxCoppsAcceleration);
+                                             limits::minThrustAcceleration, limits::maxThrustAcceleration);
     const bool wantMeter = context.has("meter");
     if (wantMeter && context.text("meter").isEmpty())
         throw UsageError(QStringLiteral("--meter needs a file name"));

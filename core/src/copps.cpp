@@ -20,31 +20,18 @@ namespace odeint = boost::numeric::odeint;
 
 namespace perigee {
 
-// Valid ranges, wide enough for any vehicle (a_T from an ion engine's 1e-6 g to 1e5 g, V_g
-// up to a third of the speed of light) yet narrow enough that no intermediate of eq. (24)
-// can overflow: K' <= |b|/|V_g| <= 1e12 1/s, 1/tau <= 1e6 1/s, rho = v_g/a_T <= 1e17 s.
-namespace coppsLimits {
-constexpr double minSpeed = 1e-6;       // m/s
-constexpr double maxSpeed = 1e8;        // m/s
-constexpr double maxB = 1e6;            // m/s^2
-constexpr double minTau = 1e-6;         // s
-constexpr double maxTau = 1e12;         // s
-constexpr double minAcceleration = 1e-9; // m/s^2
-constexpr double maxAcceleration = 1e6; // m/s^2
-} // namespace coppsLimits
-
 void CoppsInput::validate() const
 {
-    using namespace coppsLimits;
+    using namespace limits;
     const double big = std::numeric_limits<double>::max();
     for (int i = 0; i < 3; ++i) {
         requireInRange("velocity to be gained (V_g) component", velocityToBeGained[i], -big, big, "m/s");
         requireInRange("b vector component", bVector[i], -big, big, "m/s^2");
     }
-    requireInRange("|V_g| (velocity to be gained)", velocityToBeGained.norm(), minSpeed, maxSpeed, "m/s");
-    requireInRange("|b| (b vector)", bVector.norm(), 0.0, maxB, "m/s^2");
-    requireInRange("tau (mass time constant)", massTimeConstant, minTau, maxTau, "s");
-    requireInRange("a_T (thrust acceleration)", thrustAcceleration, minAcceleration, maxAcceleration, "m/s^2");
+    requireInRange("|V_g| (velocity to be gained)", velocityToBeGained.norm(), minCoppsSpeed, maxCoppsSpeed, "m/s");
+    requireInRange("|b| (b vector)", bVector.norm(), 0.0, maxCoppsB, "m/s^2");
+    requireInRange("tau (mass time constant)", massTimeConstant, minMassTimeConstant, maxMassTimeConstant, "s");
+    requireInRange("a_T (thrust acceleration)", thrustAcceleration, minThrustAcceleration, maxThrustAcceleration, "m/s^2");
 }
 
 namespace {

@@ -262,11 +262,9 @@ struct Integrator {
 
 void checkOptions(const PropagationOptions& options)
 {
-    requireInRange("relativeTolerance", options.relativeTolerance, 1e-14, 1e-3);
-    if (options.absoluteTolerance > 0.0)
-        requireInRange("absoluteTolerance", options.absoluteTolerance, 1e-14, 1e-3);
-    else if (!std::isfinite(options.absoluteTolerance))
-        requireInRange("absoluteTolerance", options.absoluteTolerance, 1e-14, 1e-3);
+    requireInRange("relativeTolerance", options.relativeTolerance, limits::minRelativeTolerance, limits::maxRelativeTolerance);
+    if (options.absoluteTolerance > 0.0 || !std::isfinite(options.absoluteTolerance))
+        requireInRange("absoluteTolerance", options.absoluteTolerance, limits::minRelativeTolerance, limits::maxRelativeTolerance);
     requireInRange("samplesPerCoast", options.samplesPerCoast, 0, 100000);
     requireInRange("samplesPerBurn", options.samplesPerBurn, 0, 100000);
     requireInRange("timingOffset", options.timingOffset, -1.0e5, 1.0e5, "s");

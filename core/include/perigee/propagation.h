@@ -40,6 +40,8 @@ enum class PerigeeTiming {
 };
 
 namespace limits {
+inline constexpr double minRelativeTolerance = 1e-14; // PropagationOptions tolerances
+inline constexpr double maxRelativeTolerance = 1e-3;
 inline constexpr long minFunctionEvaluations = 100;              // PropagationOptions::maxFunctionEvaluations
 inline constexpr long maxFunctionEvaluations = 10'000'000'000;
 } // namespace limits
