@@ -66,10 +66,12 @@ QList<QImage> pictures(const MainWindow& window)
     return images;
 }
 
+// Events drawn: 3000 by default (about 2150 reach a visible, enabled control), scaled by
+// PERIGEE_PROPERTY_SCALE (0.25 under scripts/test --sanitize).
 int scale()
 {
     const double s = qEnvironmentVariableIsSet("PERIGEE_PROPERTY_SCALE") ? qgetenv("PERIGEE_PROPERTY_SCALE").toDouble() : 1.0;
-    return std::max(1, static_cast<int>(s * 800));
+    return std::max(1, static_cast<int>(s * 3000));
 }
 
 } // namespace
@@ -169,6 +171,10 @@ void TestWorkbenchAbuse::slidersDraggedAtRandom()
     qInfo("final settings %s; last valid settings' background %s", window->model()->results().scheduleOk ? "feasible" : "infeasible",
           window->model()->lastValid() && window->model()->lastValid()->verificationDone ? "finished" : "not finished");
     for (int i = 0; i < abused.size(); ++i) {
+        if (abused[i] != fresh[i] && qEnvironmentVariableIsSet("PERIGEE_ABUSE_DUMP")) {
+            abused[i].save(QStringLiteral("/tmp/abused-%1.png").arg(figures[i].first));
+            fresh[i].save(QStringLiteral("/tmp/fresh-%1.png").arg(figures[i].first));
+        }
         QVERIFY2(abused[i] == fresh[i], qPrintable(QStringLiteral("figure '%1' differs from a fresh window's").arg(figures[i].first)));
     }
 }

@@ -348,12 +348,12 @@ void MainWindow::onResultsChanged()
         // theirs did not finish: never an older setting's.
         const auto& last = m_model->lastValid();
         const bool integrated = last && last->verificationDone && !last->verification.empty();
-        const quint64 shown = integrated ? last->generation : 0;
+        const quint64 shown = integrated ? last->generation : kNoValidSchedule;
         if (shown != m_shownVerification) {
             if (integrated)
                 m_verificationChart->setResults(last->problem, *last->schedule.schedule, last->verification, units);
             else
-                m_verificationChart->clear();
+                m_verificationChart->clear(tr("No verification: the current inputs have no valid schedule to integrate."));
             m_shownVerification = shown;
         }
     }

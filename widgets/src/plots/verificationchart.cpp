@@ -65,6 +65,7 @@ VerificationChart::VerificationChart(QWidget* parent) : PlotBase(parent), m_plot
 void VerificationChart::setResults(const std::vector<VerificationResult>& results, UnitSystem units)
 {
     m_results = results;
+    m_placeholder.clear();
     m_context.clear();
     m_units = units;
     refresh();
@@ -74,15 +75,17 @@ void VerificationChart::setResults(const EscapeProblem&, const Schedule& schedul
                                    UnitSystem units)
 {
     m_results = results;
+    m_placeholder.clear();
     m_units = units;
     m_context = QStringLiteral("N = %1, V∞ = %2").arg(schedule.burnCount()).arg(plotstyle::quantity(schedule.vinf, units, Quantity::Speed, 0));
     refresh();
 }
 
-void VerificationChart::clear()
+void VerificationChart::clear(const QString& placeholder)
 {
     m_results.clear();
     m_context.clear();
+    m_placeholder = placeholder;
     refresh();
 }
 
@@ -198,8 +201,11 @@ void VerificationChart::rebuild()
         m_noteElement = new QCPTextElement(m_plot, QString(), plotstyle::annotationFont());
         grid->addElement(grid->rowCount(), 0, m_noteElement);
     }
-    if (m_noteElement && shown.empty() && m_notes.isEmpty())
-        m_noteElement->setText(tr("No verification yet: it runs in the background after each change."));
+    if (m_noteElement && shown.empty() && m_notes.isEmpty()) {
+        m_noteElement->setText(m_placeholder.isEmpty() ? tr("No verification yet: it runs in the background after each change.")
+                                                       : m_placeholder);
+        m_noteElement->setTextColor(Qt::black);
+    }
 }
 
 } // namespace perigee::widgets

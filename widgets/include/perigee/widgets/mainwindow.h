@@ -122,7 +122,10 @@ private:
     QStringList m_recent;
     UnitSystem m_shownUnits = UnitSystem::Thesis;
     const void* m_shownFamilies = nullptr;
-    quint64 m_shownVerification = 0; // generation of the results the verification chart shows; 0: none
+    // Generation of the results the verification chart shows; 0: none yet, kNoValidSchedule:
+    // emptied because neither the current nor the last valid settings have an integration.
+    static constexpr quint64 kNoValidSchedule = ~quint64{0};
+    quint64 m_shownVerification = 0;
     bool m_tableDirty = false;
     bool m_forceTable = false;
 };

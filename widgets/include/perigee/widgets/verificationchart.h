@@ -28,7 +28,8 @@ public:
     // Same; the schedule names N and V_inf in the title.
     void setResults(const EscapeProblem& problem, const Schedule& schedule,
                     const std::vector<VerificationResult>& results, UnitSystem units);
-    void clear();
+    // No results; `placeholder` says why (default: the integration has not run yet).
+    void clear(const QString& placeholder = {});
 
     QCustomPlot* plot() const { return m_plot; }
     QList<QCustomPlot*> plots() const override { return {m_plot}; }
@@ -56,6 +57,7 @@ private:
     std::vector<VerificationResult> m_results;
     QString m_context;
     QString m_notes;
+    QString m_placeholder;
     QList<QCPBars*> m_predicted, m_integrated, m_predictedTotal, m_integratedTotal;
 };
 
