@@ -77,7 +77,8 @@ int runWorkbench(int argc, char** argv, const char* version)
                                         QStringLiteral("file"));
     const QCommandLineOption size(QStringLiteral("size"), QStringLiteral("Window size for --screenshot, e.g. 1600x1000."),
                                   QStringLiteral("WxH"), QStringLiteral("1600x1000"));
-    const QCommandLineOption session(QStringLiteral("session"),
+    // Not --session: QApplication takes -session/--session (X11 session management) out of argv.
+    const QCommandLineOption session(QStringLiteral("open"),
                                      QStringLiteral("Session (.perigee) to use instead of the Appendix B case."),
                                      QStringLiteral("file"));
     const QCommandLineOption exportFigures(QStringLiteral("export-figures"),
@@ -112,6 +113,12 @@ int runWorkbench(int argc, char** argv, const char* version)
             const QSize windowSize = parseSize(parser.value(size));
             if (!windowSize.isValid()) {
                 std::fprintf(stderr, "perigee: --size '%s' is not WxH with each side 200..8000 px\n", qPrintable(parser.value(size)));
+                return 2;
+            }
+            const QSize minimum = window.minimumSizeHint().expandedTo(window.minimumSize());
+            if (windowSize.width() < minimum.width() || windowSize.height() < minimum.height()) {
+                std::fprintf(stderr, "perigee: --size %s is smaller than the window can be: use at least %dx%d\n",
+                             qPrintable(parser.value(size)), minimum.width(), minimum.height());
                 return 2;
             }
             const QString error = renderScreenshot(window, parser.value(screenshot), windowSize);

@@ -9,8 +9,8 @@ namespace perigee::widgets {
 // the workbench or runs one of the headless commands and exits. app/gui/main.cpp only calls
 // this, so the tests can drive everything it does.
 //   perigee [SESSION]
-//   perigee --screenshot FILE.png [--size WxH] [--session FILE]
-//   perigee --export-figures DIR [--session FILE]
+//   perigee --screenshot FILE.png [--size WxH] [--open FILE]
+//   perigee --export-figures DIR [--open FILE]
 int runWorkbench(int argc, char** argv, const char* version);
 
 class MainWindow;
