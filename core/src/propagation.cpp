@@ -314,7 +314,7 @@ BurnPrediction predictBurn(const EscapeProblem& problem, const Burn& burn, doubl
     return p;
 }
 
-VerificationResult fail(VerificationResult result, Status status, std::string reason, long evaluations = 0)
+VerificationResult fail(VerificationResult result, Status status, std::string reason, long evaluations)
 {
     result.functionEvaluations = evaluations;
     result.status = status;
@@ -447,6 +447,9 @@ VerificationResult verifySchedule(const EscapeProblem& problem, const Schedule& 
     integrator.exhaustVelocity = exhaust;
     integrator.relativeTolerance = options.relativeTolerance;
     integrator.maxEvaluations = options.maxFunctionEvaluations;
+    auto stop = [&](Status status, std::string reason) {
+        return fail(result, status, std::move(reason), integrator.evaluations);
+    };
     integrator.absoluteTolerance = options.absoluteTolerance > 0.0 ? options.absoluteTolerance : options.relativeTolerance;
     const double primer = primerRate(problem, schedule.vinf) * timeUnit;
     const double targetEnergy = 0.5 * std::pow(schedule.vinf / speedUnit, 2);
@@ -486,7 +489,7 @@ VerificationResult verifySchedule(const EscapeProblem& problem, const Schedule& 
         const Vector3d vPrev = velocityOf(previous);
         const Osculating before = osculate(1.0, rPrev, vPrev);
         if (k > 0 && !(before.energy < 0.0))
-            return fail(result, Status::NoSolution,
+            return stop(Status::NoSolution,
                         "the orbit escaped after burn " + std::to_string(k) + " of " + std::to_string(count));
 
         double duration = scheduled.burnTime / timeUnit;
@@ -497,7 +500,7 @@ VerificationResult verifySchedule(const EscapeProblem& problem, const Schedule& 
             duration = exhaust / startAcceleration * -std::expm1(-owed / exhaust);
         }
         if (!(duration * startAcceleration / exhaust < 1.0))
-                return fail(result, Status::NoSolution, "burn " + std::to_string(k + 1) + " would spend the whole mass");
+                return stop(Status::NoSolution, "burn " + std::to_string(k + 1) + " would spend the whole mass");
         const Vector3d normal = before.angularMomentum.normalized();
         double centroidTime = 0.0;
         Vector3d radial;
@@ -528,7 +531,7 @@ VerificationResult verifySchedule(const EscapeProblem& problem, const Schedule& 
             if (k == 0)
                 centroidTime = offset;
             if (k > 0 && !(plan.startTime > previousTime))
-                return fail(result, Status::NoSolution,
+                return stop(Status::NoSolution,
                             "burn " + std::to_string(k + 1) + " would start before burn " + std::to_string(k) + " ends");
             const OrbitState start = k == 0 ? OrbitState{rPrev, vPrev}
                                             : keplerPropagate(1.0, {rPrev, vPrev}, plan.startTime - previousTime);
@@ -538,8 +541,8 @@ VerificationResult verifySchedule(const EscapeProblem& problem, const Schedule& 
             plan.steering = ThrustSteering{options.steering, horizontal, radial, centroidTime, primer};
             run = integrator.run(plan);
             if (!run.ok)
-                return fail(result, run.overBudget ? Status::NotConverged : Status::NoSolution,
-                            "burn " + std::to_string(k + 1) + ": " + run.reason, integrator.evaluations);
+                return stop(run.overBudget ? Status::NotConverged : Status::NoSolution,
+                            "burn " + std::to_string(k + 1) + ": " + run.reason);
 
             const Vector3d rc = positionOf(run.centroid);
             const Vector3d vc = velocityOf(run.centroid);
@@ -571,7 +574,7 @@ VerificationResult verifySchedule(const EscapeProblem& problem, const Schedule& 
             }
         }
         if (!converged)
-            return fail(result, Status::NotConverged,
+            return stop(Status::NotConverged,
                         "burn " + std::to_string(k + 1) + ": the centroid did not settle at perigee in " +
                             std::to_string(maxPlacements) + " placements");
 

@@ -254,38 +254,44 @@ std::pair<double, double> refineBracket(F&& f, double a, double b, double fa, do
 // Smallest first impulse considered: d_1 -> 0 is a degenerate limit (a burn of no impulse).
 inline double firstImpulseFloor(const Kernel& k) { return 1e-9 * k.gap; }
 
-// Time-open (lambda = 0) root of x_N(d_1) = target, run past escape so the function is
-// continuous and increasing in d_1 ((3.2-21): each impulse grows with the one before).
-// Returns the floor when even the smallest d_1 overshoots.
+// The time-open (lambda = 0) bracket of x_N(d_1) = target, run past escape so the function
+// is continuous and increasing in d_1 ((3.2-21): each impulse grows with the one before).
+// Either an end already solves it (`settled`) or f(lo) < 0 < f(hi).
+struct TimeOpenBracket {
+    double lo = 0.0, hi = 0.0, flo = 0.0, fhi = 0.0;
+    std::optional<double> settled;
+};
+
+template <class F>
+TimeOpenBracket timeOpenBracket(const Kernel& k, double target, F&& f, int& evaluations)
+{
+    TimeOpenBracket b;
+    b.lo = firstImpulseFloor(k);
+    b.hi = std::max(target, b.lo * 2.0); // x_N >= d_1
+    b.flo = f(b.lo);
+    b.fhi = f(b.hi);
+    evaluations += 2;
+    if (b.flo >= 0.0)
+        b.settled = b.lo;
+    else if (b.fhi <= 0.0)
+        b.settled = b.hi;
+    return b;
+}
+
+// Time-open root of x_N(d_1) = target; the floor when even the smallest d_1 overshoots.
 inline double timeOpenFirstImpulse(const Kernel& k, double target, int burns, int& evaluations, int bits = 46)
 {
     auto f = [&](double d1) { return k.run(d1, 0.0, burns, nullptr, false).total - target; };
-    const double lo = firstImpulseFloor(k);
-    const double hi = std::max(target, lo * 2.0); // x_N >= d_1
-    const double flo = f(lo);
-    const double fhi = f(hi);
-    evaluations += 2;
-    if (flo >= 0.0)
-        return lo;
-    if (fhi <= 0.0)
-        return hi;
-    return refineRoot(f, lo, hi, flo, fhi, evaluations, bits);
+    const TimeOpenBracket b = timeOpenBracket(k, target, f, evaluations);
+    return b.settled ? *b.settled : refineRoot(f, b.lo, b.hi, b.flo, b.fhi, evaluations, bits);
 }
 
 // A lower bound on the time-open root, to a relative 2^-bits: the lambda < 0 scan's start.
 inline double timeOpenFirstImpulseBelow(const Kernel& k, double target, int burns, int& evaluations, int bits)
 {
     auto f = [&](double d1) { return k.run(d1, 0.0, burns, nullptr, false).total - target; };
-    const double lo = firstImpulseFloor(k);
-    const double hi = std::max(target, lo * 2.0);
-    const double flo = f(lo);
-    const double fhi = f(hi);
-    evaluations += 2;
-    if (flo >= 0.0)
-        return lo;
-    if (fhi <= 0.0)
-        return hi;
-    return refineBracket(f, lo, hi, flo, fhi, evaluations, bits).first;
+    const TimeOpenBracket b = timeOpenBracket(k, target, f, evaluations);
+    return b.settled ? *b.settled : refineBracket(f, b.lo, b.hi, b.flo, b.fhi, evaluations, bits).first;
 }
 
 // Right edge of the time-open N family: x_{N-1}(d_1) = VE - V0 (an (N-1)-burn parabolic
