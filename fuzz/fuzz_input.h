@@ -125,4 +125,11 @@ std::string& context();
 // test) records the input as a crash.
 [[noreturn]] void fail(const std::string& what);
 
+// fail(message) unless the invariant check found nothing (invariants.h returns "" when it holds).
+inline void check(const std::string& message)
+{
+    if (!message.empty())
+        fail(message);
+}
+
 } // namespace perigee::fuzz

@@ -18,15 +18,10 @@
 
 using namespace perigee;
 using namespace perigee::checks;
+using perigee::fuzz::check;
 using perigee::fuzz::fail;
 
 namespace {
-
-void check(const std::string& message)
-{
-    if (!message.empty())
-        fail(message);
-}
 
 // lo + span, saturated to int (the fuzzer draws any int now and then).
 int upTo(int lo, int span)

@@ -18,15 +18,10 @@
 
 using namespace perigee;
 using namespace perigee::checks;
+using perigee::fuzz::check;
 using perigee::fuzz::fail;
 
 namespace {
-
-void check(const std::string& message)
-{
-    if (!message.empty())
-        fail(message);
-}
 
 void verifyCase(fuzz::FuzzInput& in, std::uint8_t op)
 {

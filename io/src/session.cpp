@@ -74,13 +74,9 @@ public:
 
     double number(const char* name, bool required, double fallback)
     {
-        m_seen.insert(name);
-        const QJsonValue value = m_object.value(QLatin1String(name));
-        if (value.isUndefined()) {
-            if (required)
-                throw Error(std::string("session field '") + name + "' is missing");
+        const QJsonValue value = field(name, required);
+        if (value.isUndefined())
             return fallback;
-        }
         if (!value.isDouble())
             throw Error(std::string("session field '") + name + "' must be a number");
         const double x = value.toDouble();
@@ -99,13 +95,9 @@ public:
 
     std::string text(const char* name, bool required, const std::string& fallback)
     {
-        m_seen.insert(name);
-        const QJsonValue value = m_object.value(QLatin1String(name));
-        if (value.isUndefined()) {
-            if (required)
-                throw Error(std::string("session field '") + name + "' is missing");
+        const QJsonValue value = field(name, required);
+        if (value.isUndefined())
             return fallback;
-        }
         if (!value.isString())
             throw Error(std::string("session field '") + name + "' must be a string");
         const QString s = value.toString();
@@ -126,6 +118,16 @@ public:
     void markSeen(const char* name) { m_seen.insert(name); }
 
 private:
+    // The field, marked as read; undefined when absent and not required.
+    QJsonValue field(const char* name, bool required)
+    {
+        m_seen.insert(name);
+        const QJsonValue value = m_object.value(QLatin1String(name));
+        if (value.isUndefined() && required)
+            throw Error(std::string("session field '") + name + "' is missing");
+        return value;
+    }
+
     const QJsonObject& m_object;
     std::set<std::string> m_seen;
 };

@@ -28,17 +28,6 @@ struct ParkingOrientation {
     double ignitionArgumentOfLatitude = 0.0;
 };
 
-namespace limits {
-inline constexpr double minAsymptoteRadius = 10.0;  // DepartureOptions::asymptoteRadius, parking radii
-inline constexpr double maxAsymptoteRadius = 1.0e6;
-// An ok flight ends with |C3 / C3_target - 1| at most this; an ok aimed solution also has its
-// asymptote within departureAimTolerance [rad] of the target direction. Both are measured on
-// the flight returned, and a flight or solution that misses is NotConverged with the miss in
-// its reason (the fuzz harness asserts the same expressions).
-inline constexpr double departureC3Tolerance = 1e-8;
-inline constexpr double departureAimTolerance = 1e-5; // rad (2.1 arcsec)
-} // namespace limits
-
 // Which burns are flown: Singleton's time-open schedule (each centroid on the perigee passage
 // of the coast before, the steering law of DepartureOptions), or the design engine's
 // (designDeparture: each burn's duration, its ignition offset from the preceding perigee

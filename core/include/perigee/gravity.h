@@ -41,12 +41,6 @@ struct Oblateness {
 // nullptr when the body key (case-insensitive) has no J2 entry.
 const Oblateness* findOblateness(const std::string& bodyKey);
 
-namespace limits {
-inline constexpr double maxAbsJ2 = 0.1;             // |J2| (Jupiter's is 0.0147)
-inline constexpr double minJ2ReferenceRadius = 1.0; // m
-inline constexpr double maxJ2ReferenceRadius = 1.0e10;
-} // namespace limits
-
 // Throws perigee::Error unless |j2| <= limits::maxAbsJ2 and, when j2 != 0, the reference
 // radius is within its limits.
 void validateZonalField(const ZonalField& field);

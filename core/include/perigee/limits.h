@@ -38,6 +38,21 @@ inline constexpr int maxStepsPerUnit = 1000;
 inline constexpr double minDesignEvaluations = 1e3; // DesignOptions::maxFunctionEvaluations (--max-evaluations)
 inline constexpr double maxDesignEvaluations = 1e10;
 
+// The central body's oblateness (validateOblateness).
+inline constexpr double maxAbsJ2 = 0.1;             // |J2| (Jupiter's is 0.0147)
+inline constexpr double minJ2ReferenceRadius = 1.0; // m
+inline constexpr double maxJ2ReferenceRadius = 1.0e10;
+
+// The aimed departure (DepartureOptions, aimDeparture).
+inline constexpr double minAsymptoteRadius = 10.0;  // DepartureOptions::asymptoteRadius, parking radii
+inline constexpr double maxAsymptoteRadius = 1.0e6;
+// An ok flight ends with |C3 / C3_target - 1| at most this; an ok aimed solution also has its
+// asymptote within departureAimTolerance [rad] of the target direction. Both are measured on
+// the flight returned, and a flight or solution that misses is NotConverged with the miss in
+// its reason (the fuzz harness asserts the same expressions).
+inline constexpr double departureC3Tolerance = 1e-8;
+inline constexpr double departureAimTolerance = 1e-5; // rad (2.1 arcsec)
+
 // Copps's estimator (CoppsInput::validate): wide enough for any vehicle (a_T from an ion
 // engine's 1e-6 g to 1e5 g, V_g up to a third of the speed of light) yet narrow enough that no
 // intermediate of eq. (24) can overflow: K' <= |b|/|V_g| <= 1e12 1/s, 1/tau <= 1e6 1/s,
