@@ -54,7 +54,6 @@ constexpr int kMaxPoints = 10000;
 // 50 000 is 40 curves of 1250 points, far more than a figure or a fit needs.
 constexpr int kMaxTotalPoints = 50000;
 constexpr int kDefaultPoints = 100;
-constexpr int kDefaultBestMaxBurns = 40;      // bestForTransferTime's default range 1..40
 constexpr int kMaxFamilySeries = 20;          // families --vinfs: more series than a figure can tell apart
 
 QString num(double value) { return QString::number(value, 'g', 6); }
@@ -223,7 +222,7 @@ const QList<Command>& commands()
          QStringLiteral("The least-loss schedule over N for the target and a required transfer time T_s, every burn short "
                         "(Singleton 4.3)."),
          targetOptions() + QList<QCommandLineOption>{transferTimeOption(QStringLiteral("Required total coast time T_s, hours.")),
-          burnRangeOption(QStringLiteral("1-%1").arg(kDefaultBestMaxBurns))}},
+          burnRangeOption(QStringLiteral("1-%1").arg(limits::defaultMaxBurns))}},
         {QStringLiteral("optimum"), QStringLiteral("the exact first-order conditions and the true optimum"),
          QStringLiteral("The exact first-order conditions (3.2-13, Appendix C.5) and the true optimum of the exact cost, "
                         "with their residuals and their difference from the recursion's schedule."),
@@ -665,9 +664,9 @@ int runLimits(const Context& context, QTextStream& out)
     io::LimitsReport report;
     report.target = target;
     report.approximate = approximateLimits(context.problem, target);
-    // N = 1 up to one past the approximate escape limit (or 40 when unbounded), and at least
+    // N = 1 up to one past the approximate escape limit (or limits::defaultMaxBurns when unbounded), and at least
     // two past the short-burn limit.
-    int bound = report.approximate.maxBurns ? *report.approximate.maxBurns + 1 : 40;
+    int bound = report.approximate.maxBurns ? *report.approximate.maxBurns + 1 : limits::defaultMaxBurns;
     if (report.approximate.minBurns)
         bound = std::max(bound, *report.approximate.minBurns + 2);
     bound = std::clamp(bound, 1, limits::maxBurns);
@@ -728,7 +727,7 @@ int runBest(const Context& context, QTextStream& out)
     requireOption(context, "transfer-time", command);
     const double transferTime = parseTransferTime(context);
     int minBurns = 1;
-    int maxBurns = kDefaultBestMaxBurns;
+    int maxBurns = limits::defaultMaxBurns;
     if (context.has("burns"))
         std::tie(minBurns, maxBurns) = parseBurnRange(context, 1, limits::maxBurns);
     const BestResult result = bestForTransferTime(context.problem, target, transferTime, minBurns, maxBurns);

@@ -16,6 +16,10 @@ inline constexpr double minSpecificImpulse = 1.0;            // s
 inline constexpr double maxSpecificImpulse = 1.0e5;          // s
 inline constexpr double maxVinfOverEscapeSpeed = 10.0;       // V_inf <= 10 VE
 inline constexpr int maxBurns = 200;
+// The N a search or a plot offers when the user names none: 1 .. defaultMaxBurns (the thesis's
+// figures need fewer than 10; 40 covers F/W down to about 0.01). bestForTransferTime, openingCase,
+// the CLI's best and limits, and the workbench's N choices and tradeoff range all start from it.
+inline constexpr int defaultMaxBurns = 40;
 
 // The target (validateTarget): C3 up to (maxVinfOverEscapeSpeed VE)^2; an apogee up to this.
 inline constexpr double maxApogeeRadius = 1.0e12; // m (about 6700 au: far past any bound target)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "perigee/limits.h"
 #include "perigee/problem.h"
 
 #include <optional>
@@ -20,6 +21,6 @@ inline constexpr double openingVinfOverEscapeSpeed = 0.138;
 // smaller fraction: 1/2, 1/4, 1/8 of it) and the fewest burns N in [1, maxBurns] whose time-open
 // schedule is Ok there (every burn short, 3.1-11). Empty when none is. Throws perigee::Error
 // for an invalid problem.
-std::optional<OpeningCase> openingCase(const EscapeProblem& problem, int maxBurns = 40);
+std::optional<OpeningCase> openingCase(const EscapeProblem& problem, int maxBurns = limits::defaultMaxBurns);
 
 } // namespace perigee

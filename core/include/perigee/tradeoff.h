@@ -1,5 +1,6 @@
 #pragma once
 
+#include "perigee/limits.h"
 #include "perigee/solver.h"
 
 #include <vector>
@@ -65,8 +66,8 @@ struct BestResult {
 
 // Least-loss schedule over N in [minBurns, maxBurns] meeting vinf [m/s] and transferTime [s]
 // with every burn short: the answer Singleton section 4.3 reads off the curves by eye.
-BestResult bestForTransferTime(const EscapeProblem& problem, double vinf, double transferTime, int minBurns = 1, int maxBurns = 40);
+BestResult bestForTransferTime(const EscapeProblem& problem, double vinf, double transferTime, int minBurns = 1, int maxBurns = limits::defaultMaxBurns);
 BestResult bestForTransferTime(const EscapeProblem& problem, const Target& target, double transferTime, int minBurns = 1,
-                               int maxBurns = 40);
+                               int maxBurns = limits::defaultMaxBurns);
 
 } // namespace perigee

@@ -48,7 +48,7 @@ struct WorkbenchSettings {
     UnitSystem units = UnitSystem::Thesis;  // display units only
     SteeringLaw steering = SteeringLaw::Primer;
     int tradeoffMinBurns = 1;               // N range of the tradeoff plot (default: every N that reaches V_inf)
-    int tradeoffMaxBurns = 40;
+    int tradeoffMaxBurns = limits::defaultMaxBurns;
     int tradeoffPoints = 80;                // points per curve of the fine (background) family
     int coppsBurn = 1;                      // burn the Copps panel looks at, 1-based
 

@@ -66,7 +66,7 @@ struct WorkbenchResults {
 class WorkbenchModel : public QObject {
     Q_OBJECT
 public:
-    static constexpr int maxOfferedBurns = 40;
+    static constexpr int maxOfferedBurns = limits::defaultMaxBurns;
     static constexpr int coarseTradeoffPoints = 16;
     // The synchronous (coarse) tradeoff family: this many N around the current one, so that a
     // slider step stays within a frame however many N reach the target.
