@@ -10,9 +10,7 @@ namespace perigee {
 
 Schedule approximateSchedule(const EscapeProblem& problem, double vinf, int burns)
 {
-    problem.validate();
-    requireInRange("V_inf", vinf, 0.0, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), "m/s");
-    return approximateSchedule(problem, Target::fromVinf(vinf), burns);
+    return approximateSchedule(problem, vinfTarget(problem, vinf), burns);
 }
 
 Schedule approximateSchedule(const EscapeProblem& problem, const Target& target, int burns)
@@ -47,9 +45,7 @@ Schedule approximateSchedule(const EscapeProblem& problem, const Target& target,
 
 ApproximateLimits approximateLimits(const EscapeProblem& problem, double vinf)
 {
-    problem.validate();
-    requireInRange("V_inf", vinf, 0.0, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), "m/s");
-    return approximateLimits(problem, Target::fromVinf(vinf));
+    return approximateLimits(problem, vinfTarget(problem, vinf));
 }
 
 ApproximateLimits approximateLimits(const EscapeProblem& problem, const Target& target)

@@ -35,6 +35,13 @@ void validateTarget(const EscapeProblem& problem, const Target& target)
     requireAbove("C3", target.c3(), minTargetC3(problem), maxTargetC3(problem), "m^2/s^2");
 }
 
+Target vinfTarget(const EscapeProblem& problem, double vinf)
+{
+    problem.validate();
+    requireInRange("V_inf", vinf, 0.0, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), "m/s");
+    return Target::fromVinf(vinf);
+}
+
 std::optional<FinalOrbit> finalOrbit(const EscapeProblem& problem, const Target& target)
 {
     if (!target.isBound())

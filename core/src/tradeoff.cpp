@@ -139,9 +139,7 @@ TradeoffCurve traceCurve(const EscapeProblem& problem, const Target& goal, int b
 
 TradeoffFamily traceTradeoff(const EscapeProblem& problem, double vinf, int minBurns, int maxBurns, int pointsPerCurve)
 {
-    problem.validate();
-    requireInRange("V_inf", vinf, 0.0, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), "m/s");
-    return traceTradeoff(problem, Target::fromVinf(vinf), minBurns, maxBurns, pointsPerCurve);
+    return traceTradeoff(problem, vinfTarget(problem, vinf), minBurns, maxBurns, pointsPerCurve);
 }
 
 TradeoffFamily traceTradeoff(const EscapeProblem& problem, const Target& goal, int minBurns, int maxBurns, int pointsPerCurve)
@@ -178,9 +176,7 @@ TradeoffFamily traceTradeoff(const EscapeProblem& problem, const Target& goal, i
 
 BestResult bestForTransferTime(const EscapeProblem& problem, double vinf, double transferTime, int minBurns, int maxBurns)
 {
-    problem.validate();
-    requireInRange("V_inf", vinf, 0.0, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), "m/s");
-    return bestForTransferTime(problem, Target::fromVinf(vinf), transferTime, minBurns, maxBurns);
+    return bestForTransferTime(problem, vinfTarget(problem, vinf), transferTime, minBurns, maxBurns);
 }
 
 BestResult bestForTransferTime(const EscapeProblem& problem, const Target& goal, double transferTime, int minBurns, int maxBurns)
