@@ -4,6 +4,13 @@
 add_library(perigee_io
   src/report.cpp
   src/report_keys.cpp
+  src/schedule_report.cpp
+  src/limits_report.cpp
+  src/tradeoff_report.cpp
+  src/best_report.cpp
+  src/optimum_report.cpp
+  src/verify_report.cpp
+  src/tgo_report.cpp
   src/design_report.cpp
   src/session.cpp
   src/departure_report.cpp

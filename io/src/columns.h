@@ -1,22 +1,28 @@
 #pragma once
 // Internal to perigee::io: a report described once as a list of columns (key, table header,
-// the quantity that decides the unit, decimals, SI getter), from which its JSON, CSV and aligned
-// table are all rendered, so that they cannot disagree.
+// the quantity that decides the unit, decimals, SI getter), from which its JSON, CSV, aligned
+// table, clipboard TSV, the GUI's table model and the --help key list are all rendered, so that
+// they cannot disagree.
 
 #include "perigee/units.h"
 
 #include "format.h"
 
+#include <QJsonObject>
 #include <QJsonValue>
 #include <QString>
+#include <QStringList>
 
 #include <functional>
 #include <optional>
+#include <vector>
 
 namespace perigee::io::columns {
 
 // One column of a report: its JSON key, its table header, the quantity that decides its unit
 // (none: the key names it, as in burn_time_s), the table's decimals and the SI getter (none: null).
+// A flag column's getter gives 1 or 0: JSON and CSV write true/false, tables yes/no. A summed
+// column has a total (the GUI's totals row). `tip` says what the column is (tooltips).
 template <typename Row>
 struct Column {
     QString key;
@@ -24,7 +30,13 @@ struct Column {
     std::optional<Quantity> quantity;
     int decimals = 3;
     std::function<std::optional<double>(const Row&)> get;
+    bool flag = false;
+    bool summed = false;
+    QString tip = {};
 };
+
+template <typename Row>
+using Columns = std::vector<Column<Row>>;
 
 inline QJsonValue jnum(std::optional<double> value) { return value ? format::jnum(*value) : QJsonValue(QJsonValue::Null); }
 inline QString cnum(std::optional<double> value) { return value ? format::cnum(*value) : QString(); }
@@ -58,7 +70,126 @@ QString tableHeader(UnitSystem units, const Column<Row>& c)
 template <typename Row>
 QString tableCell(UnitSystem units, const Column<Row>& c, const Row& row)
 {
-    return fixed(shown(units, c, row), c.decimals);
+    const std::optional<double> value = shown(units, c, row);
+    if (c.flag)
+        return value ? format::yesNo(*value != 0.0) : QStringLiteral("-");
+    return fixed(value, c.decimals);
 }
+
+template <typename Row>
+QJsonValue jsonValue(UnitSystem units, const Column<Row>& c, const Row& row)
+{
+    const std::optional<double> value = shown(units, c, row);
+    if (c.flag)
+        return value ? QJsonValue(*value != 0.0) : QJsonValue(QJsonValue::Null);
+    return jnum(value);
+}
+
+template <typename Row>
+QString csvCell(UnitSystem units, const Column<Row>& c, const Row& row)
+{
+    const std::optional<double> value = shown(units, c, row);
+    if (c.flag)
+        return value ? format::cbool(*value != 0.0) : QString();
+    return cnum(value);
+}
+
+// ---- whole rows ----------------------------------------------------------------------------
+
+template <typename Row>
+void addJson(QJsonObject& object, UnitSystem units, const Columns<Row>& cs, const Row& row)
+{
+    for (const auto& c : cs)
+        object[c.key] = jsonValue(units, c, row);
+}
+
+template <typename Row>
+QJsonObject json(UnitSystem units, const Columns<Row>& cs, const Row& row)
+{
+    QJsonObject object;
+    addJson(object, units, cs, row);
+    return object;
+}
+
+template <typename Row>
+QStringList csvNames(UnitSystem units, const Columns<Row>& cs)
+{
+    QStringList names;
+    for (const auto& c : cs)
+        names << csvName(units, c);
+    return names;
+}
+
+template <typename Row>
+QStringList csvCells(UnitSystem units, const Columns<Row>& cs, const Row& row)
+{
+    QStringList cells;
+    for (const auto& c : cs)
+        cells << csvCell(units, c, row);
+    return cells;
+}
+
+template <typename Row>
+QStringList tableHeaders(UnitSystem units, const Columns<Row>& cs)
+{
+    QStringList headers;
+    for (const auto& c : cs)
+        headers << tableHeader(units, c);
+    return headers;
+}
+
+template <typename Row>
+QStringList tableCells(UnitSystem units, const Columns<Row>& cs, const Row& row)
+{
+    QStringList cells;
+    for (const auto& c : cs)
+        cells << tableCell(units, c, row);
+    return cells;
+}
+
+// "key=value" pairs of the named columns, in the order named, for a CSV comment line.
+template <typename Row>
+QStringList csvPairs(UnitSystem units, const Columns<Row>& cs, const Row& row, const QStringList& keys)
+{
+    QStringList pairs;
+    for (const auto& key : keys)
+        for (const auto& c : cs)
+            if (c.key == key)
+                pairs << c.key + QLatin1Char('=') + csvCell(units, c, row);
+    return pairs;
+}
+
+// The columns of an inner row seen from an outer one (a burn's coast from the burn's row):
+// `inner` gives the inner row (none: every cell empty), `prefix` goes before each key.
+template <typename Outer, typename Inner>
+Columns<Outer> lifted(const Columns<Inner>& cs, const QString& prefix, std::function<const Inner*(const Outer&)> inner)
+{
+    Columns<Outer> out;
+    for (const auto& c : cs) {
+        Column<Outer> o{prefix + c.key, c.header, c.quantity, c.decimals,
+                        [get = c.get, inner](const Outer& row) -> std::optional<double> {
+                            const Inner* in = inner(row);
+                            return in ? get(*in) : std::nullopt;
+                        },
+                        c.flag, c.summed, c.tip};
+        out.push_back(std::move(o));
+    }
+    return out;
+}
+
+// ---- the --help key list (report.h's grammar: "a, b{c, d}, e[f, g]") ------------------------
+
+template <typename Row>
+QStringList keys(const Columns<Row>& cs)
+{
+    QStringList names;
+    for (const auto& c : cs)
+        names << c.key;
+    return names;
+}
+
+inline QString keyList(const QStringList& keys) { return keys.join(QStringLiteral(", ")); }
+inline QString objectKey(const QString& name, const QStringList& keys) { return name + QLatin1Char('{') + keyList(keys) + QLatin1Char('}'); }
+inline QString arrayKey(const QString& name, const QStringList& keys) { return name + QLatin1Char('[') + keyList(keys) + QLatin1Char(']'); }
 
 } // namespace perigee::io::columns

@@ -1,8 +1,10 @@
 #pragma once
 
 // Internal to perigee::io: the number formatting, the aligned text table and the CSV line that
-// every report (report.cpp, design_report.cpp, departure_report.cpp) renders with, so that the
+// every report (report.cpp and the *_report.cpp files) renders with, so that the
 // CLI and the GUI's exports print numbers, nulls and quoting one way.
+
+#include "perigee/units.h"
 
 #include <QByteArray>
 #include <QJsonValue>
@@ -12,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace perigee::io::format {
@@ -62,6 +65,13 @@ inline QString sig(double value, int digits)
 }
 
 inline QString yesNo(bool value) { return value ? QStringLiteral("yes") : QStringLiteral("no"); }
+
+// The one place a core result's reason becomes report text, in the report's units.
+inline QString reasonText(const std::string& reason, UnitSystem units)
+{
+    Q_UNUSED(units);
+    return QString::fromStdString(reason);
+}
 
 
 // An aligned text table: a header row, a rule, right-aligned cells.
