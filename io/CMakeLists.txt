@@ -1,5 +1,5 @@
 # perigee::io: the edges shared by the CLI and the GUI (Qt Core only): unit-aware JSON, CSV
-# and table reports of core results, and session files. Keeps the CLI output and the GUI's
+# and table reports of core results, the schedule table model, and session files. Keeps the CLI output and the GUI's
 # exports byte-identical by construction.
 add_library(perigee_io
   src/report.cpp
@@ -11,6 +11,8 @@ add_library(perigee_io
   src/optimum_report.cpp
   src/verify_report.cpp
   src/tgo_report.cpp
+  src/schedule_table_model.cpp
+  include/perigee/io/schedule_table_model.h
   src/design_report.cpp
   src/session.cpp
   src/departure_report.cpp
@@ -22,4 +24,4 @@ target_include_directories(perigee_io PUBLIC
 target_link_libraries(perigee_io
   PUBLIC perigee::core Qt6::Core
   PRIVATE perigee::warnings perigee::sanitizers)
-set_target_properties(perigee_io PROPERTIES OUTPUT_NAME perigee-io)
+set_target_properties(perigee_io PROPERTIES AUTOMOC ON OUTPUT_NAME perigee-io)

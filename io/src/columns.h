@@ -14,6 +14,7 @@
 #include <QStringList>
 
 #include <functional>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -22,7 +23,8 @@ namespace perigee::io::columns {
 // One column of a report: its JSON key, its table header, the quantity that decides its unit
 // (none: the key names it, as in burn_time_s), the table's decimals and the SI getter (none: null).
 // A flag column's getter gives 1 or 0: JSON and CSV write true/false, tables yes/no. A summed
-// column has a total (the GUI's totals row). `tip` says what the column is (tooltips).
+// column has a total (the GUI's totals row). `tip` says what the column is (tooltips). A column
+// in a group sits in the JSON object of that name, and its CSV name starts group_.
 template <typename Row>
 struct Column {
     QString key;
@@ -33,7 +35,15 @@ struct Column {
     bool flag = false;
     bool summed = false;
     QString tip = {};
+    QString group = {};
 };
+
+template <typename Row>
+Column<Row> inGroup(const QString& group, Column<Row> column)
+{
+    column.group = group;
+    return column;
+}
 
 template <typename Row>
 using Columns = std::vector<Column<Row>>;
@@ -58,7 +68,8 @@ std::optional<double> shown(UnitSystem units, const Column<Row>& c, const Row& r
 template <typename Row>
 QString csvName(UnitSystem units, const Column<Row>& c)
 {
-    return c.quantity ? c.key + QLatin1Char('_') + format::columnUnit(QString::fromLatin1(unitName(units, *c.quantity))) : c.key;
+    const QString key = c.group.isEmpty() ? c.key : c.group + QLatin1Char('_') + c.key;
+    return c.quantity ? key + QLatin1Char('_') + format::columnUnit(QString::fromLatin1(unitName(units, *c.quantity))) : key;
 }
 
 template <typename Row>
@@ -99,8 +110,15 @@ QString csvCell(UnitSystem units, const Column<Row>& c, const Row& row)
 template <typename Row>
 void addJson(QJsonObject& object, UnitSystem units, const Columns<Row>& cs, const Row& row)
 {
-    for (const auto& c : cs)
-        object[c.key] = jsonValue(units, c, row);
+    for (const auto& c : cs) {
+        if (c.group.isEmpty()) {
+            object[c.key] = jsonValue(units, c, row);
+            continue;
+        }
+        QJsonObject group = object[c.group].toObject();
+        group[c.key] = jsonValue(units, c, row);
+        object[c.group] = group;
+    }
 }
 
 template <typename Row>
@@ -154,8 +172,18 @@ QStringList csvPairs(UnitSystem units, const Columns<Row>& cs, const Row& row, c
     QStringList pairs;
     for (const auto& key : keys)
         for (const auto& c : cs)
-            if (c.key == key)
+            if (c.key == key && c.group.isEmpty())
                 pairs << c.key + QLatin1Char('=') + csvCell(units, c, row);
+    return pairs;
+}
+
+// "name=value" pairs of every column, named as in the CSV header.
+template <typename Row>
+QStringList csvPairs(UnitSystem units, const Columns<Row>& cs, const Row& row)
+{
+    QStringList pairs;
+    for (const auto& c : cs)
+        pairs << csvName(units, c) + QLatin1Char('=') + csvCell(units, c, row);
     return pairs;
 }
 
@@ -171,7 +199,7 @@ Columns<Outer> lifted(const Columns<Inner>& cs, const QString& prefix, std::func
                             const Inner* in = inner(row);
                             return in ? get(*in) : std::nullopt;
                         },
-                        c.flag, c.summed, c.tip};
+                        c.flag, c.summed, c.tip, c.group};
         out.push_back(std::move(o));
     }
     return out;
@@ -179,17 +207,21 @@ Columns<Outer> lifted(const Columns<Inner>& cs, const QString& prefix, std::func
 
 // ---- the --help key list (report.h's grammar: "a, b{c, d}, e[f, g]") ------------------------
 
+inline QString keyList(const QStringList& keys) { return keys.join(QStringLiteral(", ")); }
+inline QString objectKey(const QString& name, const QStringList& keys) { return name + QLatin1Char('{') + keyList(keys) + QLatin1Char('}'); }
+
+// The columns' keys in order, then each group's as group{...}, groups in name order.
 template <typename Row>
 QStringList keys(const Columns<Row>& cs)
 {
     QStringList names;
+    std::map<QString, QStringList> groups;
     for (const auto& c : cs)
-        names << c.key;
+        (c.group.isEmpty() ? names : groups[c.group]) << c.key;
+    for (const auto& [group, inner] : groups)
+        names << objectKey(group, inner);
     return names;
 }
-
-inline QString keyList(const QStringList& keys) { return keys.join(QStringLiteral(", ")); }
-inline QString objectKey(const QString& name, const QStringList& keys) { return name + QLatin1Char('{') + keyList(keys) + QLatin1Char('}'); }
 inline QString arrayKey(const QString& name, const QStringList& keys) { return name + QLatin1Char('[') + keyList(keys) + QLatin1Char(']'); }
 
 } // namespace perigee::io::columns

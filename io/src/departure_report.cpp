@@ -3,7 +3,9 @@
 #include "perigee/constants.h"
 #include "perigee/io/report.h"
 
+#include "columns.h"
 #include "format.h"
+#include "report_common.h"
 
 #include <QJsonArray>
 #include <QStringList>
@@ -34,118 +36,73 @@ double raDeg(double radians)
     return d >= 360.0 ? 0.0 : d;
 }
 
-enum class Kind { Angle, Degrees, C3, Hours, Seconds, Speed, Plain };
+using columns::Column;
+using columns::inGroup;
 
-// One numeric column: its JSON key, where it nests (empty: top level of the row), the
-// table header, the quantity, the value in SI/radians.
 template <class Row>
-struct Column {
-    QString key;
-    QString group;   // "no_j2", "j2_bias", "achieved" or empty
-    QString header;  // table header without the unit
-    Kind kind;
-    int decimals;
-    std::function<double(const Row&)> value;
-};
+using Columns = columns::Columns<Row>;
 
-struct Units {
-    UnitSystem system;
-    double display(Kind kind, double si) const
-    {
-        switch (kind) {
-        case Kind::Angle: return raDeg(si);
-        case Kind::Degrees: return si * kDegree;
-        case Kind::C3: return si / unitFactor(system, Quantity::C3);
-        case Kind::Hours: return si / constants::hour;
-        case Kind::Seconds: return si;
-        case Kind::Speed: return toDisplay(system, Quantity::Speed, si);
-        case Kind::Plain: return si;
-        }
-        return si;
-    }
-    QString unit(Kind kind) const
-    {
-        switch (kind) {
-        case Kind::Angle:
-        case Kind::Degrees: return QStringLiteral("deg");
-        case Kind::C3: return QString::fromLatin1(unitName(system, Quantity::C3));
-        case Kind::Hours: return QStringLiteral("h");
-        case Kind::Seconds: return QStringLiteral("s");
-        case Kind::Speed: return QString::fromLatin1(unitName(system, Quantity::Speed));
-        case Kind::Plain: return {};
-        }
-        return {};
-    }
-    // CSV name: the JSON key (group_ prefixed), with the unit appended where the system decides it.
-    template <class Row>
-    QString csvName(const Column<Row>& c) const
-    {
-        const QString base = c.group.isEmpty() ? c.key : c.group + QLatin1Char('_') + c.key;
-        return c.kind == Kind::C3 || c.kind == Kind::Speed ? base + QLatin1Char('_') + columnUnit(unit(c.kind)) : base;
-    }
-};
-
-const std::vector<Column<AimedDeparture>>& solutionColumns()
+// Degree columns carry the unit in their key and header; C3 and speeds follow the system.
+const Columns<AimedDeparture>& solutionColumns()
 {
+    using Q = Quantity;
     using S = AimedDeparture;
-    static const std::vector<Column<S>> columns = {
-        {QStringLiteral("raan_deg"), {}, QStringLiteral("RAAN"), Kind::Angle, 6, [](const S& s) { return s.orientation.raan; }},
-        {QStringLiteral("ignition_arg_latitude_deg"), {}, QStringLiteral("ignition u"), Kind::Angle, 6,
-         [](const S& s) { return s.orientation.ignitionArgumentOfLatitude; }},
-        {QStringLiteral("raan_deg"), QStringLiteral("no_j2"), QStringLiteral("no-J2 RAAN"), Kind::Angle, 6,
-         [](const S& s) { return s.noJ2.raan; }},
-        {QStringLiteral("ignition_arg_latitude_deg"), QStringLiteral("no_j2"), QStringLiteral("no-J2 u"), Kind::Angle, 6,
-         [](const S& s) { return s.noJ2.ignitionArgumentOfLatitude; }},
-        {QStringLiteral("raan_deg"), QStringLiteral("j2_bias"), QStringLiteral("bias RAAN"), Kind::Degrees, 4,
-         [](const S& s) { return s.raanBias; }},
-        {QStringLiteral("ignition_arg_latitude_deg"), QStringLiteral("j2_bias"), QStringLiteral("bias u"), Kind::Degrees, 4,
-         [](const S& s) { return s.ignitionBias; }},
-        {QStringLiteral("miss_if_j2_ignored_deg"), {}, QStringLiteral("miss if J2 ignored"), Kind::Degrees, 4,
-         [](const S& s) { return s.missIfJ2Ignored; }},
-        {QStringLiteral("rla_deg"), QStringLiteral("achieved"), QStringLiteral("RLA"), Kind::Angle, 6,
-         [](const S& s) { return s.flight.ok() ? s.flight.rightAscension : std::nan(""); }},
-        {QStringLiteral("dla_deg"), QStringLiteral("achieved"), QStringLiteral("DLA"), Kind::Degrees, 6,
-         [](const S& s) { return s.flight.ok() ? s.flight.declination : std::nan(""); }},
-        {QStringLiteral("c3"), QStringLiteral("achieved"), QStringLiteral("C3"), Kind::C3, 4,
-         [](const S& s) { return s.flight.ok() ? s.flight.c3 : std::nan(""); }},
-        {QStringLiteral("total_time_h"), {}, QStringLiteral("T"), Kind::Hours, 3,
-         [](const S& s) { return s.flight.ok() ? s.flight.totalTime : std::nan(""); }},
-        {QStringLiteral("integrated_loss"), {}, QStringLiteral("gravity loss"), Kind::Speed, 3,
-         [](const S& s) { return s.flight.ok() ? s.flight.integratedLoss : std::nan(""); }},
+    auto flown = [](const S& s, double v) { return s.flight.ok() ? std::optional(v) : std::nullopt; };
+    const QString noJ2 = QStringLiteral("no_j2");
+    const QString bias = QStringLiteral("j2_bias");
+    const QString achieved = QStringLiteral("achieved");
+    static const Columns<S> cs = {
+        {QStringLiteral("raan_deg"), QStringLiteral("RAAN (deg)"), std::nullopt, 6, [](const S& s) { return std::optional(raDeg(s.orientation.raan)); }},
+        {QStringLiteral("ignition_arg_latitude_deg"), QStringLiteral("ignition u (deg)"), std::nullopt, 6,
+         [](const S& s) { return std::optional(raDeg(s.orientation.ignitionArgumentOfLatitude)); }},
+        inGroup<S>(noJ2, {QStringLiteral("raan_deg"), QStringLiteral("no-J2 RAAN (deg)"), std::nullopt, 6,
+                          [](const S& s) { return std::optional(raDeg(s.noJ2.raan)); }}),
+        inGroup<S>(noJ2, {QStringLiteral("ignition_arg_latitude_deg"), QStringLiteral("no-J2 u (deg)"), std::nullopt, 6,
+                          [](const S& s) { return std::optional(raDeg(s.noJ2.ignitionArgumentOfLatitude)); }}),
+        inGroup<S>(bias, {QStringLiteral("raan_deg"), QStringLiteral("bias RAAN (deg)"), std::nullopt, 4,
+                          [](const S& s) { return std::optional(s.raanBias * kDegree); }}),
+        inGroup<S>(bias, {QStringLiteral("ignition_arg_latitude_deg"), QStringLiteral("bias u (deg)"), std::nullopt, 4,
+                          [](const S& s) { return std::optional(s.ignitionBias * kDegree); }}),
+        {QStringLiteral("miss_if_j2_ignored_deg"), QStringLiteral("miss if J2 ignored (deg)"), std::nullopt, 4,
+         [](const S& s) { return std::optional(s.missIfJ2Ignored * kDegree); }},
+        inGroup<S>(achieved, {QStringLiteral("rla_deg"), QStringLiteral("RLA (deg)"), std::nullopt, 6,
+                              [=](const S& s) { return flown(s, raDeg(s.flight.rightAscension)); }}),
+        inGroup<S>(achieved, {QStringLiteral("dla_deg"), QStringLiteral("DLA (deg)"), std::nullopt, 6,
+                              [=](const S& s) { return flown(s, s.flight.declination * kDegree); }}),
+        inGroup<S>(achieved, {QStringLiteral("c3"), QStringLiteral("C3"), Q::C3, 4, [=](const S& s) { return flown(s, s.flight.c3); }}),
+        {QStringLiteral("total_time_h"), QStringLiteral("T (h)"), std::nullopt, 3,
+         [=](const S& s) { return flown(s, s.flight.totalTime / constants::hour); }},
+        {QStringLiteral("integrated_loss"), QStringLiteral("gravity loss"), Q::Speed, 3, [=](const S& s) { return flown(s, s.flight.integratedLoss); }},
     };
-    return columns;
+    return cs;
 }
 
-const std::vector<Column<DepartureBurn>>& burnColumns()
+const Columns<DepartureBurn>& burnColumns()
 {
     using B = DepartureBurn;
-    static const std::vector<Column<B>> columns = {
-        {QStringLiteral("start_time_s"), {}, QStringLiteral("start"), Kind::Seconds, 2, [](const B& b) { return b.startTime; }},
-        {QStringLiteral("burn_time_s"), {}, QStringLiteral("Tb"), Kind::Seconds, 3, [](const B& b) { return b.burnTime; }},
-        {QStringLiteral("apse_ra_deg"), {}, QStringLiteral("apse RA"), Kind::Angle, 4, [](const B& b) { return b.apseRightAscension; }},
-        {QStringLiteral("apse_dec_deg"), {}, QStringLiteral("apse Dec"), Kind::Degrees, 4, [](const B& b) { return b.apseDeclination; }},
-        {QStringLiteral("raan_deg"), {}, QStringLiteral("RAAN"), Kind::Angle, 4, [](const B& b) { return b.raan; }},
-        {QStringLiteral("inclination_deg"), {}, QStringLiteral("i"), Kind::Degrees, 4, [](const B& b) { return b.inclination; }},
+    static const Columns<B> cs = {
+        {QStringLiteral("k"), QStringLiteral("k"), std::nullopt, 0, [](const B& b) { return std::optional<double>(b.index); }},
+        {QStringLiteral("start_time_s"), QStringLiteral("start (s)"), std::nullopt, 2, [](const B& b) { return std::optional(b.startTime); }},
+        {QStringLiteral("burn_time_s"), QStringLiteral("Tb (s)"), std::nullopt, 3, [](const B& b) { return std::optional(b.burnTime); }},
+        {QStringLiteral("apse_ra_deg"), QStringLiteral("apse RA (deg)"), std::nullopt, 4, [](const B& b) { return std::optional(raDeg(b.apseRightAscension)); }},
+        {QStringLiteral("apse_dec_deg"), QStringLiteral("apse Dec (deg)"), std::nullopt, 4, [](const B& b) { return std::optional(b.apseDeclination * kDegree); }},
+        {QStringLiteral("raan_deg"), QStringLiteral("RAAN (deg)"), std::nullopt, 4, [](const B& b) { return std::optional(raDeg(b.raan)); }},
+        {QStringLiteral("inclination_deg"), QStringLiteral("i (deg)"), std::nullopt, 4, [](const B& b) { return std::optional(b.inclination * kDegree); }},
     };
-    return columns;
+    return cs;
 }
 
-const std::vector<Column<DepartureWindow>>& windowColumns()
+const Columns<DepartureWindow>& windowColumns()
 {
     using W = DepartureWindow;
-    static const std::vector<Column<W>> columns = {
-        {QStringLiteral("start_h"), {}, QStringLiteral("ignition after epoch"), Kind::Hours, 4, [](const W& w) { return w.startTime; }},
-        {QStringLiteral("loiter_revolutions"), {}, QStringLiteral("loiter revs"), Kind::Plain, 3,
-         [](const W& w) { return w.loiterRevolutions; }},
-        {QStringLiteral("raan_deg"), {}, QStringLiteral("RAAN"), Kind::Angle, 4, [](const W& w) { return w.raan; }},
-        {QStringLiteral("raan_error_deg"), {}, QStringLiteral("RAAN error"), Kind::Degrees, 4, [](const W& w) { return w.raanError; }},
+    static const Columns<W> cs = {
+        {QStringLiteral("start_h"), QStringLiteral("ignition after epoch (h)"), std::nullopt, 4,
+         [](const W& w) { return std::optional(w.startTime / constants::hour); }},
+        {QStringLiteral("loiter_revolutions"), QStringLiteral("loiter revs"), std::nullopt, 3, [](const W& w) { return std::optional(w.loiterRevolutions); }},
+        {QStringLiteral("raan_deg"), QStringLiteral("RAAN (deg)"), std::nullopt, 4, [](const W& w) { return std::optional(raDeg(w.raan)); }},
+        {QStringLiteral("raan_error_deg"), QStringLiteral("RAAN error (deg)"), std::nullopt, 4, [](const W& w) { return std::optional(w.raanError * kDegree); }},
     };
-    return columns;
-}
-
-QString headerWithUnit(const QString& header, const QString& unit)
-{
-    return unit.isEmpty() ? header : QStringLiteral("%1 (%2)").arg(header, unit);
+    return cs;
 }
 
 // Aligned text table, right-aligned cells (the first column left).
@@ -158,51 +115,32 @@ QString renderTable(const QStringList& headers, const std::vector<QStringList>& 
     return table.render();
 }
 
-QString j2Text(const DepartureRequest& r, const Units& u)
+QString j2Text(const DepartureRequest& r, UnitSystem system)
 {
     if (r.j2 == 0.0)
         return QStringLiteral("J2 off (point mass)");
     return QStringLiteral("J2 = %1 at Re = %2 %3 (%4)")
-        .arg(QString::number(r.j2, 'g', 9), fixed(toDisplay(u.system, Quantity::Distance, r.j2ReferenceRadius), 3),
-             QString::fromLatin1(unitName(u.system, Quantity::Distance)), r.j2Source);
+        .arg(QString::number(r.j2, 'g', 9), fixed(toDisplay(system, Quantity::Distance, r.j2ReferenceRadius), 3),
+             QString::fromLatin1(unitName(system, Quantity::Distance)), r.j2Source);
 }
 
 } // namespace
 
 QString departureJsonKeys()
 {
-    auto names = [](const auto& columns) {
-        QStringList top;
-        std::map<QString, QStringList> groups;
-        for (const auto& c : columns)
-            (c.group.isEmpty() ? top : groups[c.group]) << c.key;
-        for (const auto& [group, keys] : groups)
-            top << group + QLatin1Char('{') + keys.join(QStringLiteral(", ")) + QLatin1Char('}');
-        return top.join(QStringLiteral(", "));
-    };
+    using columns::keyList;
     return QStringLiteral("target{c3, rla_deg, dla_deg}, vinf, inclination_deg, n_burns, schedule, steering, j2{value, reference_radius, "
                           "source}, status, reason, least_inclination_deg, schedule_status, in_plane_sweep_deg, solutions[branch, "
-                          "status, reason, %1, burns[k, %2], windows[branch, %3]]")
-        .arg(names(solutionColumns()), names(burnColumns()), names(windowColumns()));
+                          "status, reason, %1, burns[%2], windows[branch, %3]]")
+        .arg(keyList(columns::keys(solutionColumns())), keyList(columns::keys(burnColumns())), keyList(columns::keys(windowColumns())));
 }
 
 QJsonObject departureJson(const EscapeProblem& problem, const DepartureRequest& request, const DepartureAim& aim, UnitSystem system)
 {
-    const Units u{system};
-    QJsonObject object;
-    object[QStringLiteral("units")] = unitsJson(system);
-    object[QStringLiteral("unit_system")] = QString::fromLatin1(unitSystemName(system));
-    QJsonObject p;
-    p[QStringLiteral("mu")] = jnum(toDisplay(system, Quantity::GravitationalParameter, problem.gravitationalParameter));
-    p[QStringLiteral("parking_radius")] = jnum(toDisplay(system, Quantity::Distance, problem.parkingRadius));
-    p[QStringLiteral("fw")] = jnum(problem.thrustToWeight);
-    p[QStringLiteral("isp_s")] = jnum(problem.specificImpulse);
-    p[QStringLiteral("exhaust_velocity")] = jnum(toDisplay(system, Quantity::Speed, problem.exhaustVelocity()));
-    p[QStringLiteral("circular_speed")] = jnum(toDisplay(system, Quantity::Speed, problem.circularSpeed()));
-    p[QStringLiteral("escape_speed")] = jnum(toDisplay(system, Quantity::Speed, problem.escapeSpeed()));
-    object[QStringLiteral("problem")] = p;
+    QJsonObject object = report::withUnits(system);
+    object[QStringLiteral("problem")] = problemJson(problem, system);
     QJsonObject target;
-    target[QStringLiteral("c3")] = jnum(u.display(Kind::C3, request.target.c3));
+    target[QStringLiteral("c3")] = jnum(toDisplay(system, Quantity::C3, request.target.c3));
     target[QStringLiteral("rla_deg")] = jnum(raDeg(request.target.rightAscension));
     target[QStringLiteral("dla_deg")] = jnum(request.target.declination * kDegree);
     object[QStringLiteral("target")] = target;
@@ -222,7 +160,7 @@ QJsonObject departureJson(const EscapeProblem& problem, const DepartureRequest& 
     object[QStringLiteral("j2")] = j2;
     object[QStringLiteral("status")] = QString::fromLatin1(statusName(aim.status));
     if (!aim.reason.empty())
-        object[QStringLiteral("reason")] = QString::fromStdString(aim.reason);
+        object[QStringLiteral("reason")] = format::reasonText(aim.reason, system);
     object[QStringLiteral("least_inclination_deg")] = jnum(aim.leastInclination * kDegree);
     object[QStringLiteral("schedule_status")] =
         aim.planned() ? QJsonValue(QString::fromLatin1(statusName(aim.scheduleStatus))) : QJsonValue(QJsonValue::Null);
@@ -232,35 +170,19 @@ QJsonObject departureJson(const EscapeProblem& problem, const DepartureRequest& 
         QJsonObject o;
         o[QStringLiteral("branch")] = QString::fromLatin1(departureBranchName(s.branch));
         o[QStringLiteral("status")] = QString::fromLatin1(statusName(s.status));
-        o[QStringLiteral("reason")] = QString::fromStdString(s.reason);
-        std::map<QString, QJsonObject> groups;
-        for (const auto& c : solutionColumns()) {
-            const QJsonValue v = jnum(u.display(c.kind, c.value(s)));
-            if (c.group.isEmpty())
-                o[c.key] = v;
-            else
-                groups[c.group][c.key] = v;
-        }
-        for (const auto& [name, group] : groups)
-            o[name] = group;
+        o[QStringLiteral("reason")] = format::reasonText(s.reason, system);
+        columns::addJson(o, system, solutionColumns(), s);
         QJsonArray burns;
-        for (const DepartureBurn& b : s.flight.burns) {
-            QJsonObject bo;
-            bo[QStringLiteral("k")] = b.index;
-            for (const auto& c : burnColumns())
-                bo[c.key] = jnum(u.display(c.kind, c.value(b)));
-            burns.append(bo);
-        }
+        for (const DepartureBurn& b : s.flight.burns)
+            burns.append(columns::json(system, burnColumns(), b));
         o[QStringLiteral("burns")] = burns;
         if (request.windowsAsked) {
             QJsonArray windows;
             for (const DepartureWindow& w : request.windows) {
                 if (w.branch != s.branch)
                     continue;
-                QJsonObject wo;
+                QJsonObject wo = columns::json(system, windowColumns(), w);
                 wo[QStringLiteral("branch")] = QString::fromLatin1(departureBranchName(w.branch));
-                for (const auto& c : windowColumns())
-                    wo[c.key] = jnum(u.display(c.kind, c.value(w)));
                 windows.append(wo);
             }
             o[QStringLiteral("windows")] = windows;
@@ -273,20 +195,15 @@ QJsonObject departureJson(const EscapeProblem& problem, const DepartureRequest& 
 
 QByteArray departureCsvText(const EscapeProblem& problem, const DepartureRequest& request, const DepartureAim& aim, UnitSystem system)
 {
-    const Units u{system};
     QByteArray text;
     text += QStringLiteral("# perigee depart, units %1: C3 %2, angles deg, speeds %3\n")
                 .arg(QString::fromLatin1(unitSystemName(system)), QString::fromLatin1(unitName(system, Quantity::C3)),
                      QString::fromLatin1(unitName(system, Quantity::Speed)))
                 .toUtf8();
-    text += QStringLiteral("# mu=%1,parking_radius=%2,fw=%3,isp_s=%4\n")
-                .arg(cnum(toDisplay(system, Quantity::GravitationalParameter, problem.gravitationalParameter)),
-                     cnum(toDisplay(system, Quantity::Distance, problem.parkingRadius)), cnum(problem.thrustToWeight),
-                     cnum(problem.specificImpulse))
-                .toUtf8();
+    text += problemCsvComment(problem, system);
     text += QStringLiteral("# target_c3=%1,target_rla_deg=%2,target_dla_deg=%3,inclination_deg=%4,n_burns=%5,schedule=%6,steering=%7,"
                            "j2=%8,j2_reference_radius=%9\n")
-                .arg(cnum(u.display(Kind::C3, request.target.c3)), cnum(raDeg(request.target.rightAscension)),
+                .arg(cnum(toDisplay(system, Quantity::C3, request.target.c3)), cnum(raDeg(request.target.rightAscension)),
                      cnum(request.target.declination * kDegree), cnum(request.inclination * kDegree),
                      QString::number(request.burns), QString::fromLatin1(departureScheduleName(aim.scheduleKind)),
                      aim.scheduleKind == DepartureSchedule::Design ? QStringLiteral("pitch programme")
@@ -296,15 +213,14 @@ QByteArray departureCsvText(const EscapeProblem& problem, const DepartureRequest
     QString statusLine = QStringLiteral("# status=%1,least_inclination_deg=%2").arg(QString::fromLatin1(statusName(aim.status)),
                                                                                    cnum(aim.leastInclination * kDegree));
     if (!aim.reason.empty())
-        statusLine += QStringLiteral(",reason=") + QString::fromStdString(aim.reason);
+        statusLine += QStringLiteral(",reason=") + format::reasonText(aim.reason, system);
     text += (statusLine + QLatin1Char('\n')).toUtf8();
     for (const AimedDeparture& s : aim.solutions) {
         QStringList pairs{QStringLiteral("branch=") + QString::fromLatin1(departureBranchName(s.branch)),
                           QStringLiteral("status=") + QString::fromLatin1(statusName(s.status))};
-        for (const auto& c : solutionColumns())
-            pairs << u.csvName(c) + QLatin1Char('=') + cnum(u.display(c.kind, c.value(s)));
+        pairs << columns::csvPairs(system, solutionColumns(), s);
         if (!s.reason.empty())
-            pairs << QStringLiteral("reason=") + QString::fromStdString(s.reason);
+            pairs << QStringLiteral("reason=") + format::reasonText(s.reason, system);
         text += (QStringLiteral("# ") + pairs.join(QLatin1Char(',')) + QLatin1Char('\n')).toUtf8();
     }
     if (request.windowsAsked) {
@@ -314,32 +230,23 @@ QByteArray departureCsvText(const EscapeProblem& problem, const DepartureRequest
                     .toUtf8();
         for (const DepartureWindow& w : request.windows) {
             QStringList pairs{QStringLiteral("branch=") + QString::fromLatin1(departureBranchName(w.branch))};
-            for (const auto& c : windowColumns())
-                pairs << u.csvName(c) + QLatin1Char('=') + cnum(u.display(c.kind, c.value(w)));
+            pairs << columns::csvPairs(system, windowColumns(), w);
             text += (QStringLiteral("# window: ") + pairs.join(QLatin1Char(',')) + QLatin1Char('\n')).toUtf8();
         }
     }
-    QStringList header{QStringLiteral("branch"), QStringLiteral("k")};
-    for (const auto& c : burnColumns())
-        header << u.csvName(c);
-    text += csvLine(header);
+    text += csvLine(QStringList{QStringLiteral("branch")} + columns::csvNames(system, burnColumns()));
     for (const AimedDeparture& s : aim.solutions)
-        for (const DepartureBurn& b : s.flight.burns) {
-            QStringList row{QString::fromLatin1(departureBranchName(s.branch)), QString::number(b.index)};
-            for (const auto& c : burnColumns())
-                row << cnum(u.display(c.kind, c.value(b)));
-            text += csvLine(row);
-        }
+        for (const DepartureBurn& b : s.flight.burns)
+            text += csvLine(QStringList{QString::fromLatin1(departureBranchName(s.branch))} + columns::csvCells(system, burnColumns(), b));
     return text;
 }
 
 QString departureTable(const EscapeProblem& problem, const DepartureRequest& request, const DepartureAim& aim, UnitSystem system)
 {
-    const Units u{system};
     QString text;
     text += QStringLiteral("Departure: %1 burns to C3 = %2 %3 (V_inf = %4 %5), RLA = %6 deg, DLA = %7 deg, from i = %8 deg\n")
                 .arg(request.burns)
-                .arg(fixed(u.display(Kind::C3, request.target.c3), 4), QString::fromLatin1(unitName(system, Quantity::C3)),
+                .arg(fixed(toDisplay(system, Quantity::C3, request.target.c3), 4), QString::fromLatin1(unitName(system, Quantity::C3)),
                      fixed(toDisplay(system, Quantity::Speed, std::sqrt(request.target.c3)), 1),
                      QString::fromLatin1(unitName(system, Quantity::Speed)), fixed(raDeg(request.target.rightAscension), 4),
                      fixed(request.target.declination * kDegree, 4), fixed(request.inclination * kDegree, 4));
@@ -352,43 +259,30 @@ QString departureTable(const EscapeProblem& problem, const DepartureRequest& req
                      aim.scheduleKind == DepartureSchedule::Design
                          ? QStringLiteral("the design engine's burns (their pitch programmes)")
                          : QStringLiteral("Singleton's schedule, %1 steering").arg(QString::fromLatin1(steeringLawName(request.steering))),
-                     j2Text(request, u));
+                     j2Text(request, system));
     text += QStringLiteral("  status %1").arg(QString::fromLatin1(statusName(aim.status)));
     if (!aim.reason.empty())
-        text += QStringLiteral(": ") + QString::fromStdString(aim.reason);
+        text += QStringLiteral(": ") + format::reasonText(aim.reason, system);
     text += QLatin1Char('\n');
     if (aim.solutions.empty())
         return text;
     text += QStringLiteral("  frame: the body's equatorial inertial frame; point-mass in-plane sweep from ignition to asymptote %1 deg\n\n")
                 .arg(fixed(aim.inPlaneSweep * kDegree, 4));
-    QStringList headers{QStringLiteral("branch"), QStringLiteral("status")};
-    for (const auto& c : solutionColumns())
-        headers << headerWithUnit(c.header, u.unit(c.kind));
     std::vector<QStringList> rows;
-    for (const AimedDeparture& s : aim.solutions) {
-        QStringList row{QString::fromLatin1(departureBranchName(s.branch)), QString::fromLatin1(statusName(s.status))};
-        for (const auto& c : solutionColumns())
-            row << fixed(u.display(c.kind, c.value(s)), c.decimals);
-        rows.push_back(row);
-    }
-    text += renderTable(headers, rows);
+    for (const AimedDeparture& s : aim.solutions)
+        rows.push_back(QStringList{QString::fromLatin1(departureBranchName(s.branch)), QString::fromLatin1(statusName(s.status))} +
+                       columns::tableCells(system, solutionColumns(), s));
+    text += renderTable(QStringList{QStringLiteral("branch"), QStringLiteral("status")} + columns::tableHeaders(system, solutionColumns()), rows);
     for (const AimedDeparture& s : aim.solutions) {
         if (!s.reason.empty())
-            text += QStringLiteral("  %1: %2\n").arg(QString::fromLatin1(departureBranchName(s.branch)), QString::fromStdString(s.reason));
+            text += QStringLiteral("  %1: %2\n").arg(QString::fromLatin1(departureBranchName(s.branch)), format::reasonText(s.reason, system));
         if (s.flight.burns.empty())
             continue;
         text += QStringLiteral("\n%1 branch, after each burn:\n").arg(QString::fromLatin1(departureBranchName(s.branch)));
-        QStringList bh{QStringLiteral("k")};
-        for (const auto& c : burnColumns())
-            bh << headerWithUnit(c.header, u.unit(c.kind));
         std::vector<QStringList> br;
-        for (const DepartureBurn& b : s.flight.burns) {
-            QStringList row{QString::number(b.index)};
-            for (const auto& c : burnColumns())
-                row << fixed(u.display(c.kind, c.value(b)), c.decimals);
-            br.push_back(row);
-        }
-        text += renderTable(bh, br);
+        for (const DepartureBurn& b : s.flight.burns)
+            br.push_back(columns::tableCells(system, burnColumns(), b));
+        text += renderTable(columns::tableHeaders(system, burnColumns()), br);
     }
     if (request.windowsAsked) {
         text += QStringLiteral("\nDeparture windows within %1 h of the epoch (RAAN %2 deg, u %3 deg): %4\n")
@@ -396,17 +290,10 @@ QString departureTable(const EscapeProblem& problem, const DepartureRequest& req
                          fixed(raDeg(request.epoch.argumentOfLatitude), 4))
                     .arg(request.windows.size());
         if (!request.windows.empty()) {
-            QStringList wh{QStringLiteral("branch")};
-            for (const auto& c : windowColumns())
-                wh << headerWithUnit(c.header, u.unit(c.kind));
             std::vector<QStringList> wr;
-            for (const DepartureWindow& w : request.windows) {
-                QStringList row{QString::fromLatin1(departureBranchName(w.branch))};
-                for (const auto& c : windowColumns())
-                    row << fixed(u.display(c.kind, c.value(w)), c.decimals);
-                wr.push_back(row);
-            }
-            text += renderTable(wh, wr);
+            for (const DepartureWindow& w : request.windows)
+                wr.push_back(QStringList{QString::fromLatin1(departureBranchName(w.branch))} + columns::tableCells(system, windowColumns(), w));
+            text += renderTable(QStringList{QStringLiteral("branch")} + columns::tableHeaders(system, windowColumns()), wr);
         }
     }
     return text;
