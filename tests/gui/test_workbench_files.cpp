@@ -7,7 +7,9 @@
 #include "perigee/io/report.h"
 #include "perigee/solver.h"
 #include "perigee/widgets/application.h"
+#include "perigee/widgets/scheduletable.h"
 
+#include <QAbstractItemModel>
 #include <QApplication>
 #include <QClipboard>
 #include <cmath>
@@ -17,7 +19,6 @@
 #include <QImage>
 #include <QStandardPaths>
 #include <QTabWidget>
-#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QXmlStreamReader>
 
@@ -249,15 +250,17 @@ private slots:
         auto* tabs = w->findChild<QTabWidget*>(QStringLiteral("plotTabs"));
         QVERIFY(tabs);
         tabs->setCurrentWidget(w->scheduleTable()); // the table fills when shown
-        QCOMPARE(w->scheduleTable()->rowCount(), 5 + 1); // the burns and a totals row
-        QCOMPARE(w->scheduleTable()->item(0, 1)->text(), QString::number(core.schedule->burns[0].impulse / 0.3048, 'f', 1));
+        const QAbstractItemModel* table = w->scheduleTable()->model();
+        auto cell = [table](int row, int column) { return table->data(table->index(row, column)).toString(); };
+        QCOMPARE(table->rowCount(), 5 + 1); // the burns and a totals row
+        QCOMPARE(cell(0, 1), QString::number(core.schedule->burns[0].impulse / 0.3048, 'f', 1));
         // Totals: Delta-V_I = 10953 ft/s (Figure 4.8's heading), the sum of the burn times.
-        QCOMPARE(w->scheduleTable()->item(5, 0)->text(), QStringLiteral("Total"));
-        QVERIFY(w->scheduleTable()->item(5, 1)->text().startsWith(QStringLiteral("1095")));
+        QCOMPARE(cell(5, 0), QStringLiteral("Total"));
+        QVERIFY(cell(5, 1).startsWith(QStringLiteral("1095")));
         double burnTime = 0.0;
         for (int k = 0; k < 5; ++k)
-            burnTime += w->scheduleTable()->item(k, 2)->text().toDouble();
-        QVERIFY(std::fabs(w->scheduleTable()->item(5, 2)->text().toDouble() - burnTime) <= 0.3); // rounding of five cells
+            burnTime += cell(k, 2).toDouble();
+        QVERIFY(std::fabs(cell(5, 2).toDouble() - burnTime) <= 0.3); // rounding of five cells
     }
 
     void failedExportKeepsTheOldFile()

@@ -9,6 +9,7 @@
 #include "perigee/widgets/plotstyle.h"
 #include "perigee/widgets/settingscommand.h"
 #include "perigee/widgets/schedulechart.h"
+#include "perigee/widgets/scheduletable.h"
 #include "perigee/widgets/orbitview.h"
 #include "perigee/widgets/tradeoffchart.h"
 #include "perigee/widgets/familieschart.h"
@@ -34,7 +35,6 @@
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
-#include <QHeaderView>
 #include <QKeyEvent>
 #include <QLabel>
 #include <QLineEdit>
@@ -50,7 +50,6 @@
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTabWidget>
-#include <QTableWidget>
 #include <QToolBar>
 #include <QToolButton>
 #include <QUndoStack>
@@ -93,11 +92,6 @@ QString writeBytes(const QString& path, const QByteArray& bytes)
     if (file.write(bytes) != bytes.size() || !file.commit())
         return QObject::tr("Cannot write %1: %2").arg(path, file.errorString());
     return {};
-}
-
-QString cell(double value, int decimals)
-{
-    return std::isfinite(value) ? QString::number(value, 'f', decimals) : QStringLiteral("-");
 }
 } // namespace
 
@@ -213,12 +207,8 @@ void MainWindow::buildUi()
     };
     connect(m_model, &WorkbenchModel::resultsChanged, departurePanel, feedDeparture);
     feedDeparture();
-    m_table = new QTableWidget;
+    m_table = new ScheduleTable;
     m_table->setObjectName(QStringLiteral("scheduleTable"));
-    m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
-    m_table->verticalHeader()->setVisible(false);
-    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     m_tabs->addTab(m_table, tr("Schedule &table"));
     connect(m_tabs, &QTabWidget::currentChanged, this, [this] {
         if (m_tableDirty && m_tabs->currentWidget() == m_table) {
@@ -597,61 +587,7 @@ void MainWindow::updateTable()
     m_tableDirty = !m_table->isVisible() && !m_forceTable;
     if (m_tableDirty)
         return; // filled when its tab is shown
-    if (!last || !last->schedule.schedule) {
-        m_table->setRowCount(0);
-        return;
-    }
-    const Schedule& s = *last->schedule.schedule;
-    const UnitSystem u = m_model->settings().units;
-    const QString speed = QString::fromLatin1(unitName(u, Quantity::Speed));
-    const QString distance = QString::fromLatin1(unitName(u, Quantity::Distance));
-    const QStringList headers{tr("Burn k"), tr("\u0394V_Ik (%1)").arg(speed), tr("Burn time (s)"), tr("Start mass m/m0"),
-                              tr("f_k"), tr("Gravity loss (%1)").arg(speed), tr("Coast a (%1)").arg(distance),
-                              tr("Coast period (h)")};
-    m_table->setColumnCount(static_cast<int>(headers.size()));
-    m_table->setHorizontalHeaderLabels(headers);
-    m_table->setRowCount(s.burnCount() + 1); // and a totals row
-    for (int k = 0; k < s.burnCount(); ++k) {
-        const Burn& b = s.burns[static_cast<std::size_t>(k)];
-        QStringList row{QString::number(b.index), cell(toDisplay(u, Quantity::Speed, b.impulse), 1), cell(b.burnTime, 1),
-                        cell(b.startMassFraction, 4), cell(b.correctionFactor, 5),
-                        cell(toDisplay(u, Quantity::Speed, b.gravityLoss), 2)};
-        if (k < static_cast<int>(s.coasts.size())) {
-            const Coast& c = s.coasts[static_cast<std::size_t>(k)];
-            row << cell(toDisplay(u, Quantity::Distance, c.semiMajorAxis), 1) << cell(toDisplay(u, Quantity::Hours, c.period), 3);
-        } else {
-            row << QStringLiteral("escape") << QString();
-        }
-        for (int col = 0; col < row.size(); ++col) {
-            auto* item = new QTableWidgetItem(row[col]);
-            item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-            if (!b.shortBurnOk && col == 2)
-                item->setForeground(QColor(0xb0, 0x00, 0x20));
-            m_table->setItem(k, col, item);
-        }
-    }
-    // Totals: the impulse Delta-V_I, the burn time and the gravity loss Delta-V* summed.
-    double burnTime = 0.0;
-    for (const Burn& b : s.burns)
-        burnTime += b.burnTime;
-    const QStringList totals{tr("Total"), cell(toDisplay(u, Quantity::Speed, s.totalImpulse), 1), cell(burnTime, 1), QString(),
-                             QString(), cell(toDisplay(u, Quantity::Speed, s.gravityLoss), 2),
-                             tr("T_s = %1 h").arg(cell(toDisplay(u, Quantity::Hours, s.transferTime), 2)), QString()};
-    for (int col = 0; col < totals.size(); ++col) {
-        auto* item = new QTableWidgetItem(totals[col]);
-        item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-        QFont bold = item->font();
-        bold.setBold(true);
-        item->setFont(bold);
-        m_table->setItem(s.burnCount(), col, item);
-    }
-    const QStringList headerTips{tr("Burn number k"), tr("Impulse of burn k, Singleton (3.2-19)"), tr("Burn duration (3.1-6); red over Tb_max"),
-                                 tr("Mass at ignition over the initial mass"), tr("Correction factor f_k (2.3-7)"),
-                                 tr("Gravity loss of burn k, Robbins' approximation (3.1-2)"),
-                                 tr("Semi-major axis of the coast after burn k"), tr("Period of that coast")};
-    for (int col = 0; col < headerTips.size() && col < m_table->columnCount(); ++col)
-        if (QTableWidgetItem* header = m_table->horizontalHeaderItem(col))
-            header->setToolTip(headerTips[col]);
+    m_table->scheduleModel()->setSchedule(last ? last->schedule.schedule : std::nullopt, m_model->settings().units);
 }
 
 QByteArray MainWindow::scheduleTsv() const

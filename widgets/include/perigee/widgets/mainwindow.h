@@ -13,7 +13,6 @@ class QProgressBar;
 class QPushButton;
 class QSplitter;
 class QTabWidget;
-class QTableWidget;
 class QToolButton;
 class QUndoStack;
 class QCustomPlot;
@@ -29,6 +28,7 @@ class FamiliesChart;
 class VerificationChart;
 class CoppsPanel;
 class DesignChart;
+class ScheduleTable;
 
 // The workbench: parameter dock, the plots, the schedule table, the status line, files,
 // sessions and undo. Every edit goes through the undo stack into the model; the model's one
@@ -50,7 +50,7 @@ public:
     QUndoStack* undoStack() const { return m_undo; }
     QLabel* headlineLabel() const { return m_headline; }
     QLabel* problemLabel() const { return m_problem; }
-    QTableWidget* scheduleTable() const { return m_table; }
+    ScheduleTable* scheduleTable() const { return m_table; }
     // Required-T_s mode: switches N to the least-loss N that meets T_s (hidden otherwise).
     QToolButton* bestBurnsButton() const { return m_bestButton; }
     // The action behind it; false when there is no better N to switch to.
@@ -141,7 +141,7 @@ private:
     DesignChart* m_designChart = nullptr;
     QPushButton* m_designOffer = nullptr;
     QTabWidget* m_tabs = nullptr;
-    QTableWidget* m_table = nullptr;
+    ScheduleTable* m_table = nullptr;
     QLabel* m_headline = nullptr;
     QLabel* m_problem = nullptr;
     QProgressBar* m_progress = nullptr;
