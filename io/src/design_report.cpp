@@ -6,6 +6,7 @@
 
 #include "columns.h"
 #include "format.h"
+#include "report_common.h"
 
 #include <QJsonArray>
 #include <QJsonValue>
@@ -85,25 +86,22 @@ QString targetText(const DesignReport& report, UnitSystem units)
 
 } // namespace
 
+QString report::designJsonKeys()
+{
+    using columns::arrayKey;
+    const QStringList burn = QStringList{QStringLiteral("k")} + columns::keys(burnColumns())
+                             << arrayKey(QStringLiteral("steering"), {QStringLiteral("t_s"), QStringLiteral("pitch_deg")});
+    const QStringList design = QStringList{QStringLiteral("n"), QStringLiteral("status"), QStringLiteral("reason")} +
+                               columns::keys(designColumns()) << QStringLiteral("start") << arrayKey(QStringLiteral("burns"), burn);
+    return columns::keyList(targetJsonKeys() << QStringLiteral("required_total_time_h") << QStringLiteral("perigee_floor_altitude")
+                                             << arrayKey(QStringLiteral("designs"), design));
+}
+
 QJsonObject designJson(const EscapeProblem& problem, const DesignReport& report, UnitSystem units)
 {
-    QJsonObject object;
-    object[QStringLiteral("unit_system")] = QString::fromLatin1(unitSystemName(units));
-    object[QStringLiteral("units")] = unitsJson(units);
+    QJsonObject object = report::withUnits(units);
     object[QStringLiteral("problem")] = problemJson(problem, units);
-    const auto vinf = vinfOf(report.c3);
-    object[QStringLiteral("vinf")] = vinf ? jnum(toDisplay(units, Quantity::Speed, *vinf)) : QJsonValue(QJsonValue::Null);
-    object[QStringLiteral("c3")] = jnum(toDisplay(units, Quantity::C3, report.c3));
-    if (const auto orbit = finalOrbit(problem, Target::fromC3(report.c3))) {
-        QJsonObject o;
-        o[QStringLiteral("sma")] = jnum(toDisplay(units, Quantity::Distance, orbit->semiMajorAxis));
-        o[QStringLiteral("apogee_radius")] = jnum(toDisplay(units, Quantity::Distance, orbit->apogeeRadius));
-        o[QStringLiteral("apogee_altitude")] = problem.bodyRadius > 0.0
-                                                   ? jnum(toDisplay(units, Quantity::Distance, orbit->apogeeRadius - problem.bodyRadius))
-                                                   : QJsonValue(QJsonValue::Null);
-        o[QStringLiteral("period_h")] = jnum(orbit->period / constants::hour);
-        object[QStringLiteral("final_orbit")] = o;
-    }
+    report::addTargetJson(object, problem, report.c3, report::Display{units});
     object[QStringLiteral("required_total_time_h")] =
         report.totalTime ? jnum(*report.totalTime / constants::hour) : QJsonValue(QJsonValue::Null);
     object[QStringLiteral("perigee_floor_altitude")] = jnum(toDisplay(units, Quantity::Distance, floorAltitude(report)));
@@ -112,17 +110,13 @@ QJsonObject designJson(const EscapeProblem& problem, const DesignReport& report,
         QJsonObject o;
         o[QStringLiteral("n")] = d.burnCount;
         o[QStringLiteral("status")] = QString::fromLatin1(statusName(d.status));
-        o[QStringLiteral("reason")] = d.reason.empty() ? QJsonValue(QJsonValue::Null) : QJsonValue(QString::fromStdString(d.reason));
-        for (const auto& c : designColumns())
-            o[c.key] = jnum(shown(units, c, d));
+        o[QStringLiteral("reason")] = d.reason.empty() ? QJsonValue(QJsonValue::Null) : QJsonValue(format::reasonText(d.reason, units));
+        columns::addJson(o, units, designColumns(), d);
         o[QStringLiteral("start")] = d.start.empty() ? QJsonValue(QJsonValue::Null) : QJsonValue(QString::fromStdString(d.start));
         QJsonArray burns;
         for (const DesignedBurn& b : d.burns) {
-            QJsonObject bo;
+            QJsonObject bo = columns::json(units, burnColumns(), BurnRow{&b});
             bo[QStringLiteral("k")] = b.index;
-            const BurnRow row{&b};
-            for (const auto& c : burnColumns())
-                bo[c.key] = jnum(shown(units, c, row));
             QJsonArray steering;
             for (const SteeringSample& s : b.steering) {
                 QJsonObject so;
@@ -160,7 +154,7 @@ QByteArray designCsvText(const EscapeProblem& problem, const DesignReport& repor
         for (const auto& c : designColumns())
             pairs << QStringLiteral("%1=%2").arg(c.key, cnum(shown(units, c, d)));
         if (!d.reason.empty())
-            pairs << QStringLiteral("reason=%1").arg(QString::fromStdString(d.reason));
+            pairs << QStringLiteral("reason=%1").arg(format::reasonText(d.reason, units));
         text += QByteArray("# ") + pairs.join(QLatin1Char(',')).toUtf8() + '\n';
     }
     QStringList header{QStringLiteral("n"), QStringLiteral("k")};
@@ -214,7 +208,7 @@ QString designTable(const EscapeProblem& problem, const DesignReport& report, Un
     text += render(headers, rows, 1);
     for (const DesignResult& d : report.designs)
         if (!d.reason.empty())
-            text += QStringLiteral("  N = %1: %2\n").arg(d.burnCount).arg(QString::fromStdString(d.reason));
+            text += QStringLiteral("  N = %1: %2\n").arg(d.burnCount).arg(format::reasonText(d.reason, units));
     for (const DesignResult& d : report.designs) {
         if (d.burns.empty())
             continue;

@@ -5,6 +5,7 @@
 
 #include "columns.h"
 #include "format.h"
+#include "report_common.h"
 
 #include <QJsonArray>
 #include <QStringList>
@@ -94,6 +95,21 @@ QJsonObject pointJson(const FamilyRow& row, UnitSystem units, const QStringList&
 }
 
 } // namespace
+
+QString report::familiesJsonKeys()
+{
+    using columns::arrayKey;
+    const QString shortBurn = QStringLiteral("short_burn_ok");
+    QStringList series{QStringLiteral("n"), QStringLiteral("status")};
+    for (const QString& key : columns::keys(rowColumns()))
+        if (key != QLatin1String("vinf") && key != QLatin1String("dv1"))
+            series << key;
+    series << shortBurn;
+    return columns::keyList({QStringLiteral("max_burn_time_s"),
+                             arrayKey(QStringLiteral("scan"), {QStringLiteral("n"), arrayKey(QStringLiteral("points"), columns::keys(rowColumns()) << shortBurn)}),
+                             arrayKey(QStringLiteral("by_burns"), {QStringLiteral("vinf"), arrayKey(QStringLiteral("optimal"), series),
+                                                                   arrayKey(QStringLiteral("approximate"), series)})});
+}
 
 QJsonObject familiesJson(const EscapeProblem& problem, const FamiliesData& data, UnitSystem units)
 {

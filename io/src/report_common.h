@@ -59,5 +59,7 @@ QString bestJsonKeys();
 QString optimumJsonKeys();
 QString verifyJsonKeys();
 QString tgoJsonKeys();
+QString designJsonKeys();
+QString familiesJsonKeys();
 
 } // namespace perigee::io::report

@@ -26,21 +26,12 @@ QString jsonKeys(const QString& command)
         return report::optimumJsonKeys();
     if (command == QLatin1String("verify"))
         return report::verifyJsonKeys();
-    if (command == QLatin1String("families")) {
-        const QString point = QStringLiteral("n, status, gravity_loss, transfer_time_h, short_burn_ok");
-        return QStringLiteral("max_burn_time_s, scan[n, points[vinf, dv1, transfer_time_h, gravity_loss, short_burn_ok]], "
-                              "by_burns[vinf, optimal[%1], approximate[%1]]")
-            .arg(point);
-    }
+    if (command == QLatin1String("families"))
+        return report::familiesJsonKeys();
     if (command == QLatin1String("design"))
-        return columns::keyList(report::targetJsonKeys()) + QStringLiteral(
-                            ", required_total_time_h, perigee_floor_altitude, designs[n, status, reason, gravity_loss, "
-                            "tangent_loss, robbins_loss, verify_loss, propellant_fraction, total_time_h, iterations, evaluations, "
-                            "function_evaluations, kkt_residual, start, burns[k, ignition_time_s, centroid_offset_s, burn_time_s, "
-                            "delivered_dv, gravity_loss, perigee_altitude, apogee_altitude, min_perigee_altitude, "
-                            "steering[t_s, pitch_deg]]]");
+        return report::designJsonKeys();
     if (command == QLatin1String("depart"))
-        return departureJsonKeys(); // from the departure report's own column lists
+        return departureJsonKeys();
     if (command == QLatin1String("tgo"))
         return report::tgoJsonKeys();
     return {};

@@ -1,6 +1,7 @@
-// The JSON keys of every command are listed once (perigee::io::jsonKeys). This test holds the
-// three places that show them to that list: the JSON the command really writes (over runs that
-// reach every optional key), its --help, and the key table of docs/cli.md.
+// The JSON keys of every command are listed once (perigee::io::jsonKeys, rendered from the
+// reports' column tables). This test holds the three places that show them to that list: the
+// JSON the command really writes (over runs that reach every optional key), its --help, and the
+// key table of docs/cli.md (word for word).
 
 #include "cli_harness.h"
 
@@ -29,15 +30,6 @@ Paths minus(const Paths& a, const Paths& b)
     for (const auto& p : a)
         if (!b.count(p))
             out.insert(p);
-    return out;
-}
-
-// The bare names of a spec (the last component of every path).
-std::set<QString> bareNames(const Paths& paths)
-{
-    std::set<QString> out;
-    for (const auto& p : paths)
-        out.insert(p.section(QRegularExpression(QStringLiteral("[.\\[\\]]+")), -1));
     return out;
 }
 
@@ -103,7 +95,7 @@ private slots:
     void helpListsTheKeys_data()
     {
         QTest::addColumn<QString>("command");
-        for (const char* c : {"schedule", "limits", "tradeoff", "best", "optimum", "verify", "design", "families", "tgo"})
+        for (const char* c : {"schedule", "limits", "tradeoff", "best", "optimum", "verify", "design", "depart", "families", "tgo"})
             QTest::newRow(c) << QString::fromLatin1(c);
     }
     void helpListsTheKeys()
@@ -115,7 +107,7 @@ private slots:
         QVERIFY(run(QStringLiteral("--help")).out.contains(perigee::io::commonJsonKeys()));
     }
 
-    // docs/cli.md's key table: the backticked names of a command's row are the names of its list.
+    // docs/cli.md's key table: each command's row starts with its list, word for word and in order.
     void docsKeyTableListsTheKeys_data() { helpListsTheKeys_data(); }
     void docsKeyTableListsTheKeys()
     {
@@ -123,25 +115,10 @@ private slots:
         QFile file(QStringLiteral(PERIGEE_DOCS_DIR "/cli.md"));
         QVERIFY(file.open(QIODevice::ReadOnly));
         const QString docs = QString::fromUtf8(file.readAll());
-        const QRegularExpression rowPattern(QStringLiteral("^\\| %1 \\| (.*) \\|$").arg(command), QRegularExpression::MultilineOption);
+        const QRegularExpression rowPattern(QStringLiteral("^\\| %1 \\| `([^`]*)` \\|").arg(command), QRegularExpression::MultilineOption);
         const auto row = rowPattern.match(docs);
         QVERIFY2(row.hasMatch(), qPrintable(QStringLiteral("no row for ") + command));
-        std::set<QString> documented;
-        static const QRegularExpression ticks(QStringLiteral("`([^`]*)`"));
-        static const QRegularExpression word(QStringLiteral("[a-z][a-z0-9_]*"));
-        for (auto it = ticks.globalMatch(row.captured(1)); it.hasNext();)
-            for (auto w = word.globalMatch(it.next().captured(1)); w.hasNext();)
-                documented.insert(w.next().captured(0));
-        const std::set<QString> listed = bareNames(specPaths(perigee::io::jsonKeys(command)));
-        QStringList extra, missing;
-        for (const auto& name : documented)
-            if (!listed.count(name))
-                extra << name;
-        for (const auto& name : listed)
-            if (!documented.count(name))
-                missing << name;
-        QVERIFY2(extra.isEmpty(), qPrintable(QStringLiteral("documented but not written: ") + extra.join(QStringLiteral(", "))));
-        QVERIFY2(missing.isEmpty(), qPrintable(QStringLiteral("written but not documented: ") + missing.join(QStringLiteral(", "))));
+        QCOMPARE(row.captured(1), perigee::io::jsonKeys(command));
     }
 };
 
