@@ -48,6 +48,9 @@ Column<Row> inGroup(const QString& group, Column<Row> column)
 template <typename Row>
 using Columns = std::vector<Column<Row>>;
 
+// A getter's value that is always there.
+inline std::optional<double> some(double value) { return value; }
+
 inline QJsonValue jnum(std::optional<double> value) { return value ? format::jnum(*value) : QJsonValue(QJsonValue::Null); }
 inline QString cnum(std::optional<double> value) { return value ? format::cnum(*value) : QString(); }
 inline QString fixed(std::optional<double> value, int decimals) { return value ? format::fixed(*value, decimals) : QStringLiteral("-"); }
@@ -129,40 +132,45 @@ QJsonObject json(UnitSystem units, const Columns<Row>& cs, const Row& row)
     return object;
 }
 
+// One text per column.
+template <typename Row, typename Text>
+QStringList each(const Columns<Row>& cs, Text text)
+{
+    QStringList out;
+    for (const auto& c : cs)
+        out << text(c);
+    return out;
+}
+
 template <typename Row>
 QStringList csvNames(UnitSystem units, const Columns<Row>& cs)
 {
-    QStringList names;
-    for (const auto& c : cs)
-        names << csvName(units, c);
-    return names;
+    return each(cs, [&](const Column<Row>& c) { return csvName(units, c); });
 }
 
 template <typename Row>
 QStringList csvCells(UnitSystem units, const Columns<Row>& cs, const Row& row)
 {
-    QStringList cells;
-    for (const auto& c : cs)
-        cells << csvCell(units, c, row);
-    return cells;
+    return each(cs, [&](const Column<Row>& c) { return csvCell(units, c, row); });
 }
 
 template <typename Row>
 QStringList tableHeaders(UnitSystem units, const Columns<Row>& cs)
 {
-    QStringList headers;
-    for (const auto& c : cs)
-        headers << tableHeader(units, c);
-    return headers;
+    return each(cs, [&](const Column<Row>& c) { return tableHeader(units, c); });
 }
 
 template <typename Row>
 QStringList tableCells(UnitSystem units, const Columns<Row>& cs, const Row& row)
 {
-    QStringList cells;
-    for (const auto& c : cs)
-        cells << tableCell(units, c, row);
-    return cells;
+    return each(cs, [&](const Column<Row>& c) { return tableCell(units, c, row); });
+}
+
+// Every column's "csv_name=value", for a CSV comment line.
+template <typename Row>
+QStringList csvPairs(UnitSystem units, const Columns<Row>& cs, const Row& row)
+{
+    return each(cs, [&](const Column<Row>& c) { return csvName(units, c) + QLatin1Char('=') + csvCell(units, c, row); });
 }
 
 // "key=value" pairs of the named columns, in the order named, for a CSV comment line.
@@ -177,15 +185,6 @@ QStringList csvPairs(UnitSystem units, const Columns<Row>& cs, const Row& row, c
     return pairs;
 }
 
-// "name=value" pairs of every column, named as in the CSV header.
-template <typename Row>
-QStringList csvPairs(UnitSystem units, const Columns<Row>& cs, const Row& row)
-{
-    QStringList pairs;
-    for (const auto& c : cs)
-        pairs << csvName(units, c) + QLatin1Char('=') + csvCell(units, c, row);
-    return pairs;
-}
 
 // The columns of an inner row seen from an outer one (a burn's coast from the burn's row):
 // `inner` gives the inner row (none: every cell empty), `prefix` goes before each key.

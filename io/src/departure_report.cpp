@@ -250,12 +250,8 @@ QString departureTable(const EscapeProblem& problem, const DepartureRequest& req
                      fixed(toDisplay(system, Quantity::Speed, std::sqrt(request.target.c3)), 1),
                      QString::fromLatin1(unitName(system, Quantity::Speed)), fixed(raDeg(request.target.rightAscension), 4),
                      fixed(request.target.declination * kDegree, 4), fixed(request.inclination * kDegree, 4));
-    text += QStringLiteral("  mu = %1 %2, R = %3 %4, F/W = %5, Isp = %6 s, %7, %8\n")
-                .arg(QString::number(toDisplay(system, Quantity::GravitationalParameter, problem.gravitationalParameter), 'g', 6),
-                     QString::fromLatin1(unitName(system, Quantity::GravitationalParameter)),
-                     fixed(toDisplay(system, Quantity::Distance, problem.parkingRadius), 1),
-                     QString::fromLatin1(unitName(system, Quantity::Distance)), QString::number(problem.thrustToWeight, 'g', 6),
-                     QString::number(problem.specificImpulse, 'g', 6),
+    text += QStringLiteral("  %1, %2, %3\n")
+                .arg(problemLine(problem, system),
                      aim.scheduleKind == DepartureSchedule::Design
                          ? QStringLiteral("the design engine's burns (their pitch programmes)")
                          : QStringLiteral("Singleton's schedule, %1 steering").arg(QString::fromLatin1(steeringLawName(request.steering))),

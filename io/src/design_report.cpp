@@ -178,13 +178,9 @@ QString designTable(const EscapeProblem& problem, const DesignReport& report, Un
                        .arg(targetText(report, units),
                             report.totalTime ? QStringLiteral(", total time %1 h").arg(fixed(*report.totalTime / constants::hour, 3))
                                              : QStringLiteral(", time-open"));
-    text += QStringLiteral("  mu = %1 %2, R = %3 %4, F/W = %5, Isp = %6 s, perigee floor %7 %4\n\n")
-                .arg(QString::number(toDisplay(units, Quantity::GravitationalParameter, problem.gravitationalParameter), 'g', 6),
-                     QString::fromLatin1(unitName(units, Quantity::GravitationalParameter)),
-                     fixed(toDisplay(units, Quantity::Distance, problem.parkingRadius), 1),
-                     QString::fromLatin1(unitName(units, Quantity::Distance)), QString::number(problem.thrustToWeight, 'g', 6),
-                     QString::number(problem.specificImpulse, 'g', 6),
-                     fixed(toDisplay(units, Quantity::Distance, floorAltitude(report)), 1));
+    text += QStringLiteral("  %1, perigee floor %2 %3\n\n")
+                .arg(problemLine(problem, units), fixed(toDisplay(units, Quantity::Distance, floorAltitude(report)), 1),
+                     QString::fromLatin1(unitName(units, Quantity::Distance)));
     // Loss against N: an aligned table of the design columns.
     QStringList headers{QStringLiteral("N"), QStringLiteral("status")};
     for (const auto& c : designColumns())

@@ -11,6 +11,8 @@ namespace perigee::io {
 
 namespace schedule {
 
+using columns::some;
+
 std::vector<BurnRow> burnRows(const Schedule& schedule)
 {
     std::vector<BurnRow> rows;
@@ -23,22 +25,21 @@ const columns::Columns<Schedule>& totalColumns()
 {
     using Q = Quantity;
     using S = Schedule;
-    auto some = [](double v) { return std::optional(v); };
     static const columns::Columns<S> cs = {
-        {QStringLiteral("n_burns"), QStringLiteral("N"), std::nullopt, 0, [=](const S& s) { return some(s.burnCount()); }},
-        {QStringLiteral("lambda"), QStringLiteral("lambda"), Q::Lambda, 1, [=](const S& s) { return some(s.lambda); }},
+        {QStringLiteral("n_burns"), QStringLiteral("N"), std::nullopt, 0, [](const S& s) { return some(s.burnCount()); }},
+        {QStringLiteral("lambda"), QStringLiteral("lambda"), Q::Lambda, 1, [](const S& s) { return some(s.lambda); }},
         {QStringLiteral("dv1"), QStringLiteral("dV1"), Q::Speed, 1,
-         [=](const S& s) { return some(s.burns.empty() ? 0.0 : s.burns.front().impulse); }},
-        {QStringLiteral("total_impulse"), QStringLiteral("total impulse"), Q::Speed, 1, [=](const S& s) { return some(s.totalImpulse); }},
-        {QStringLiteral("gravity_loss"), QStringLiteral("gravity loss"), Q::Speed, 2, [=](const S& s) { return some(s.gravityLoss); }},
+         [](const S& s) { return some(s.burns.empty() ? 0.0 : s.burns.front().impulse); }},
+        {QStringLiteral("total_impulse"), QStringLiteral("total impulse"), Q::Speed, 1, [](const S& s) { return some(s.totalImpulse); }},
+        {QStringLiteral("gravity_loss"), QStringLiteral("gravity loss"), Q::Speed, 2, [](const S& s) { return some(s.gravityLoss); }},
         {QStringLiteral("transfer_time_h"), QStringLiteral("transfer time (h)"), std::nullopt, 3,
-         [=](const S& s) { return some(s.transferTime / constants::hour); }},
-        {QStringLiteral("short_burn_ok"), QStringLiteral("short"), std::nullopt, 0, [=](const S& s) { return some(s.shortBurnOk); }, true},
+         [](const S& s) { return some(s.transferTime / constants::hour); }},
+        {QStringLiteral("short_burn_ok"), QStringLiteral("short"), std::nullopt, 0, [](const S& s) { return some(s.shortBurnOk); }, true},
         {QStringLiteral("escape_constraint_ok"), QStringLiteral("escape constraint"), std::nullopt, 0,
-         [=](const S& s) { return some(s.escapeConstraintOk); }, true},
-        {QStringLiteral("max_burn_time_s"), QStringLiteral("Tb_max (s)"), std::nullopt, 1, [=](const S& s) { return some(s.maxBurnTime); }},
+         [](const S& s) { return some(s.escapeConstraintOk); }, true},
+        {QStringLiteral("max_burn_time_s"), QStringLiteral("Tb_max (s)"), std::nullopt, 1, [](const S& s) { return some(s.maxBurnTime); }},
         {QStringLiteral("longest_burn_time_s"), QStringLiteral("longest burn (s)"), std::nullopt, 1,
-         [=](const S& s) { return some(s.longestBurnTime); }},
+         [](const S& s) { return some(s.longestBurnTime); }},
     };
     return cs;
 }
@@ -47,23 +48,22 @@ const columns::Columns<Burn>& burnColumns()
 {
     using Q = Quantity;
     using B = Burn;
-    auto some = [](double v) { return std::optional(v); };
     static const columns::Columns<B> cs = {
-        {QStringLiteral("k"), QStringLiteral("k"), std::nullopt, 0, [=](const B& b) { return some(b.index); }, false, false,
+        {QStringLiteral("k"), QStringLiteral("k"), std::nullopt, 0, [](const B& b) { return some(b.index); }, false, false,
          QStringLiteral("Burn number k")},
-        {QStringLiteral("dv"), QStringLiteral("dV"), Q::Speed, 1, [=](const B& b) { return some(b.impulse); }, false, true,
+        {QStringLiteral("dv"), QStringLiteral("dV"), Q::Speed, 1, [](const B& b) { return some(b.impulse); }, false, true,
          QStringLiteral("Impulse of burn k, Singleton (3.2-19)")},
-        {QStringLiteral("burn_time_s"), QStringLiteral("Tb (s)"), std::nullopt, 1, [=](const B& b) { return some(b.burnTime); }, false,
+        {QStringLiteral("burn_time_s"), QStringLiteral("Tb (s)"), std::nullopt, 1, [](const B& b) { return some(b.burnTime); }, false,
          true, QStringLiteral("Burn duration (3.1-6); red over Tb_max")},
-        {QStringLiteral("start_mass_fraction"), QStringLiteral("m/m0"), std::nullopt, 5, [=](const B& b) { return some(b.startMassFraction); },
+        {QStringLiteral("start_mass_fraction"), QStringLiteral("m/m0"), std::nullopt, 5, [](const B& b) { return some(b.startMassFraction); },
          false, false, QStringLiteral("Mass at ignition over the initial mass (3.1-7)")},
-        {QStringLiteral("correction_factor"), QStringLiteral("f"), std::nullopt, 5, [=](const B& b) { return some(b.correctionFactor); },
+        {QStringLiteral("correction_factor"), QStringLiteral("f"), std::nullopt, 5, [](const B& b) { return some(b.correctionFactor); },
          false, false, QStringLiteral("Correction factor f_k (2.1-3)")},
-        {QStringLiteral("radial_displacement"), QStringLiteral("d"), Q::Distance, 3, [=](const B& b) { return some(b.radialDisplacement); },
+        {QStringLiteral("radial_displacement"), QStringLiteral("d"), Q::Distance, 3, [](const B& b) { return some(b.radialDisplacement); },
          false, false, QStringLiteral("Radial displacement d_k of the thrust arc (2.1-4)")},
-        {QStringLiteral("gravity_loss"), QStringLiteral("loss"), Q::Speed, 3, [=](const B& b) { return some(b.gravityLoss); }, false, true,
+        {QStringLiteral("gravity_loss"), QStringLiteral("loss"), Q::Speed, 3, [](const B& b) { return some(b.gravityLoss); }, false, true,
          QStringLiteral("Gravity loss of burn k, Robbins' approximation (3.1-2)")},
-        {QStringLiteral("short_burn_ok"), QStringLiteral("short"), std::nullopt, 0, [=](const B& b) { return some(b.shortBurnOk); }, true,
+        {QStringLiteral("short_burn_ok"), QStringLiteral("short"), std::nullopt, 0, [](const B& b) { return some(b.shortBurnOk); }, true,
          false, QStringLiteral("Burn k is shorter than Tb_max (3.1-11)")},
     };
     return cs;
@@ -73,12 +73,11 @@ const columns::Columns<Coast>& coastColumns()
 {
     using Q = Quantity;
     using C = Coast;
-    auto some = [](double v) { return std::optional(v); };
     static const columns::Columns<C> cs = {
-        {QStringLiteral("k"), QStringLiteral("k"), std::nullopt, 0, [=](const C& c) { return some(c.index); }},
-        {QStringLiteral("sma"), QStringLiteral("coast a"), Q::Distance, 1, [=](const C& c) { return some(c.semiMajorAxis); }, false, false,
+        {QStringLiteral("k"), QStringLiteral("k"), std::nullopt, 0, [](const C& c) { return some(c.index); }},
+        {QStringLiteral("sma"), QStringLiteral("coast a"), Q::Distance, 1, [](const C& c) { return some(c.semiMajorAxis); }, false, false,
          QStringLiteral("Semi-major axis of the coast after burn k")},
-        {QStringLiteral("period_h"), QStringLiteral("coast T (h)"), std::nullopt, 3, [=](const C& c) { return some(c.period / constants::hour); },
+        {QStringLiteral("period_h"), QStringLiteral("coast T (h)"), std::nullopt, 3, [](const C& c) { return some(c.period / constants::hour); },
          false, true, QStringLiteral("Period of that coast (3.2-7); the total is the transfer time T_s")},
     };
     return cs;
