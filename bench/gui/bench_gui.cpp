@@ -26,6 +26,7 @@ private slots:
         MainWindow::Options options;
         options.useSettings = false;
         options.confirmDiscard = false;
+        options.messageBoxes = false;
         MainWindow window(options);
         window.model()->setBackgroundEnabled(false); // the heavy job runs on another thread anyway
         window.resize(1600, 1000);

@@ -12,5 +12,5 @@ foreach(t
     test_core_bad_input
     test_target_energy
     test_families)
-    perigee_add_test(${t} SOURCES ${t}.cpp LIBS perigee::core)
+    perigee_add_test(${t} SOURCES ${t}.cpp LIBS perigee::core perigee::test_support)
 endforeach()

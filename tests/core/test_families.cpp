@@ -3,6 +3,7 @@
 // of Figure 4.8; the approximate solution's N range is Table 3.1's; the optimal 5-burn
 // time-open solution exists at 15000 fps (section 4.2's text).
 
+#include "appendixbfamilies.h"
 #include "thesis_csv.h"
 
 #include "perigee/constants.h"
@@ -19,21 +20,12 @@ class TestFamilies : public QObject {
 private:
     FamiliesData m_data;
 
-    const FamilyScanCurve* scanCurve(int burns) const
-    {
-        for (const FamilyScanCurve& c : m_data.scan)
-            if (c.burns == burns)
-                return &c;
-        return nullptr;
-    }
+    const FamilyScanCurve* scanCurve(int burns) const { return familiestest::scanCurve(m_data, burns); }
 
 private slots:
     void initTestCase()
     {
-        FamiliesRequest request;
-        request.maxBurns = 10;
-        request.vinfs = thesisFamilyVinfs();
-        m_data = computeFamiliesData(appendixBProblem(), request);
+        m_data = familiestest::appendixBFamilies(thesisFamilyVinfs());
         QVERIFY(!m_data.cancelled);
         QCOMPARE(m_data.byBurns.size(), std::size_t{4});
         QCOMPARE(m_data.byBurns.back().vinf, 15000.0 * constants::foot);

@@ -1,7 +1,7 @@
 #pragma once
 
 // Shared by the GUI tests: a main window that neither reads nor writes the user's QSettings
-// and never asks questions, and the thesis's Figure 4.8 table.
+// and never asks questions or waits on a message box, and the thesis's Figure 4.8 table.
 
 #include "perigee/constants.h"
 #include "perigee/widgets/mainwindow.h"
@@ -22,6 +22,7 @@ inline std::unique_ptr<perigee::widgets::MainWindow> makeWindow(bool background 
     perigee::widgets::MainWindow::Options options;
     options.useSettings = false;
     options.confirmDiscard = false;
+    options.messageBoxes = false;
     auto window = std::make_unique<perigee::widgets::MainWindow>(options);
     window->model()->setBackgroundEnabled(background);
     window->resize(1400, 900);

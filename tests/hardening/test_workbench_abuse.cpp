@@ -50,6 +50,7 @@ std::unique_ptr<MainWindow> makeWindow(bool useSettings = false)
     MainWindow::Options options;
     options.useSettings = useSettings;
     options.confirmDiscard = false;
+    options.messageBoxes = false;
     auto window = std::make_unique<MainWindow>(options);
     window->model()->setBackgroundDelay(0);
     window->resize(1400, 900);

@@ -12,5 +12,5 @@ foreach(t
     test_copps_panel
     test_plot_gallery
     test_design_chart)
-    perigee_add_test(${t} SOURCES ${t}.cpp plot_fixtures.h LIBS perigee::widgets)
+    perigee_add_test(${t} SOURCES ${t}.cpp plot_fixtures.h LIBS perigee::widgets perigee::test_support)
 endforeach()

@@ -50,6 +50,7 @@ std::unique_ptr<MainWindow> makeWindow()
     MainWindow::Options options;
     options.useSettings = false;
     options.confirmDiscard = false;
+    options.messageBoxes = false;
     auto w = std::make_unique<MainWindow>(options);
     w->model()->setBackgroundEnabled(false);
     w->resize(1400, 900);

@@ -1,6 +1,7 @@
 // FamiliesChart shows the families data core computes (tests/core/test_families.cpp checks the
 // data against the thesis): one graph per N and per V_inf, in labelled axes.
 
+#include "appendixbfamilies.h"
 #include "plot_fixtures.h"
 
 #include "perigee/error.h"
@@ -16,21 +17,12 @@ class TestFamiliesChart : public QObject {
 private:
     FamiliesData m_data;
 
-    const FamilyScanCurve* scanCurve(int burns) const
-    {
-        for (const FamilyScanCurve& c : m_data.scan)
-            if (c.burns == burns)
-                return &c;
-        return nullptr;
-    }
+    const FamilyScanCurve* scanCurve(int burns) const { return familiestest::scanCurve(m_data, burns); }
 
 private slots:
     void initTestCase()
     {
-        FamiliesRequest request;
-        request.maxBurns = 10;
-        request.vinfs = {fixtures::vinf5000, fixtures::vinf10000, 15000.0 * fixtures::foot};
-        m_data = computeFamiliesData(fixtures::appendixB(), request);
+        m_data = familiestest::appendixBFamilies({fixtures::vinf5000, fixtures::vinf10000, 15000.0 * fixtures::foot});
         QVERIFY(!m_data.cancelled);
     }
 

@@ -105,6 +105,7 @@ int runWorkbench(int argc, char** argv, const char* version)
     MainWindow::Options options;
     options.useSettings = !batch;
     options.confirmDiscard = !batch;
+    options.messageBoxes = !batch;
     MainWindow window(options);
 
     QString sessionPath = parser.value(session);

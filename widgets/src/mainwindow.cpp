@@ -16,6 +16,8 @@
 #include "perigee/widgets/coppspanel.h"
 #include "perigee/widgets/departurepanel.h"
 #include "perigee/widgets/designchart.h"
+#include "perigee/widgets/figureexportdialog.h"
+#include "perigee/widgets/resultspresenter.h"
 #include "perigee/limits.h"
 
 #include <qcustomplot.h>
@@ -24,15 +26,11 @@
 #include <QApplication>
 #include <QClipboard>
 #include <QCloseEvent>
-#include <QComboBox>
-#include <QDialog>
-#include <QDialogButtonBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QKeyEvent>
@@ -46,7 +44,6 @@
 #include <QSaveFile>
 #include <QScrollArea>
 #include <QSettings>
-#include <QSpinBox>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -93,6 +90,18 @@ QString writeBytes(const QString& path, const QByteArray& bytes)
     if (file.write(bytes) != bytes.size() || !file.commit())
         return QObject::tr("Cannot write %1: %2").arg(path, file.errorString());
     return {};
+}
+
+QSplitter* splitter(Qt::Orientation orientation, const char* name, QWidget* first, QWidget* second, int firstStretch,
+                    int secondStretch)
+{
+    auto* split = new QSplitter(orientation);
+    split->setObjectName(QLatin1String(name));
+    split->addWidget(first);
+    split->addWidget(second);
+    split->setStretchFactor(0, firstStretch);
+    split->setStretchFactor(1, secondStretch);
+    return split;
 }
 
 QString cell(double value, int decimals)
@@ -163,35 +172,17 @@ void MainWindow::buildUi()
 
     m_scheduleChart = new ScheduleChart;
     m_orbitView = new OrbitView;
-    auto* top = new QSplitter(Qt::Horizontal);
-    top->setObjectName(QStringLiteral("topSplitter"));
-    top->addWidget(m_scheduleChart);
-    top->addWidget(m_orbitView);
-    top->setStretchFactor(0, 3);
-    top->setStretchFactor(1, 2);
+    QSplitter* top = splitter(Qt::Horizontal, "topSplitter", m_scheduleChart, m_orbitView, 3, 2);
 
     m_tabs = new QTabWidget;
     m_tabs->setObjectName(QStringLiteral("plotTabs"));
     m_tradeoffChart = new TradeoffChart;
     m_tabs->addTab(m_tradeoffChart, tr("&Tradeoff"));
     connect(m_tradeoffChart, &TradeoffChart::pointSelected, this, [this](int burns, double lambda, double) {
-        // In required-T_s mode a click picks N only: T_s stays the requirement. Otherwise it
-        // picks the point (N and lambda), the time-open one when lambda is 0.
-        WorkbenchSettings next = m_model->settings();
-        next.burns = burns;
-        if (next.mode != ScheduleMode::FixedTransferTime) {
-            next.mode = lambda == 0.0 ? ScheduleMode::TimeOpen : ScheduleMode::FixedLambda;
-            if (lambda != 0.0)
-                next.lambda = lambda;
-        }
-        const bool modeChanged = next.mode != m_model->settings().mode;
-        applySettings(next, -1, tr("Select tradeoff point"));
-        if (modeChanged)
-            statusBar()->showMessage(next.mode == ScheduleMode::FixedLambda
-                                         ? tr("Selected N = %1 at \u03BB = %2: fixed-\u03BB mode")
-                                               .arg(burns).arg(plotstyle::quantity(lambda, next.units, Quantity::Lambda, 0))
-                                         : tr("Selected N = %1 at \u03BB = 0: time-open mode").arg(burns),
-                                     6000);
+        const TradeoffPick pick = pickTradeoffPoint(m_model->settings(), burns, lambda);
+        applySettings(pick.settings, -1, tr("Select tradeoff point"));
+        if (!pick.message.isEmpty())
+            statusBar()->showMessage(pick.message, 6000);
     });
     // Issue 12: the finite-burn design for every N, fed with every valid result's problem.
     m_designChart = new DesignChart;
@@ -228,12 +219,7 @@ void MainWindow::buildUi()
         }
     });
 
-    auto* vertical = new QSplitter(Qt::Vertical);
-    vertical->setObjectName(QStringLiteral("mainSplitter"));
-    vertical->addWidget(top);
-    vertical->addWidget(m_tabs);
-    vertical->setStretchFactor(0, 1);
-    vertical->setStretchFactor(1, 1);
+    QSplitter* vertical = splitter(Qt::Vertical, "mainSplitter", top, m_tabs, 1, 1);
 
     m_problem = new QLabel;
     m_problem->setObjectName(QStringLiteral("problemLabel"));
@@ -421,7 +407,6 @@ void MainWindow::onSettingsChanged()
 void MainWindow::onResultsChanged()
 {
     const WorkbenchResults& r = m_model->results();
-    const UnitSystem units = r.settings.units;
     const QString problem = m_model->problemText();
     m_problem->setText(problem);
     m_problem->setVisible(!problem.isEmpty());
@@ -430,110 +415,84 @@ void MainWindow::onResultsChanged()
     else
         m_designChart->clearCase(tr("No design: %1").arg(problem));
     updateDesignOffer();
-    QString headline = r.scheduleOk ? m_model->headline() : tr("No valid schedule: plots show the last valid inputs, dimmed.");
+    m_headline->setText(m_model->headline());
+    const std::optional<int> better = m_model->betterBurns();
+    if (better)
+        m_bestButton->setText(tr("Use N = %1").arg(*better));
+    m_bestButton->setVisible(better.has_value());
     const bool timed = r.settings.mode == ScheduleMode::FixedTransferTime;
-    if (timed && r.best && r.best->ok()) {
-        const double loss = r.best->best.schedule->gravityLoss;
-        headline += tr(" | best N for T_s = %1 h: N = %2 (gravity loss %3 %4)")
-                        .arg(QString::number(toDisplay(units, Quantity::Hours, r.settings.transferTime), 'g', 4))
-                        .arg(r.best->burns)
-                        .arg(QString::number(toDisplay(units, Quantity::Speed, loss), 'f', 2),
-                             QString::fromLatin1(unitName(units, Quantity::Speed)));
-    }
-    m_headline->setText(headline);
-    const bool offerBest = timed && r.best && r.best->ok() && r.best->burns != r.settings.burns;
-    if (offerBest)
-        m_bestButton->setText(tr("Use N = %1").arg(r.best->burns));
-    m_bestButton->setVisible(offerBest);
     m_tradeoffChart->setRequiredTransferTime(timed ? std::optional<double>(r.settings.transferTime) : std::nullopt);
     // Only on a change: setting a style sheet re-polishes the label and repaints around it.
     const QString headlineStyle = r.scheduleOk ? QString() : QStringLiteral("color: #8a1c12;");
     if (m_headline->styleSheet() != headlineStyle)
         m_headline->setStyleSheet(headlineStyle);
-
-    if (r.scheduleOk) {
-        const Schedule& s = *r.schedule.schedule;
-        m_scheduleChart->setSchedule(r.problem, s, units);
-        // The integrated arcs belong to the old inputs: drop them (they return from the worker).
-        if (!m_orbitView->burnArcCurves().isEmpty())
-            m_orbitView->setTrajectory({});
-        m_orbitView->setGeometry(r.problem, s, units);
-    }
-    if (!r.scheduleOk && !m_model->lastValid()) {
-        // No valid schedule of this problem yet: nothing to show dimmed.
-        m_scheduleChart->clear();
-        m_orbitView->clear();
-    }
-    m_scheduleChart->setStale(!r.scheduleOk);
-    m_orbitView->setStale(!r.scheduleOk);
-    // The current family (else, when no curve reaches the target, the last valid settings'),
-    // and the point of the current schedule (else of the last valid one): a function of the
-    // current and last valid results only, whatever came between.
-    const auto& lastValid = m_model->lastValid();
-    if (r.inputsValid && !r.tradeoff.curves.empty())
-        m_tradeoffChart->setFamily(r.tradeoff, units);
-    else if (lastValid && !lastValid->tradeoff.curves.empty())
-        m_tradeoffChart->setFamily(lastValid->tradeoff, units);
-    else
-        m_tradeoffChart->clear();
-    if (r.scheduleOk)
-        m_tradeoffChart->setCurrentPoint(r.settings.burns, r.schedule.schedule->transferTime, r.schedule.schedule->gravityLoss);
-    else if (lastValid && lastValid->schedule.schedule)
-        m_tradeoffChart->setCurrentPoint(lastValid->settings.burns, lastValid->schedule.schedule->transferTime,
-                                         lastValid->schedule.schedule->gravityLoss);
-    else
-        m_tradeoffChart->clearCurrentPoint();
-    m_tradeoffChart->setStale(!r.inputsValid || r.tradeoff.curves.empty() || !r.scheduleOk);
-    if (r.families && r.families.get() != m_shownFamilies)
-        m_familiesChart->setData(*r.families, units);
-    m_shownFamilies = r.families.get();
-    m_familiesChart->setStale(!r.inputsValid || !r.families);
-    m_verificationChart->setStale(true);
-    if (!r.scheduleOk) {
-        // Dimmed, like the other plots, on the last valid settings' integration, or empty when
-        // theirs did not finish: never an older setting's.
-        const auto& last = m_model->lastValid();
-        const bool integrated = last && last->verificationDone && !last->verification.empty();
-        const quint64 shown = integrated ? last->generation : kNoValidSchedule;
-        if (shown != m_shownVerification) {
-            if (integrated)
-                m_verificationChart->setResults(last->problem, *last->schedule.schedule, last->verification, units);
-            else
-                m_verificationChart->clear(tr("No verification: the current inputs have no valid schedule to integrate."));
-            m_shownVerification = shown;
-        }
-    }
-    if (r.scheduleOk)
-        m_coppsPanel->setSchedule(r.problem, *r.schedule.schedule, r.settings.coppsBurn, units);
-    else if (lastValid && lastValid->schedule.schedule)
-        m_coppsPanel->setSchedule(lastValid->problem, *lastValid->schedule.schedule, lastValid->settings.coppsBurn, units);
-    else
-        m_coppsPanel->clearVehicle();
-    m_coppsPanel->setStale(!r.scheduleOk);
+    showPlan(m_presenter.planResults(r, m_model->lastValid()));
     updateTable();
 }
 
 void MainWindow::onBackgroundResults()
 {
+    showPlan(m_presenter.planBackground(m_model->results()));
+}
+
+void MainWindow::showPlan(const ViewPlan& plan)
+{
     const WorkbenchResults& r = m_model->results();
+    const std::optional<WorkbenchResults>& lastValid = m_model->lastValid();
     const UnitSystem units = r.settings.units;
-    if (r.scheduleOk && !r.trajectory.empty())
+    // The results a view draws; null when it keeps what it shows or is emptied.
+    auto from = [&](Source source) -> const WorkbenchResults* {
+        if (source == Source::Current)
+            return &r;
+        if (source == Source::LastValid && lastValid)
+            return &*lastValid;
+        return nullptr;
+    };
+    auto dim = [](PlotBase* view, const std::optional<bool>& stale) {
+        if (stale)
+            view->setStale(*stale);
+    };
+
+    if (const WorkbenchResults* s = from(plan.schedule)) {
+        m_scheduleChart->setSchedule(s->problem, *s->schedule.schedule, units);
+        // The integrated arcs belong to the old inputs: drop them (they return from the worker).
+        if (!m_orbitView->burnArcCurves().isEmpty())
+            m_orbitView->setTrajectory({});
+        m_orbitView->setGeometry(s->problem, *s->schedule.schedule, units);
+    } else if (plan.schedule == Source::Nothing) {
+        m_scheduleChart->clear();
+        m_orbitView->clear();
+    }
+    if (plan.trajectory)
         m_orbitView->setTrajectory(r.trajectory);
-    if (r.tradeoffFine && !r.tradeoff.curves.empty()) {
-        m_tradeoffChart->setFamily(r.tradeoff, units);
-        if (r.scheduleOk)
-            m_tradeoffChart->setCurrentPoint(r.settings.burns, r.schedule.schedule->transferTime, r.schedule.schedule->gravityLoss);
-    }
-    if (r.families && r.families.get() != m_shownFamilies)
-        m_familiesChart->setData(*r.families, units);
-    m_shownFamilies = r.families.get();
-    m_familiesChart->setStale(!r.inputsValid || !r.families);
-    if (r.scheduleOk && !r.verification.empty()) {
-        m_verificationChart->setResults(r.problem, *r.schedule.schedule, r.verification, units);
-        m_verificationChart->setStale(false);
-        m_shownVerification = r.generation;
-    }
-    Q_UNUSED(units);
+    dim(m_scheduleChart, plan.scheduleStale);
+    dim(m_orbitView, plan.scheduleStale);
+
+    if (const WorkbenchResults* f = from(plan.tradeoffFamily))
+        m_tradeoffChart->setFamily(f->tradeoff, units);
+    else if (plan.tradeoffFamily == Source::Nothing)
+        m_tradeoffChart->clear();
+    if (const WorkbenchResults* p = from(plan.tradeoffPoint))
+        m_tradeoffChart->setCurrentPoint(p->settings.burns, p->schedule.schedule->transferTime, p->schedule.schedule->gravityLoss);
+    else if (plan.tradeoffPoint == Source::Nothing)
+        m_tradeoffChart->clearCurrentPoint();
+    dim(m_tradeoffChart, plan.tradeoffStale);
+
+    if (plan.families)
+        m_familiesChart->setData(*plan.families, units);
+    dim(m_familiesChart, plan.familiesStale);
+
+    if (const WorkbenchResults* v = from(plan.verification))
+        m_verificationChart->setResults(v->problem, *v->schedule.schedule, v->verification, units);
+    else if (plan.verification == Source::Nothing)
+        m_verificationChart->clear(tr("No verification: the current inputs have no valid schedule to integrate."));
+    dim(m_verificationChart, plan.verificationStale);
+
+    if (const WorkbenchResults* c = from(plan.copps))
+        m_coppsPanel->setSchedule(c->problem, *c->schedule.schedule, c->settings.coppsBurn, units);
+    else if (plan.copps == Source::Nothing)
+        m_coppsPanel->clearVehicle();
+    dim(m_coppsPanel, plan.coppsStale);
 }
 
 void MainWindow::openDesign(int burns)
@@ -572,11 +531,11 @@ void MainWindow::updateDesignOffer()
 
 bool MainWindow::switchToBestBurns()
 {
-    const WorkbenchResults& r = m_model->results();
-    if (r.settings.mode != ScheduleMode::FixedTransferTime || !r.best || !r.best->ok() || r.best->burns == r.settings.burns)
+    const std::optional<int> better = m_model->betterBurns();
+    if (!better)
         return false;
     WorkbenchSettings next = m_model->settings();
-    next.burns = r.best->burns;
+    next.burns = *better;
     applySettings(next, -1, tr("Use the best N for T_s"));
     return true;
 }
@@ -682,14 +641,8 @@ QString MainWindow::exportSchedule(const QString& path, io::ReportFormat format)
     if (!r.scheduleOk)
         return tr("There is no valid schedule to export: %1").arg(m_model->problemText());
     const Schedule& s = *r.schedule.schedule;
-    const QByteArray bytes = format == io::ReportFormat::Json ? io::scheduleJsonText(r.problem, s, r.settings.units)
-                                                              : io::scheduleCsvText(r.problem, s, r.settings.units);
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return tr("Cannot write %1: %2").arg(path, file.errorString());
-    if (file.write(bytes) != bytes.size() || !file.commit())
-        return tr("Cannot write %1: %2").arg(path, file.errorString());
-    return {};
+    return writeBytes(path, format == io::ReportFormat::Json ? io::scheduleJsonText(r.problem, s, r.settings.units)
+                                                             : io::scheduleCsvText(r.problem, s, r.settings.units));
 }
 
 QByteArray MainWindow::figureData(const QString& stem) const
@@ -1000,59 +953,27 @@ bool MainWindow::saveDialog(bool saveAs)
 
 void MainWindow::exportFigureDialog()
 {
-    QDialog dialog(this);
-    dialog.setWindowTitle(tr("Export figure"));
-    auto* form = new QFormLayout(&dialog);
-    auto* which = new QComboBox;
     const auto figs = figures();
-    for (const auto& fig : figs)
-        which->addItem(fig.first);
+    QStringList stems;
+    int viewed = -1;
     // The figure being viewed: the current tab's first plot.
-    if (auto* viewed = qobject_cast<PlotBase*>(m_tabs->currentWidget()); viewed && !viewed->plots().isEmpty())
-        for (int i = 0; i < static_cast<int>(figs.size()); ++i)
-            if (figs[i].second == viewed->plots().constFirst())
-                which->setCurrentIndex(i);
-    auto* format = new QComboBox;
-    format->addItems({QStringLiteral("PNG"), QStringLiteral("PDF"), QStringLiteral("SVG")});
-    auto* width = new QSpinBox;
-    width->setRange(100, maxFigureSize);
-    width->setValue(1200);
-    width->setSuffix(tr(" px"));
-    auto* height = new QSpinBox;
-    height->setRange(100, maxFigureSize);
-    height->setValue(800);
-    height->setSuffix(tr(" px"));
-    auto* dpi = new QSpinBox;
-    dpi->setRange(static_cast<int>(minFigureResolution), static_cast<int>(maxFigureResolution));
-    dpi->setValue(150);
-    dpi->setSuffix(tr(" dpi"));
-    form->addRow(tr("&Figure"), which);
-    form->addRow(tr("F&ormat"), format);
-    form->addRow(tr("&Width"), width);
-    form->addRow(tr("&Height"), height);
-    form->addRow(tr("&Resolution"), dpi);
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
-    form->addRow(buttons);
-    connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
-    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
-    if (dialog.exec() != QDialog::Accepted || which->currentIndex() < 0)
+    const auto* tab = qobject_cast<PlotBase*>(m_tabs->currentWidget());
+    for (const auto& [stem, plot] : figs) {
+        if (tab && !tab->plots().isEmpty() && plot == tab->plots().constFirst())
+            viewed = static_cast<int>(stems.size());
+        stems << stem;
+    }
+    FigureExportDialog dialog(stems, viewed, this);
+    if (dialog.exec() != QDialog::Accepted || dialog.figure().isEmpty())
         return;
-    const FigureFormat fmt = *figureFormatFromString(format->currentText());
-    const QString suffix = toString(fmt);
-    QString path = QFileDialog::getSaveFileName(this, tr("Export figure"), which->currentText() + QLatin1Char('.') + suffix,
-                                                format->currentText() + QStringLiteral(" (*.") + suffix + QLatin1Char(')'));
+    QString path = QFileDialog::getSaveFileName(this, tr("Export figure"), dialog.suggestedFileName(), dialog.fileFilter());
     if (path.isEmpty())
         return;
-    if (QFileInfo(path).suffix().isEmpty())
-        path += QLatin1Char('.') + suffix;
-    FigureExportOptions options;
-    options.width = width->value();
-    options.height = height->value();
-    options.resolution = dpi->value();
-    QString error = exportFigureTo(which->currentText(), path, fmt, options);
+    path = withFigureSuffix(path, dialog.format());
+    QString error = exportFigureTo(dialog.figure(), path, dialog.format(), dialog.options());
     // Beside it, the data it plots: tradeoff.png -> tradeoff.csv.
-    const QByteArray plotted = figureData(which->currentText());
-    const QString dataPath = QFileInfo(path).dir().filePath(QFileInfo(path).completeBaseName() + QStringLiteral(".csv"));
+    const QByteArray plotted = figureData(dialog.figure());
+    const QString dataPath = figureDataPath(path);
     if (error.isEmpty() && !plotted.isEmpty())
         error = writeBytes(dataPath, plotted);
     if (!error.isEmpty())
@@ -1077,7 +998,9 @@ void MainWindow::exportScheduleDialog(io::ReportFormat format)
 
 void MainWindow::showMessage(const QString& text, bool error)
 {
-    if (QGuiApplication::platformName() == QLatin1String("offscreen") || !isVisible()) {
+    // A hidden window (a session opened from the command line before the window shows) has no
+    // box to show: the status bar keeps the text for when it does.
+    if (!m_options.messageBoxes || !isVisible()) {
         if (error)
             qWarning("perigee: %s", qPrintable(text));
         else

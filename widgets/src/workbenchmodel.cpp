@@ -450,18 +450,37 @@ QString WorkbenchModel::problemText() const
 QString WorkbenchModel::headline() const
 {
     const WorkbenchResults& r = m_results;
-    if (!r.scheduleOk || !r.schedule.schedule)
-        return problemText();
-    const Schedule& s = *r.schedule.schedule;
-    const UnitSystem u = m_settings.units;
-    QString text = QStringLiteral("N = %1: gravity loss %2 of %3 impulse, transfer time %4 h, longest burn %5 s of Tb_max %6 s")
-                       .arg(s.burnCount())
-                       .arg(shown(u, Quantity::Speed, s.gravityLoss), shown(u, Quantity::Speed, s.totalImpulse),
-                            number(toDisplay(u, Quantity::Hours, s.transferTime)), number(s.longestBurnTime),
-                            number(s.maxBurnTime));
-    if (m_settings.mode == ScheduleMode::FixedTransferTime)
-        text += QStringLiteral(", solved \u03BB = %1").arg(shown(u, Quantity::Lambda, s.lambda));
+    QString text;
+    if (r.scheduleOk && r.schedule.schedule) {
+        const Schedule& s = *r.schedule.schedule;
+        const UnitSystem u = m_settings.units;
+        text = QStringLiteral("N = %1: gravity loss %2 of %3 impulse, transfer time %4 h, longest burn %5 s of Tb_max %6 s")
+                   .arg(s.burnCount())
+                   .arg(shown(u, Quantity::Speed, s.gravityLoss), shown(u, Quantity::Speed, s.totalImpulse),
+                        number(toDisplay(u, Quantity::Hours, s.transferTime)), number(s.longestBurnTime),
+                        number(s.maxBurnTime));
+        if (m_settings.mode == ScheduleMode::FixedTransferTime)
+            text += QStringLiteral(", solved \u03BB = %1").arg(shown(u, Quantity::Lambda, s.lambda));
+    } else {
+        text = QStringLiteral("No valid schedule: plots show the last valid inputs, dimmed.");
+    }
+    if (r.settings.mode == ScheduleMode::FixedTransferTime && r.best && r.best->ok()) {
+        const UnitSystem u = r.settings.units;
+        text += QStringLiteral(" | best N for T_s = %1 h: N = %2 (gravity loss %3 %4)")
+                    .arg(QString::number(toDisplay(u, Quantity::Hours, r.settings.transferTime), 'g', 4))
+                    .arg(r.best->burns)
+                    .arg(QString::number(toDisplay(u, Quantity::Speed, r.best->best.schedule->gravityLoss), 'f', 2),
+                         QString::fromLatin1(unitName(u, Quantity::Speed)));
+    }
     return text;
+}
+
+std::optional<int> WorkbenchModel::betterBurns() const
+{
+    const WorkbenchResults& r = m_results;
+    if (r.settings.mode != ScheduleMode::FixedTransferTime || !r.best || !r.best->ok() || r.best->burns == r.settings.burns)
+        return std::nullopt;
+    return r.best->burns;
 }
 
 } // namespace perigee::widgets

@@ -193,23 +193,20 @@ void FamiliesChart::rebuild()
         const QString vinf = plotstyle::quantity(series.vinf, u, Quantity::Speed, 0);
         for (int i = 0; i < 2; ++i) {
             QCustomPlot* p = m_plots[2 + i];
+            // The short-burn points of a series against N: loss (i = 0) or transfer time.
+            auto points = [&](const std::vector<BurnCountPoint>& from, QVector<double>& x, QVector<double>& y) {
+                for (const BurnCountPoint& pt : from) {
+                    if (!pt.shortBurnOk)
+                        continue;
+                    x.append(pt.burns);
+                    y.append(i == 0 ? pt.gravityLoss / speed : pt.transferTime / hours);
+                    maxN = std::max(maxN, pt.burns);
+                    minN = std::min(minN, pt.burns);
+                }
+            };
             QVector<double> ox, oy, ax, ay;
-            for (const BurnCountPoint& pt : series.optimal) {
-                if (!pt.shortBurnOk)
-                    continue;
-                ox.append(pt.burns);
-                oy.append(i == 0 ? pt.gravityLoss / speed : pt.transferTime / hours);
-                maxN = std::max(maxN, pt.burns);
-                minN = std::min(minN, pt.burns);
-            }
-            for (const BurnCountPoint& pt : series.approximate) {
-                if (!pt.shortBurnOk)
-                    continue;
-                ax.append(pt.burns);
-                ay.append(i == 0 ? pt.gravityLoss / speed : pt.transferTime / hours);
-                maxN = std::max(maxN, pt.burns);
-                minN = std::min(minN, pt.burns);
-            }
+            points(series.optimal, ox, oy);
+            points(series.approximate, ax, ay);
             QCPGraph* opt = p->addGraph();
             opt->setName(tr("V∞ = %1").arg(vinf));
             opt->setPen(QPen(colour, 2.0));

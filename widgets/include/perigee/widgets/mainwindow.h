@@ -2,6 +2,7 @@
 
 #include "perigee/io/report.h"
 #include "perigee/widgets/figureexport.h"
+#include "perigee/widgets/resultspresenter.h"
 #include "perigee/widgets/workbenchmodel.h"
 
 #include <QMainWindow>
@@ -39,6 +40,9 @@ public:
     struct Options {
         bool useSettings = true;      // restore/store layout, last session, recent files (QSettings)
         bool confirmDiscard = true;   // ask before discarding unsaved changes
+        // Errors and notes in a message box; off: in the status bar and the log only, so that
+        // nothing waits for a click (the headless commands, tests).
+        bool messageBoxes = true;
     };
 
     explicit MainWindow(QWidget* parent = nullptr);
@@ -110,6 +114,7 @@ private:
     void onSettingsChanged();
     void onResultsChanged();
     void onBackgroundResults();
+    void showPlan(const ViewPlan& plan);   // every plot as the presenter decided
     void onBusy(bool busy);
     void updateDesignOffer();
     void updateTable();
@@ -153,11 +158,7 @@ private:
     WorkbenchSettings m_cleanSettings;   // the settings when the undo stack was last clean
     bool m_discarded = false;            // the user chose Discard on the way out
     UnitSystem m_shownUnits = UnitSystem::Thesis;
-    const void* m_shownFamilies = nullptr;
-    // Generation of the results the verification chart shows; 0: none yet, kNoValidSchedule:
-    // emptied because neither the current nor the last valid settings have an integration.
-    static constexpr quint64 kNoValidSchedule = ~quint64{0};
-    quint64 m_shownVerification = 0;
+    ResultsPresenter m_presenter;
     bool m_tableDirty = false;
     bool m_forceTable = false;
 };

@@ -84,9 +84,13 @@ public:
     const std::optional<WorkbenchResults>& lastValid() const { return m_lastValid; }
     quint64 generation() const { return m_generation; }
 
-    // The headline answer, or why there is none, in words. Never shows NaN.
+    // The status line: the headline answer (in required-T_s mode with the best N for T_s), or,
+    // with no valid schedule, that the plots show the last valid inputs. Never shows NaN.
     QString headline() const;
     QString problemText() const; // empty when the schedule is valid
+    // Required-T_s mode: the least-loss N that meets T_s when it is not the current N (the
+    // N the status bar offers to switch to); empty otherwise.
+    std::optional<int> betterBurns() const;
 
     bool busy() const { return m_watcher != nullptr || m_backgroundTimer.isActive(); }
     // Runs the event loop until the background job for the current settings has delivered
