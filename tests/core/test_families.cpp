@@ -20,8 +20,6 @@ class TestFamilies : public QObject {
 private:
     FamiliesData m_data;
 
-    const FamilyScanCurve* scanCurve(int burns) const { return familiestest::scanCurve(m_data, burns); }
-
 private slots:
     void initTestCase()
     {
@@ -48,7 +46,7 @@ private slots:
 
     void fiveBurnMemberMatchesFigure48()
     {
-        const FamilyScanCurve* five = scanCurve(5);
+        const FamilyScanCurve* five = familiestest::scanCurve(m_data, 5);
         QVERIFY(five);
         const double target = 5000.0 * constants::foot;
         for (std::size_t i = 1; i < five->points.size(); ++i) {

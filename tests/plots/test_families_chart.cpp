@@ -17,8 +17,6 @@ class TestFamiliesChart : public QObject {
 private:
     FamiliesData m_data;
 
-    const FamilyScanCurve* scanCurve(int burns) const { return familiestest::scanCurve(m_data, burns); }
-
 private slots:
     void initTestCase()
     {
@@ -34,7 +32,7 @@ private slots:
         QCOMPARE(chart.plot(P::VinfVsFirstImpulse)->graphCount(), static_cast<int>(m_data.scan.size()));
         QCOMPARE(chart.plot(P::TransferTimeVsFirstImpulse)->graphCount(), static_cast<int>(m_data.scan.size()));
         QCOMPARE(chart.plot(P::LossVsBurns)->graphCount(), 2 * static_cast<int>(m_data.byBurns.size()));
-        const FamilyScanCurve* five = scanCurve(5);
+        const FamilyScanCurve* five = familiestest::scanCurve(m_data, 5);
         QCPGraph* g = chart.scanGraph(P::VinfVsFirstImpulse, 5);
         QVERIFY(g);
         QCOMPARE(g->dataCount(), static_cast<int>(five->points.size()));
