@@ -1,6 +1,7 @@
 // FamiliesChart shows the families data core computes (tests/core/test_families.cpp checks the
 // data against the thesis): one graph per N and per V_inf, in labelled axes.
 
+#include "appendixbfamilies.h"
 #include "plot_fixtures.h"
 
 #include "perigee/error.h"
@@ -16,21 +17,10 @@ class TestFamiliesChart : public QObject {
 private:
     FamiliesData m_data;
 
-    const FamilyScanCurve* scanCurve(int burns) const
-    {
-        for (const FamilyScanCurve& c : m_data.scan)
-            if (c.burns == burns)
-                return &c;
-        return nullptr;
-    }
-
 private slots:
     void initTestCase()
     {
-        FamiliesRequest request;
-        request.maxBurns = 10;
-        request.vinfs = {fixtures::vinf5000, fixtures::vinf10000, 15000.0 * fixtures::foot};
-        m_data = computeFamiliesData(fixtures::appendixB(), request);
+        m_data = familiestest::appendixBFamilies({fixtures::vinf5000, fixtures::vinf10000, 15000.0 * fixtures::foot});
         QVERIFY(!m_data.cancelled);
     }
 
@@ -42,7 +32,7 @@ private slots:
         QCOMPARE(chart.plot(P::VinfVsFirstImpulse)->graphCount(), static_cast<int>(m_data.scan.size()));
         QCOMPARE(chart.plot(P::TransferTimeVsFirstImpulse)->graphCount(), static_cast<int>(m_data.scan.size()));
         QCOMPARE(chart.plot(P::LossVsBurns)->graphCount(), 2 * static_cast<int>(m_data.byBurns.size()));
-        const FamilyScanCurve* five = scanCurve(5);
+        const FamilyScanCurve* five = familiestest::scanCurve(m_data, 5);
         QCPGraph* g = chart.scanGraph(P::VinfVsFirstImpulse, 5);
         QVERIFY(g);
         QCOMPARE(g->dataCount(), static_cast<int>(five->points.size()));
