@@ -5,6 +5,7 @@ find_package(NLopt CONFIG REQUIRED)
 add_library(perigee_core
   src/error.cpp
   src/units.cpp
+  src/reason.cpp
   src/problem.cpp
   src/target.cpp
   src/model.cpp

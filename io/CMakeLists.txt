@@ -8,6 +8,7 @@ add_library(perigee_io
   src/session.cpp
   src/departure_report.cpp
   src/families_report.cpp
+  src/reason_text.cpp
 )
 add_library(perigee::io ALIAS perigee_io)
 target_include_directories(perigee_io PUBLIC

@@ -7,6 +7,7 @@
 #include "perigee/io/design_report.h"
 #include "perigee/io/departure_report.h"
 #include "perigee/io/families_report.h"
+#include "perigee/io/reason_text.h"
 #include "perigee/io/report.h"
 
 #include <QCommandLineOption>
@@ -622,9 +623,9 @@ QString statusWord(Status status)
     return {};
 }
 
-QString reasonText(Status status, const std::string& reason)
+QString reasonText(const Context& context, Status status, const Reason& reason)
 {
-    return reason.empty() ? statusWord(status) : QString::fromStdString(reason);
+    return reason.empty() ? statusWord(status) : io::reasonText(reason, context.units);
 }
 
 // ---- commands -------------------------------------------------------------------------------
@@ -638,7 +639,7 @@ ScheduleResult solveSchedule(const Context& context, const Target& target, int b
                                 ? solveForTransferTime(context.problem, target, burns, parseTransferTime(context))
                                 : solveForTarget(context.problem, target, burns, context.has("lambda") ? parseLambda(context) : 0.0);
     if (!result.ok() || !result.schedule)
-        throw NoAnswer(QStringLiteral("no %1-burn schedule: %2").arg(burns).arg(reasonText(result.status, result.reason)));
+        throw NoAnswer(QStringLiteral("no %1-burn schedule: %2").arg(burns).arg(reasonText(context, result.status, result.reason)));
     return result;
 }
 
@@ -711,7 +712,7 @@ int runTradeoff(const Context& context, QTextStream& out)
     if (!any) {
         QStringList reasons;
         for (const auto& curve : family.curves)
-            reasons << QStringLiteral("N = %1: %2").arg(curve.burns).arg(reasonText(curve.status, curve.reason));
+            reasons << QStringLiteral("N = %1: %2").arg(curve.burns).arg(reasonText(context, curve.status, curve.reason));
         throw NoAnswer(QStringLiteral("no tradeoff curve for N = %1-%2: %3").arg(minBurns).arg(maxBurns).arg(reasons.join(QStringLiteral("; "))));
     }
     print(context, out,
@@ -735,9 +736,9 @@ int runBest(const Context& context, QTextStream& out)
     if (!result.ok() || !result.best.schedule) {
         QStringList reasons;
         for (const auto& candidate : result.candidates)
-            reasons << QStringLiteral("N = %1: %2").arg(candidate.burns).arg(reasonText(candidate.status, candidate.reason));
+            reasons << QStringLiteral("N = %1: %2").arg(candidate.burns).arg(reasonText(context, candidate.status, candidate.reason));
         QString message = QStringLiteral("no schedule for T_s = %1 h: %2")
-                              .arg(num(transferTime / constants::hour), reasonText(result.status, result.reason));
+                              .arg(num(transferTime / constants::hour), reasonText(context, result.status, result.reason));
         if (!reasons.isEmpty())
             message += QStringLiteral("\n  ") + reasons.join(QStringLiteral("\n  "));
         throw NoAnswer(message);
@@ -759,7 +760,7 @@ int runOptimum(const Context& context, QTextStream& out)
         transferTime = parseTransferTime(context);
     const OptimumReport report = solveOptimum(context.problem, target, burns, transferTime);
     if (!report.recursion.ok() || !report.recursion.schedule)
-        throw NoAnswer(QStringLiteral("no %1-burn schedule: %2").arg(burns).arg(reasonText(report.recursion.status, report.recursion.reason)));
+        throw NoAnswer(QStringLiteral("no %1-burn schedule: %2").arg(burns).arg(reasonText(context, report.recursion.status, report.recursion.reason)));
     print(context, out,
          {[&] { return io::jsonText(io::optimumJson(context.problem, report, target, transferTime, context.units)); },
           [&] { return io::optimumCsvText(context.problem, report, target, transferTime, context.units); },
@@ -818,7 +819,7 @@ int runVerify(const Context& context, QTextStream& out)
     if (!anyOk) {
         QStringList reasons;
         for (const auto& r : results)
-            reasons << QStringLiteral("%1: %2").arg(QString::fromLatin1(steeringLawName(r.steering)), reasonText(r.status, r.reason));
+            reasons << QStringLiteral("%1: %2").arg(QString::fromLatin1(steeringLawName(r.steering)), reasonText(context, r.status, r.reason));
         throw NoAnswer(QStringLiteral("no integrated trajectory reached the target: %1").arg(reasons.join(QStringLiteral("; "))));
     }
     return ExitOk;
@@ -855,7 +856,7 @@ int runDesign(const Context& context, QTextStream& out)
     if (!anyOk) {
         QStringList reasons;
         for (const auto& d : report.designs)
-            reasons << QStringLiteral("N = %1: %2").arg(d.burnCount).arg(reasonText(d.status, d.reason));
+            reasons << QStringLiteral("N = %1: %2").arg(d.burnCount).arg(reasonText(context, d.status, d.reason));
         throw NoAnswer(QStringLiteral("no design: %1").arg(reasons.join(QStringLiteral("; "))));
     }
     return ExitOk;
@@ -948,7 +949,7 @@ int runTgo(const Context& context, QTextStream& out, QTextStream& err)
           [&] { return io::tgoCsvText(input, estimate, integrated, context.units); },
           [&] { return io::tgoTable(input, estimate, integrated, context.units); }});
     if (!estimate.usable) {
-        err << kProgram << ": tgo: " << reasonText(Status::NoSolution, estimate.reason) << '\n';
+        err << kProgram << ": tgo: " << reasonText(context, Status::NoSolution, estimate.reason) << '\n';
         err.flush();
         return ExitNoSchedule;
     }
@@ -1048,13 +1049,13 @@ int runDepart(const Context& context, QTextStream& out, QTextStream& err)
     if (request.windowsAsked && aim.ok())
         request.windows = departureWindows(context.problem, aim, request.inclination, request.epoch, request.windowLength, options);
     if (!aim.planned() && aim.status != Status::OutOfRange)
-        throw NoAnswer(QStringLiteral("no %1-burn schedule: %2").arg(request.burns).arg(reasonText(aim.status, aim.reason)));
+        throw NoAnswer(QStringLiteral("no %1-burn schedule: %2").arg(request.burns).arg(reasonText(context, aim.status, aim.reason)));
     print(context, out,
          {[&] { return io::jsonText(io::departureJson(context.problem, request, aim, context.units)); },
           [&] { return io::departureCsvText(context.problem, request, aim, context.units); },
           [&] { return io::departureTable(context.problem, request, aim, context.units); }});
     if (!aim.ok()) {
-        err << kProgram << ": depart: " << reasonText(aim.status, aim.reason) << '\n';
+        err << kProgram << ": depart: " << reasonText(context, aim.status, aim.reason) << '\n';
         err.flush();
         return ExitNoSchedule;
     }

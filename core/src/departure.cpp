@@ -171,7 +171,7 @@ private:
 struct BurnRun {
     bool ok = false;
     bool overBudget = false;
-    std::string reason;
+    Reason reason;
     double duration = 0.0;
     PoweredState end{};
     PoweredState centroid{};
@@ -201,7 +201,7 @@ BurnRun runBurn(const PoweredZonal& rhs, double tolerance, long maxEvaluations, 
         if (*rhs.evaluations > maxEvaluations) {
             out.overBudget = true;
             out.reason = "the integration used its budget of " + std::to_string(maxEvaluations) +
-                         " right-hand-side evaluations (maxFunctionEvaluations)";
+                         " right-hand-side evaluations (" + Reason(Setting::MaxEvaluations) + ")";
             return out;
         }
         const auto [tOld, tNew] = stepper.do_step(rhs);
@@ -399,7 +399,7 @@ DepartureFlight flyDesignedDeparture(const EscapeProblem& problem, const DesignR
     problem.validate();
     checkOptions(options, problem);
     if (!design.ok())
-        throw Error("flyDesignedDeparture: the design is not ok (" + std::string(design.reason) + ")");
+        throw Error("flyDesignedDeparture: the design is not ok (" + design.reason.text() + ")");
     if (design.burns.empty() || static_cast<int>(design.burns.size()) > limits::maxBurns)
         throw Error("design has " + std::to_string(design.burns.size()) + " burns: it must have 1 .. " +
                     std::to_string(limits::maxBurns));
@@ -444,7 +444,7 @@ DepartureFlight flyChecked(const EscapeProblem& problem, const FlightPlan& plan,
     // this (rad) and the last burn's duration changes by less (scaled time).
     const double placementTolerance = 1e-5;
     const int maxPlacements = 12;
-    auto stop = [&](Status status, std::string reason) {
+    auto stop = [&](Status status, Reason reason) {
         flight.status = status;
         flight.reason = std::move(reason);
         flight.functionEvaluations = evaluations;
@@ -704,7 +704,7 @@ DepartureAim aimDeparture(const EscapeProblem& problem, int burns, const Asympto
 
     const double vinf = std::sqrt(target.c3);
     aim.scheduleKind = options.schedule;
-    std::string scheduleNote; // a caveat of an ok schedule, reported with an ok aim
+    Reason scheduleNote; // a caveat of an ok schedule, reported with an ok aim
     if (options.schedule == DepartureSchedule::Singleton) {
         ScheduleResult sr = solveForVinf(problem, vinf, burns, 0.0);
         aim.scheduleStatus = sr.status;
@@ -718,7 +718,7 @@ DepartureAim aimDeparture(const EscapeProblem& problem, int burns, const Asympto
             // that, its losses and timing are no longer his.
             aim.status = Status::Infeasible;
             aim.reason = "Singleton's schedule breaks his short-burn limit (" + sr.reason +
-                         "): fly the design engine's burns instead (--schedule design; the Departure tab's Design engine)";
+                         "): fly the design engine's burns instead (" + Reason(Setting::DesignSchedule) + ")";
             return aim;
         }
         aim.schedule = *sr.schedule;
@@ -793,7 +793,7 @@ DepartureAim aimDeparture(const EscapeProblem& problem, int burns, const Asympto
         if (j2) {
             // DLA depends on the ignition point only; solve it at RAAN 0, then RAAN = RLA - RA.
             long flights = 0;
-            std::string failure;
+            Reason failure;
             Status failureStatus = Status::NoSolution;
             auto flyAt = [&](double u) {
                 ++flights;

@@ -814,7 +814,7 @@ DesignResult designDeparture(const EscapeProblem& problem, double c3, int burns,
     result.c3 = c3;
     result.totalImpulse = std::sqrt(2.0 * problem.circularSpeed() * problem.circularSpeed() + c3) - problem.circularSpeed();
     result.perigeeFloorAltitude = defaultFloorAltitude(problem, options);
-    auto finish = [&](Status status, std::string reason) {
+    auto finish = [&](Status status, Reason reason) {
         result.status = status;
         result.reason = std::move(reason);
         result.functionEvaluations = ctx.evaluations;
@@ -833,12 +833,12 @@ DesignResult designDeparture(const EscapeProblem& problem, double c3, int burns,
         if (cap < 0.0 && -0.5 / cap < ctx.floorRadius) {
             const double largest = -0.5 / cap * sc.length;
             return finish(Status::Infeasible,
-                          "the perigee floor at " + formatNumber(result.perigeeFloorAltitude / 1000.0, 6) +
-                              " km altitude cannot hold in " + std::to_string(burns) + " burns: burns 1 to " +
+                          "the perigee floor at " + Reason(significant(result.perigeeFloorAltitude, Quantity::Distance, 6)) +
+                              " altitude cannot hold in " + std::to_string(burns) + " burns: burns 1 to " +
                               std::to_string(burns - 1) + " must end at least 0.001 mu/R below the target energy, on orbits of " +
-                              "semi-major axis at most " + formatNumber(largest / 1000.0, 7) + " km, whose perigee (at most a) lies " +
-                              formatNumber((problem.bodyRadius + result.perigeeFloorAltitude - largest) / 1000.0, 4) +
-                              " km below the floor; use N = 1 or a lower floor");
+                              "semi-major axis at most " + significant(largest, Quantity::Distance, 7) + ", whose perigee (at most a) lies " +
+                              significant(problem.bodyRadius + result.perigeeFloorAltitude - largest, Quantity::Distance, 4) +
+                              " below the floor; use N = 1 or a lower floor");
         }
     }
     const double impulse = result.totalImpulse / sc.speed;
@@ -1006,9 +1006,9 @@ DesignResult designDeparture(const EscapeProblem& problem, double c3, int burns,
         if (nlp.bestX.empty())
             return finish(budget ? Status::NotConverged : Status::Infeasible,
                           budget ? "the design used its budget of " + std::to_string(options.maxFunctionEvaluations) +
-                                       " right-hand-side evaluations (--max-evaluations) before any point met the constraints"
-                                 : "no point met the constraints (the perigee floor, bound intermediate orbits, "
-                                   "non-negative coasts" + std::string(nlp.requiredTime ? ", the total time" : "") + ")");
+                                       " right-hand-side evaluations (" + Reason(Setting::MaxEvaluations) + ") before any point met the constraints"
+                                 : Reason("no point met the constraints (the perigee floor, bound intermediate orbits, "
+                                   "non-negative coasts" + std::string(nlp.requiredTime ? ", the total time" : "") + ")"));
         x = nlp.bestX;
 
         // ---- The answer at the best feasible point.
@@ -1059,7 +1059,7 @@ DesignResult designDeparture(const EscapeProblem& problem, double c3, int burns,
         if (budget)
             return finish(Status::NotConverged, "the design used its budget of " +
                                                     std::to_string(options.maxFunctionEvaluations) +
-                                                    " right-hand-side evaluations (--max-evaluations); the best point so far is attached");
+                                                    " right-hand-side evaluations (" + Reason(Setting::MaxEvaluations) + "); the best point so far is attached");
         if (!failure.empty())
             return finish(Status::NotConverged, "the optimiser stopped: " + failure + "; the best point so far is attached");
         if (code == nlopt::MAXEVAL_REACHED)
@@ -1074,15 +1074,15 @@ DesignResult designDeparture(const EscapeProblem& problem, double c3, int burns,
             for (const DesignedBurn& b : result.burns)
                 longest = std::max(longest, b.burnTime / sc.time / (2.0 * pi));
             return finish(Status::NotConverged,
-                          "the degree-" + std::to_string(order) + " pitch programme loses " + formatNumber(result.gravityLoss, 6) +
-                              " m/s, more than tangent steering's " + formatNumber(*result.tangentLoss, 6) +
-                              " m/s: the longest burn spans " + formatNumber(longest, 3) +
-                              " parking-orbit revolutions, more than one polynomial steers well (raise --steering-order or N)");
+                          "the degree-" + std::to_string(order) + " pitch programme loses " +
+                              Reason(significant(result.gravityLoss, Quantity::Speed, 6)) + ", more than tangent steering's " +
+                              significant(*result.tangentLoss, Quantity::Speed, 6) + ": the longest burn spans " + formatNumber(longest, 3) +
+                              " parking-orbit revolutions, more than one polynomial steers well (raise " + Setting::SteeringOrder + " or N)");
         }
         return finish(Status::Ok, {});
     } catch (const BudgetExceeded&) {
         return finish(Status::NotConverged, "the design used its budget of " + std::to_string(options.maxFunctionEvaluations) +
-                                                " right-hand-side evaluations (--max-evaluations) before its start point was found");
+                                                " right-hand-side evaluations (" + Reason(Setting::MaxEvaluations) + ") before its start point was found");
     }
 }
 

@@ -435,7 +435,7 @@ void finish(const EscapeProblem& problem, const System& sys, const SolveOutcome&
         sol.status = Status::NoSolution;
         sol.reason = "the equations have no root near the recursion's schedule: the residual has a nonzero minimum " +
                      fmt(sol.residualNorm) + " there (sigma_min |y|/|F| = " + fmt(outcome.stallMeasure) + "); with lambda = " +
-                     fmt(sol.multiplier) + " m the N-burn family folds before this V_inf";
+                     Reason(significant(sol.multiplier, Quantity::Lambda, 4)) + " the N-burn family folds before this V_inf";
     } else if (!(sol.residualNorm <= kResidualTolerance)) {
         sol.status = Status::NotConverged;
         sol.reason = "residual " + fmt(sol.residualNorm) + " above tolerance " + fmt(kResidualTolerance) + " (" + outcome.solverNote +
@@ -561,7 +561,7 @@ OptimumReport solveOptimum(const EscapeProblem& problem, const Target& target, i
     if (!recursion.schedule) {
         OptimumReport report;
         report.recursion = recursion;
-        const std::string why = "no recursion schedule to start from: " + recursion.reason;
+        const Reason why = "no recursion schedule to start from: " + recursion.reason;
         report.firstOrder.status = report.trueOptimum.status = recursion.status == Status::Ok ? Status::NoSolution : recursion.status;
         report.firstOrder.reason = report.trueOptimum.reason = why;
         return report;

@@ -168,7 +168,7 @@ struct BurnPlan {
 struct BurnRun {
     bool ok = false;
     bool overBudget = false; // stopped at Integrator::maxEvaluations
-    std::string reason;
+    Reason reason;
     double endTime = 0.0;  // startTime + duration
     double duration = 0.0; // from ignition to cut-off, resolved to its own precision
     PoweredState end{};
@@ -225,7 +225,7 @@ struct Integrator {
         if (run.stop == detail::Stop::Aborted) {
             out.overBudget = true;
             out.reason = "the integration used its budget of " + std::to_string(maxEvaluations) +
-                         " right-hand-side evaluations (maxFunctionEvaluations) at " +
+                         " right-hand-side evaluations (" + Reason(Setting::MaxEvaluations) + ") at " +
                          std::to_string(static_cast<long long>(run.time / (2.0 * constants::pi))) +
                          " parking-orbit revolutions into the burn";
             return out;
@@ -302,7 +302,7 @@ BurnPrediction predictBurn(const EscapeProblem& problem, const Burn& burn, const
     return p;
 }
 
-VerificationResult fail(VerificationResult result, Status status, std::string reason, long evaluations)
+VerificationResult fail(VerificationResult result, Status status, Reason reason, long evaluations)
 {
     result.functionEvaluations = evaluations;
     result.status = status;
@@ -436,7 +436,7 @@ VerificationResult verifySchedule(const EscapeProblem& problem, const Schedule& 
     integrator.exhaustVelocity = exhaust;
     integrator.relativeTolerance = options.relativeTolerance;
     integrator.maxEvaluations = options.maxFunctionEvaluations;
-    auto stop = [&](Status status, std::string reason) {
+    auto stop = [&](Status status, Reason reason) {
         return fail(result, status, std::move(reason), integrator.evaluations);
     };
     integrator.absoluteTolerance = options.absoluteTolerance > 0.0 ? options.absoluteTolerance : options.relativeTolerance;

@@ -67,27 +67,20 @@ void validateLambda(double lambda)
     return buf;
 }
 
-// "1524.0 m/s (5000.0 ft/s)"
-std::string speedText(double v)
-{
-    return format("%.1f m/s", v) + " (" + format("%.1f ft/s", v / constants::foot) + ")";
-}
+// "1524.0 m/s" | "5000.0 ft/s"
+Amount speedAmount(double v) { return decimals(v, Quantity::Speed, 1); }
 
-// "V_inf = 1524.0 m/s (5000.0 ft/s)" or "C3 = -1.671 km^2/s^2 (-17986700 ft^2/s^2)".
-std::string targetText(const Target& target)
+// "V_inf = 1524.0 m/s" or "C3 = -1.671 km^2/s^2".
+Reason targetText(const Target& target)
 {
     if (const auto v = target.vinf(); v && !target.isBound())
-        return "V_inf = " + speedText(*v);
-    const double ft2 = constants::foot * constants::foot;
-    return format("C3 = %.4g km^2/s^2", target.c3() * 1e-6) + " (" + format("%.6g ft^2/s^2", target.c3() / ft2) + ")";
+        return "V_inf = " + Reason(speedAmount(*v));
+    return "C3 = " + Reason(significant(target.c3(), Quantity::C3, 4));
 }
 
-std::string lambdaText(double lambda)
-{
-    return format("%.6g m", lambda) + " (" + format("%.6g ft", lambda / constants::foot) + ")";
-}
+Reason lambdaText(double lambda) { return significant(lambda, Quantity::Lambda, 6); }
 
-std::string hoursText(double seconds) { return format("%.3f h", seconds / constants::hour); }
+Reason hoursText(double seconds) { return decimals(seconds, Quantity::Hours, 3); }
 
 std::string burnsText(int burns) { return std::to_string(burns) + "-burn"; }
 
@@ -110,7 +103,7 @@ ScheduleCandidate makeCandidate(const EscapeProblem& p, const Kernel& k, const T
     return c;
 }
 
-std::string shortBurnReason(const Schedule& s)
+Reason shortBurnReason(const Schedule& s)
 {
     int worst = 0;
     for (const auto& b : s.burns)
@@ -149,7 +142,7 @@ void choose(ScheduleResult& out)
     for (std::size_t i = 0; i < n; ++i) {
         auto& c = cs[i];
         c.chosen = static_cast<int>(i) == best;
-        const std::string loss = format("gravity loss %.3f m/s", c.schedule.gravityLoss);
+        const Reason loss = "gravity loss " + Reason(decimals(c.schedule.gravityLoss, Quantity::Speed, 3));
         if (n == 1) {
             c.note = "the only solution; " + loss;
         } else if (c.chosen) {
@@ -158,8 +151,7 @@ void choose(ScheduleResult& out)
                                " solutions that respect the short-burn limit; " + loss
                          : "least gravity loss of " + std::to_string(n) + " solutions; " + loss;
         } else {
-            c.note = (feasible && !c.schedule.shortBurnOk ? std::string("breaks the short-burn limit; ")
-                                                            : std::string("more gravity loss; ")) + loss;
+            c.note = Reason(feasible && !c.schedule.shortBurnOk ? "breaks the short-burn limit; " : "more gravity loss; ") + loss;
         }
     }
     const auto& chosen = cs[static_cast<std::size_t>(best)];
@@ -580,37 +572,33 @@ bool shortBurnAt(const FamilyRange& range, const Target& target)
            target.c3() >= *range.minC3ShortBurn && target.c3() <= *range.maxC3ShortBurn;
 }
 
-std::string describeTargetRange(const FamilyRange& range, const Target& target)
+Reason describeTargetRange(const FamilyRange& range, const Target& target)
 {
     if (!target.isBound())
         return describeVinfRange(range);
     if (!range.reachesBound)
         return "no bound target: " + describeVinfRange(range);
-    const double ft2 = constants::foot * constants::foot;
-    std::string text = "C3 from " + format("%.4g", range.minC3 * 1e-6) + " to " + format("%.4g km^2/s^2", range.maxC3 * 1e-6) +
-                       " (" + format("%.6g", range.minC3 / ft2) + " to " + format("%.6g ft^2/s^2", range.maxC3 / ft2) + ")";
+    auto c3 = [](double value) { return significant(value, Quantity::C3, 4); };
+    Reason text = "C3 from " + Reason(bare(c3(range.minC3))) + " to " + c3(range.maxC3);
     if (range.minC3ShortBurn && range.maxC3ShortBurn)
-        text += "; every burn is short from " + format("%.4g", *range.minC3ShortBurn * 1e-6) + " to " +
-                format("%.4g km^2/s^2", *range.maxC3ShortBurn * 1e-6);
+        text += "; every burn is short from " + Reason(bare(c3(*range.minC3ShortBurn))) + " to " + c3(*range.maxC3ShortBurn);
     else
         text += "; no schedule of it respects the short-burn limit";
     return text;
 }
 
-std::string describeVinfRange(const FamilyRange& range)
+Reason describeVinfRange(const FamilyRange& range)
 {
     if (range.beyondVinfLimit)
-        return "V_inf from " + speedText(range.minVinf) + " up, all above the V_inf input limit";
+        return "V_inf from " + Reason(speedAmount(range.minVinf)) + " up, all above the V_inf input limit";
     if (!range.exists)
         return "no first impulse gives exactly " + std::to_string(range.burns) + " burns";
-    std::string text = "V_inf from " + format("%.1f", range.minVinf) + " to " + format("%.1f m/s", range.maxVinf) +
-                       " (" + format("%.1f", range.minVinf / constants::foot) + " to " +
-                       format("%.1f ft/s", range.maxVinf / constants::foot) + ")";
+    Reason text = "V_inf from " + Reason(bare(speedAmount(range.minVinf))) + " to " + speedAmount(range.maxVinf);
     if (range.maxVinfCapped)
         text += ", and beyond to the V_inf input limit";
     if (range.minVinfShortBurn && range.maxVinfShortBurn)
-        text += "; every burn is short from " + format("%.1f", *range.minVinfShortBurn) + " to " +
-                format("%.1f m/s", *range.maxVinfShortBurn);
+        text += "; every burn is short from " + Reason(bare(speedAmount(*range.minVinfShortBurn))) + " to " +
+                speedAmount(*range.maxVinfShortBurn);
     else
         text += "; no schedule of it respects the short-burn limit";
     return text;

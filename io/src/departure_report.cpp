@@ -222,7 +222,7 @@ QJsonObject departureJson(const EscapeProblem& problem, const DepartureRequest& 
     object[QStringLiteral("j2")] = j2;
     object[QStringLiteral("status")] = QString::fromLatin1(statusName(aim.status));
     if (!aim.reason.empty())
-        object[QStringLiteral("reason")] = QString::fromStdString(aim.reason);
+        object[QStringLiteral("reason")] = format::reasonText(aim.reason, system);
     object[QStringLiteral("least_inclination_deg")] = jnum(aim.leastInclination * kDegree);
     object[QStringLiteral("schedule_status")] =
         aim.planned() ? QJsonValue(QString::fromLatin1(statusName(aim.scheduleStatus))) : QJsonValue(QJsonValue::Null);
@@ -232,7 +232,7 @@ QJsonObject departureJson(const EscapeProblem& problem, const DepartureRequest& 
         QJsonObject o;
         o[QStringLiteral("branch")] = QString::fromLatin1(departureBranchName(s.branch));
         o[QStringLiteral("status")] = QString::fromLatin1(statusName(s.status));
-        o[QStringLiteral("reason")] = QString::fromStdString(s.reason);
+        o[QStringLiteral("reason")] = format::reasonText(s.reason, system);
         std::map<QString, QJsonObject> groups;
         for (const auto& c : solutionColumns()) {
             const QJsonValue v = jnum(u.display(c.kind, c.value(s)));
@@ -296,7 +296,7 @@ QByteArray departureCsvText(const EscapeProblem& problem, const DepartureRequest
     QString statusLine = QStringLiteral("# status=%1,least_inclination_deg=%2").arg(QString::fromLatin1(statusName(aim.status)),
                                                                                    cnum(aim.leastInclination * kDegree));
     if (!aim.reason.empty())
-        statusLine += QStringLiteral(",reason=") + QString::fromStdString(aim.reason);
+        statusLine += QStringLiteral(",reason=") + format::reasonText(aim.reason, system);
     text += (statusLine + QLatin1Char('\n')).toUtf8();
     for (const AimedDeparture& s : aim.solutions) {
         QStringList pairs{QStringLiteral("branch=") + QString::fromLatin1(departureBranchName(s.branch)),
@@ -304,7 +304,7 @@ QByteArray departureCsvText(const EscapeProblem& problem, const DepartureRequest
         for (const auto& c : solutionColumns())
             pairs << u.csvName(c) + QLatin1Char('=') + cnum(u.display(c.kind, c.value(s)));
         if (!s.reason.empty())
-            pairs << QStringLiteral("reason=") + QString::fromStdString(s.reason);
+            pairs << QStringLiteral("reason=") + format::reasonText(s.reason, system);
         text += (QStringLiteral("# ") + pairs.join(QLatin1Char(',')) + QLatin1Char('\n')).toUtf8();
     }
     if (request.windowsAsked) {
@@ -355,7 +355,7 @@ QString departureTable(const EscapeProblem& problem, const DepartureRequest& req
                      j2Text(request, u));
     text += QStringLiteral("  status %1").arg(QString::fromLatin1(statusName(aim.status)));
     if (!aim.reason.empty())
-        text += QStringLiteral(": ") + QString::fromStdString(aim.reason);
+        text += QStringLiteral(": ") + format::reasonText(aim.reason, system);
     text += QLatin1Char('\n');
     if (aim.solutions.empty())
         return text;
@@ -374,7 +374,7 @@ QString departureTable(const EscapeProblem& problem, const DepartureRequest& req
     text += renderTable(headers, rows);
     for (const AimedDeparture& s : aim.solutions) {
         if (!s.reason.empty())
-            text += QStringLiteral("  %1: %2\n").arg(QString::fromLatin1(departureBranchName(s.branch)), QString::fromStdString(s.reason));
+            text += QStringLiteral("  %1: %2\n").arg(QString::fromLatin1(departureBranchName(s.branch)), format::reasonText(s.reason, system));
         if (s.flight.burns.empty())
             continue;
         text += QStringLiteral("\n%1 branch, after each burn:\n").arg(QString::fromLatin1(departureBranchName(s.branch)));

@@ -112,7 +112,7 @@ QJsonObject designJson(const EscapeProblem& problem, const DesignReport& report,
         QJsonObject o;
         o[QStringLiteral("n")] = d.burnCount;
         o[QStringLiteral("status")] = QString::fromLatin1(statusName(d.status));
-        o[QStringLiteral("reason")] = d.reason.empty() ? QJsonValue(QJsonValue::Null) : QJsonValue(QString::fromStdString(d.reason));
+        o[QStringLiteral("reason")] = d.reason.empty() ? QJsonValue(QJsonValue::Null) : QJsonValue(format::reasonText(d.reason, units));
         for (const auto& c : designColumns())
             o[c.key] = jnum(shown(units, c, d));
         o[QStringLiteral("start")] = d.start.empty() ? QJsonValue(QJsonValue::Null) : QJsonValue(QString::fromStdString(d.start));
@@ -160,7 +160,7 @@ QByteArray designCsvText(const EscapeProblem& problem, const DesignReport& repor
         for (const auto& c : designColumns())
             pairs << QStringLiteral("%1=%2").arg(c.key, cnum(shown(units, c, d)));
         if (!d.reason.empty())
-            pairs << QStringLiteral("reason=%1").arg(QString::fromStdString(d.reason));
+            pairs << QStringLiteral("reason=%1").arg(format::reasonText(d.reason, units));
         text += QByteArray("# ") + pairs.join(QLatin1Char(',')).toUtf8() + '\n';
     }
     QStringList header{QStringLiteral("n"), QStringLiteral("k")};
@@ -214,7 +214,7 @@ QString designTable(const EscapeProblem& problem, const DesignReport& report, Un
     text += render(headers, rows, 1);
     for (const DesignResult& d : report.designs)
         if (!d.reason.empty())
-            text += QStringLiteral("  N = %1: %2\n").arg(d.burnCount).arg(QString::fromStdString(d.reason));
+            text += QStringLiteral("  N = %1: %2\n").arg(d.burnCount).arg(format::reasonText(d.reason, units));
     for (const DesignResult& d : report.designs) {
         if (d.burns.empty())
             continue;

@@ -4,6 +4,9 @@
 // every report (report.cpp, design_report.cpp, departure_report.cpp) renders with, so that the
 // CLI and the GUI's exports print numbers, nulls and quoting one way.
 
+#include "perigee/reason.h"
+#include "perigee/units.h"
+
 #include <QByteArray>
 #include <QJsonValue>
 #include <QString>
@@ -62,6 +65,23 @@ inline QString sig(double value, int digits)
 }
 
 inline QString yesNo(bool value) { return value ? QStringLiteral("yes") : QStringLiteral("no"); }
+
+// A setting as the CLI spells it (its option; app/cli/cli.cpp declares them).
+inline std::string cliSettingName(Setting setting)
+{
+    switch (setting) {
+    case Setting::MaxEvaluations: return "--max-evaluations";
+    case Setting::SteeringOrder: return "--steering-order";
+    case Setting::DesignSchedule: return "--schedule design";
+    }
+    return settingFieldName(setting);
+}
+
+// Every reason a report prints: its amounts in the report's units, its settings as CLI options.
+inline QString reasonText(const Reason& reason, UnitSystem units)
+{
+    return QString::fromStdString(reason.text(units, cliSettingName));
+}
 
 
 // An aligned text table: a header row, a rule, right-aligned cells.

@@ -210,7 +210,7 @@ QJsonObject exactJson(const ExactSolution& solution, const Display& d)
 {
     QJsonObject object;
     object[QStringLiteral("status")] = statusText(solution.status);
-    object[QStringLiteral("reason")] = QString::fromStdString(solution.reason);
+    object[QStringLiteral("reason")] = format::reasonText(solution.reason, d.system);
     object[QStringLiteral("residual")] = jnum(solution.residualNorm);
     object[QStringLiteral("iterations")] = solution.iterations;
     QJsonArray impulses;
@@ -377,7 +377,7 @@ QString scheduleSolutionsTable(const ScheduleResult& result, UnitSystem units)
         table.addRow({fixed(d.speed(candidate.firstImpulse), 2), fixed(d.speed(candidate.schedule.gravityLoss), 3),
                       fixed(d.hours(candidate.schedule.transferTime), 3), fixed(d.lambda(candidate.schedule.lambda), 1),
                       yesNo(candidate.schedule.shortBurnOk), candidate.chosen ? QStringLiteral("*") : QString(),
-                      QString::fromStdString(candidate.note)});
+                      format::reasonText(candidate.note, units)});
     table.setLeftAligned(6);
     return QStringLiteral("\n%1 solutions share this request:\n").arg(result.candidates.size()) + table.render();
 }
@@ -551,7 +551,7 @@ QJsonObject tradeoffJson(const EscapeProblem& problem, const TradeoffFamily& fam
         QJsonObject c;
         c[QStringLiteral("n")] = curve.burns;
         c[QStringLiteral("status")] = statusText(curve.status);
-        c[QStringLiteral("reason")] = QString::fromStdString(curve.reason);
+        c[QStringLiteral("reason")] = format::reasonText(curve.reason, units);
         c[QStringLiteral("points")] = static_cast<int>(curve.points.size());
         curves.append(c);
         for (const auto& point : curve.points) {
@@ -583,7 +583,7 @@ QByteArray tradeoffCsvText(const EscapeProblem& problem, const TradeoffFamily& f
     for (const auto& curve : family.curves)
         if (curve.status != Status::Ok)
             text += QStringLiteral("# n=%1: %2: %3\n")
-                        .arg(QString::number(curve.burns), statusText(curve.status), QString::fromStdString(curve.reason))
+                        .arg(QString::number(curve.burns), statusText(curve.status), format::reasonText(curve.reason, units))
                         .toUtf8();
     const QString speed = columnUnit(d.speedUnit());
     text += csvLine({QStringLiteral("n"), QStringLiteral("lambda_") + columnUnit(d.lambdaUnit()),
@@ -607,7 +607,7 @@ QString tradeoffTable(const EscapeProblem& problem, const TradeoffFamily& family
     for (const auto& curve : family.curves) {
         text += QStringLiteral("\nN = %1").arg(curve.burns);
         if (curve.status != Status::Ok) {
-            text += QStringLiteral(": %1: %2\n").arg(statusText(curve.status), QString::fromStdString(curve.reason));
+            text += QStringLiteral(": %1: %2\n").arg(statusText(curve.status), format::reasonText(curve.reason, units));
             if (curve.points.empty())
                 continue;
         } else {
@@ -640,7 +640,7 @@ QJsonArray bestCandidatesJson(const BestResult& result, const Display& d)
         const bool ok = candidate.status == Status::Ok;
         c[QStringLiteral("gravity_loss")] = ok ? jnum(d.speed(candidate.gravityLoss)) : QJsonValue();
         c[QStringLiteral("lambda")] = ok ? jnum(d.lambda(candidate.lambda)) : QJsonValue();
-        c[QStringLiteral("reason")] = QString::fromStdString(candidate.reason);
+        c[QStringLiteral("reason")] = format::reasonText(candidate.reason, d.system);
         c[QStringLiteral("best")] = ok && candidate.burns == result.burns;
         candidates.append(c);
     }
@@ -680,7 +680,7 @@ QByteArray bestCsvText(const EscapeProblem& problem, const BestResult& result, d
         else
             text += QStringLiteral("# candidate n=%1: %2: %3\n")
                         .arg(QString::number(candidate.burns), statusText(candidate.status),
-                             QString::fromStdString(candidate.reason))
+                             format::reasonText(candidate.reason, units))
                         .toUtf8();
     }
     return text + scheduleCsvBody(bestSchedule(result), d);
@@ -697,7 +697,7 @@ QString bestTable(const EscapeProblem& problem, const BestResult& result, double
     for (const auto& candidate : result.candidates) {
         const bool ok = candidate.status == Status::Ok;
         QString note = ok ? (candidate.burns == result.burns ? QStringLiteral("best") : QString())
-                          : statusText(candidate.status) + QStringLiteral(": ") + QString::fromStdString(candidate.reason);
+                          : statusText(candidate.status) + QStringLiteral(": ") + format::reasonText(candidate.reason, units);
         table.addRow({QString::number(candidate.burns), ok ? fixed(d.speed(candidate.gravityLoss), 2) : QStringLiteral("-"),
                       ok ? fixed(d.lambda(candidate.lambda), 1) : QStringLiteral("-"), note});
     }
@@ -756,7 +756,7 @@ QByteArray optimumCsvText(const EscapeProblem& problem, const OptimumReport& rep
                          s.schedule.burns.empty() ? QString() : cnum(d.speed(s.schedule.gravityLoss)),
                          s.schedule.burns.empty() ? QString() : cnum(d.hours(s.schedule.transferTime)),
                          cnum(d.speed(s.maxImpulseDifference)), cnum(d.speed(s.gravityLossDifference)),
-                         s.reason.empty() ? QString() : QStringLiteral(",reason=") + QString::fromStdString(s.reason))
+                         s.reason.empty() ? QString() : QStringLiteral(",reason=") + format::reasonText(s.reason, units))
                     .toUtf8();
     };
     text += QStringLiteral("# recursion: gravity_loss=%1,transfer_time_h=%2,lambda=%3\n")
@@ -808,7 +808,7 @@ QString optimumTable(const EscapeProblem& problem, const OptimumReport& report, 
         if (!s->reason.empty())
             text += QStringLiteral("  %1: %2\n")
                         .arg(s == &report.firstOrder ? QStringLiteral("first-order") : QStringLiteral("true optimum"),
-                             QString::fromStdString(s->reason));
+                             format::reasonText(s->reason, units));
     text += QLatin1Char('\n');
     TextTable impulses({QStringLiteral("k"), QStringLiteral("recursion dV (%1)").arg(d.speedUnit()),
                         QStringLiteral("first-order dV (%1)").arg(d.speedUnit()),
@@ -840,7 +840,7 @@ QJsonObject verifyJson(const EscapeProblem& problem, const Schedule& schedule,
         QJsonObject r;
         r[QStringLiteral("status")] = statusText(result.status);
         if (!result.reason.empty())
-            r[QStringLiteral("reason")] = QString::fromStdString(result.reason);
+            r[QStringLiteral("reason")] = format::reasonText(result.reason, units);
         r[QStringLiteral("integrated_loss")] = jnum(d.speed(result.integratedLoss));
         r[QStringLiteral("predicted_loss")] = jnum(d.speed(result.predictedLoss));
         r[QStringLiteral("final_vinf")] = result.finalC3 < 0.0 ? QJsonValue() : jnum(d.speed(result.finalVinf));
@@ -888,7 +888,7 @@ QByteArray verifyCsvText(const EscapeProblem& problem, const Schedule& schedule,
                              .arg(result.finalC3 < 0.0 ? QString() : cnum(d.speed(result.finalVinf)), cnum(d.c3(result.finalC3))),
                          cnum(result.propellantFraction),
                          QString::number(result.functionEvaluations),
-                         result.reason.empty() ? QString() : QStringLiteral(",reason=") + QString::fromStdString(result.reason))
+                         result.reason.empty() ? QString() : QStringLiteral(",reason=") + format::reasonText(result.reason, units))
                     .toUtf8();
     const QString speed = columnUnit(d.speedUnit());
     const QString distance = columnUnit(d.distanceUnit());
@@ -931,7 +931,7 @@ QString verifyTable(const EscapeProblem& problem, const Schedule& schedule,
     text += summary.render();
     for (const auto& result : results) {
         if (!result.reason.empty())
-            text += QStringLiteral("  %1: %2\n").arg(QString::fromLatin1(steeringLawName(result.steering)), QString::fromStdString(result.reason));
+            text += QStringLiteral("  %1: %2\n").arg(QString::fromLatin1(steeringLawName(result.steering)), format::reasonText(result.reason, units));
         if (result.burns.empty())
             continue;
         text += QStringLiteral("\n%1 steering, per burn:\n").arg(QString::fromLatin1(steeringLawName(result.steering)));
@@ -994,13 +994,13 @@ QJsonObject tgoJson(const CoppsInput& input, const CoppsEstimate& estimate, cons
     object[QStringLiteral("delta_v")] = estimate.usable ? jnum(d.speed(estimate.deltaV)) : QJsonValue();
     object[QStringLiteral("usable")] = estimate.usable;
     if (!estimate.usable)
-        object[QStringLiteral("reason")] = QString::fromStdString(estimate.reason);
+        object[QStringLiteral("reason")] = format::reasonText(estimate.reason, units);
     QJsonObject integ;
     integ[QStringLiteral("completed")] = integrated.completed;
     integ[QStringLiteral("burn_time_s")] = integrated.completed ? jnum(integrated.burnTime) : QJsonValue();
     integ[QStringLiteral("delta_v")] = integrated.completed ? jnum(d.speed(integrated.deltaV)) : QJsonValue();
     if (!integrated.completed)
-        integ[QStringLiteral("reason")] = QString::fromStdString(integrated.reason);
+        integ[QStringLiteral("reason")] = format::reasonText(integrated.reason, units);
     object[QStringLiteral("integrated")] = integ;
     return object;
 }
@@ -1016,7 +1016,7 @@ QByteArray tgoCsvText(const CoppsInput& input, const CoppsEstimate& estimate, co
                      QStringLiteral("integrated_burn_time_s"), QStringLiteral("integrated_delta_v_") + speed});
     text += csvLine({estimate.usable ? cnum(estimate.burnTime) : QString(),
                      estimate.usable ? cnum(d.speed(estimate.deltaV)) : QString(), cbool(estimate.usable),
-                     estimate.usable ? QString() : QString::fromStdString(estimate.reason), cbool(integrated.completed),
+                     estimate.usable ? QString() : format::reasonText(estimate.reason, units), cbool(integrated.completed),
                      integrated.completed ? cnum(integrated.burnTime) : QString(),
                      integrated.completed ? cnum(d.speed(integrated.deltaV)) : QString()});
     return text;
@@ -1036,9 +1036,9 @@ QString tgoTable(const CoppsInput& input, const CoppsEstimate& estimate, const C
                      sig(input.massTimeConstant, 8))
                 .arg(sig(d.accel(input.thrustAcceleration), 8));
     if (!estimate.usable)
-        text += QStringLiteral("  estimate not usable: %1\n").arg(QString::fromStdString(estimate.reason));
+        text += QStringLiteral("  estimate not usable: %1\n").arg(format::reasonText(estimate.reason, units));
     if (!integrated.completed)
-        text += QStringLiteral("  integration did not complete: %1\n").arg(QString::fromStdString(integrated.reason));
+        text += QStringLiteral("  integration did not complete: %1\n").arg(format::reasonText(integrated.reason, units));
     text += QLatin1Char('\n');
     TextTable table({QString(), QStringLiteral("burn time (s)"), QStringLiteral("delta-v (%1)").arg(d.speedUnit())});
     table.setLeftAligned(0);

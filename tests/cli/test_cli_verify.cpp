@@ -129,7 +129,8 @@ private slots:
     {
         const Run r = run(QStringLiteral("--units thesis verify --vinf 5000 --burns 5 --max-evaluations 100"));
         QCOMPARE(r.code, 3);
-        QVERIFY2(r.err.contains(QLatin1String("maxFunctionEvaluations")), qPrintable(r.err));
+        QVERIFY2(r.err.contains(QLatin1String("(--max-evaluations)")) && !r.err.contains(QLatin1String("maxFunctionEvaluations")),
+                 qPrintable(r.err));
         QCOMPARE(run(QStringLiteral("--units thesis verify --vinf 5000 --burns 5 --max-evaluations 100000")).code, 0);
     }
 };

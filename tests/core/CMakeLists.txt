@@ -11,6 +11,7 @@ foreach(t
     test_tradeoff
     test_core_bad_input
     test_target_energy
-    test_families)
+    test_families
+    test_reasons)
     perigee_add_test(${t} SOURCES ${t}.cpp LIBS perigee::core)
 endforeach()

@@ -51,7 +51,7 @@ void TestFigure48Schedules::schedule()
     QFETCH(QString, period);
     const double ft = constants::foot;
     const ScheduleResult r = solveForVinf(appendixBProblem(), 5000.0 * ft, 5, lambdaFt * ft);
-    QVERIFY2(r.ok(), r.reason.c_str());
+    QVERIFY2(r.ok(), r.reason.text().c_str());
     QVERIFY(r.schedule.has_value());
     const Schedule& s = *r.schedule;
     QCOMPARE(s.burnCount(), 5);

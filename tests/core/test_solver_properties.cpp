@@ -126,7 +126,7 @@ void TestSolverProperties::reachesRequiredVinfAcrossFamilies()
     for (double frac : {0.0, 1e-6, 0.01, 0.2, 0.5, 0.8, 0.99}) {
         const double vinf = range.minVinf + frac * (top - range.minVinf);
         const ScheduleResult r = solveForVinf(p, vinf, burns, lambda);
-        QVERIFY2(r.status == Status::Ok || r.status == Status::Infeasible, r.reason.c_str());
+        QVERIFY2(r.status == Status::Ok || r.status == Status::Infeasible, r.reason.text().c_str());
         QVERIFY(r.schedule.has_value());
         QVERIFY(!r.candidates.empty());
         for (const auto& c : r.candidates)
@@ -146,7 +146,7 @@ void TestSolverProperties::convergesAsVinfTendsToZero()
                 const ScheduleResult r = solveForVinf(p, vinf, n, l * ft);
                 if (l < 0.0 && r.status == Status::OutOfRange)
                     continue; // (checked by reachesRequiredVinfAcrossFamilies where the family exists)
-                QVERIFY2(r.schedule.has_value(), r.reason.c_str());
+                QVERIFY2(r.schedule.has_value(), r.reason.text().c_str());
                 checkSchedule(p, *r.schedule, vinf, n, l * ft);
             }
 }
@@ -180,7 +180,7 @@ void TestSolverProperties::foldGivesTwoCandidates()
 {
     const EscapeProblem p = appendixBProblem();
     const ScheduleResult before = solveForVinf(p, 5000.0 * ft, 5, -6000.0 * ft);
-    QVERIFY2(before.ok(), before.reason.c_str());
+    QVERIFY2(before.ok(), before.reason.text().c_str());
     QVERIFY(before.candidates.size() >= 2);
     int chosen = 0;
     for (const auto& c : before.candidates) {
@@ -208,9 +208,13 @@ void TestSolverProperties::outOfRangeStatesTheRange()
     QVERIFY(range.exists);
     const ScheduleResult r = solveForVinf(p, range.maxVinf * 1.05, 5, 0.0);
     QCOMPARE(r.status, Status::OutOfRange);
-    const QString reason = QString::fromStdString(r.reason);
-    QVERIFY2(reason.contains(QLatin1String("m/s")) && reason.contains(QLatin1String("ft/s")), r.reason.c_str());
-    QVERIFY2(reason.contains(QString::number(range.maxVinf, 'f', 1)), r.reason.c_str());
+    const QString reason = QString::fromStdString(r.reason.text(UnitSystem::SI));
+    QVERIFY2(reason.contains(QLatin1String("m/s")) && !reason.contains(QLatin1String("ft/s")), r.reason.text().c_str());
+    QVERIFY2(reason.contains(QString::number(range.maxVinf, 'f', 1)), r.reason.text().c_str());
+    const QString thesis = QString::fromStdString(r.reason.text(UnitSystem::Thesis));
+    QVERIFY2(thesis.contains(QString::number(range.maxVinf / ft, 'f', 1) + QLatin1String(" ft/s")) &&
+                 !thesis.contains(QLatin1String("m/s")),
+             qPrintable(thesis));
     // Section 4.1: the time-open 5-burn family reaches 15000 ft/s (Table 3.1's approximation does not).
     QVERIFY(range.maxVinf > 15000.0 * ft);
     QVERIFY(solveForVinf(p, 15000.0 * ft, 5, 0.0).schedule.has_value());
@@ -225,9 +229,9 @@ void TestSolverProperties::shortBurnViolationIsInfeasibleWithSchedule()
     QVERIFY(r.schedule.has_value());
     QVERIFY(!r.schedule->shortBurnOk);
     QVERIFY(r.schedule->longestBurnTime > p.maxBurnTime());
-    const QString reason = QString::fromStdString(r.reason);
+    const QString reason = QString::fromStdString(r.reason.text());
     QVERIFY2(reason.contains(QLatin1String("would last")) && reason.contains(QLatin1String("over Tb_max = 837.6 s")),
-             r.reason.c_str());
+             r.reason.text().c_str());
 }
 
 // The family's first-impulse interval, checked with the model's own runRecursion.
@@ -328,7 +332,7 @@ void TestSolverProperties::transferTimeSolveMatchesFigure48()
     const EscapeProblem p = appendixBProblem();
     const double ts = thesis::number(transferTime) * constants::hour;
     const ScheduleResult r = solveForTransferTime(p, 5000.0 * ft, 5, ts);
-    QVERIFY2(r.ok(), r.reason.c_str());
+    QVERIFY2(r.ok(), r.reason.text().c_str());
     checkSchedule(p, *r.schedule, 5000.0 * ft, 5, r.schedule->lambda);
     QVERIFY(std::abs(r.schedule->transferTime - ts) <= 1e-6 * ts);
     PERIGEE_COMPARE_PRINTED(r.schedule->burns.front().impulse / ft, firstImpulse);
@@ -339,7 +343,7 @@ void TestSolverProperties::bestChoosesTheLeastLossPerN()
     const EscapeProblem p = appendixBProblem();
     const double ts = 30.0 * constants::hour;
     const BestResult best = bestForTransferTime(p, 5000.0 * ft, ts, 1, 14);
-    QVERIFY2(best.ok(), best.reason.c_str());
+    QVERIFY2(best.ok(), best.reason.text().c_str());
     QCOMPARE(best.candidates.size(), std::size_t(14));
     for (const auto& c : best.candidates) {
         if (c.status == Status::Ok) {

@@ -41,7 +41,7 @@ void TestTable41TimeOpen::worstCase()
     QFETCH(QString, firstBurnTime);
     QFETCH(QString, lastCorrection);
     const ScheduleResult r = solveForVinf(appendixBProblem(), vinfFps * constants::foot, burns, 0.0);
-    QVERIFY2(r.ok(), r.reason.c_str());
+    QVERIFY2(r.ok(), r.reason.text().c_str());
     const Schedule& s = *r.schedule;
     QCOMPARE(s.burnCount(), burns);
     PERIGEE_COMPARE_PRINTED(s.burns.front().burnTime, firstBurnTime);

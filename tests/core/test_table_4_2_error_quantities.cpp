@@ -50,7 +50,7 @@ static Schedule figureSchedule(double lambdaFt)
     const double ft = constants::foot;
     const ScheduleResult r = solveForVinf(appendixBProblem(), 5000.0 * ft, 5, lambdaFt * ft);
     if (!r.schedule)
-        qFatal("no Figure 4.8 schedule for lambda = %g ft: %s", lambdaFt, r.reason.c_str());
+        qFatal("no Figure 4.8 schedule for lambda = %g ft: %s", lambdaFt, r.reason.text().c_str());
     return *r.schedule;
 }
 

@@ -154,7 +154,7 @@ void TestTargetEnergy::boundTimeOpenScheduleMatchesTheRecursionAndRobbins()
     for (double c3 : {-1.671e6, -2.0e7, -4.0e7}) {
         for (int n : {2, 4, 7}) {
             const ScheduleResult r = solveForTarget(p, Target::fromC3(c3), n);
-            QVERIFY2(r.schedule, r.reason.c_str());
+            QVERIFY2(r.schedule, r.reason.text().c_str());
             const std::vector<double> expected = timeOpenImpulses(impulseForC3(p, c3), c, n);
             for (int k = 0; k < n; ++k)
                 QVERIFY2(std::abs(r.schedule->burns[k].impulse - expected[k]) < 1e-8 * expected[k],
@@ -234,7 +234,7 @@ void TestTargetEnergy::boundTimeFixedScheduleMeetsItsTransferTime()
     for (double factor : {0.8, 1.3}) {
         const double required = factor * open.schedule->transferTime;
         const ScheduleResult r = solveForTransferTime(p, t, 4, required);
-        QVERIFY2(r.schedule, r.reason.c_str());
+        QVERIFY2(r.schedule, r.reason.text().c_str());
         QVERIFY(std::abs(r.schedule->transferTime - required) < 1e-6 * required);
         QCOMPARE(r.schedule->c3, t.c3());
         // Away from the time-open point the loss can only rise (it is the time-open minimum).
@@ -251,7 +251,7 @@ void TestTargetEnergy::boundTransferTimeIsBelowNMinusOnePeriods()
     const double period = finalOrbit(p, t)->period;
     const ScheduleResult r = solveForTransferTime(p, t, 3, 2.5 * period);
     QCOMPARE(r.status, Status::OutOfRange);
-    QVERIFY2(QString::fromStdString(r.reason).contains(QStringLiteral("periods of the target orbit")), r.reason.c_str());
+    QVERIFY2(QString::fromStdString(r.reason.text()).contains(QStringLiteral("periods of the target orbit")), r.reason.text().c_str());
     QVERIFY(!r.schedule);
 }
 
@@ -287,7 +287,7 @@ void TestTargetEnergy::verifyStopsOnTheBoundTargetEnergy()
         const ScheduleResult r = solveForTarget(p, Target::fromC3(c3), 4);
         QVERIFY(r.schedule);
         const VerificationResult v = verifySchedule(p, *r.schedule, PropagationOptions{});
-        QVERIFY2(v.ok(), v.reason.c_str());
+        QVERIFY2(v.ok(), v.reason.text().c_str());
         QVERIFY(std::abs(v.finalC3 - c3) < 1e-6 * std::abs(c3));
         QCOMPARE(v.finalVinf, 0.0);
         const double c = p.specificImpulse * kG0;

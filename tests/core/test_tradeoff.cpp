@@ -39,7 +39,7 @@ void TestTradeoff::pointsAreSchedulesOfTheirCurve()
 {
     const EscapeProblem p = appendixBProblem();
     for (const auto& curve : m_family.curves) {
-        QVERIFY2(curve.status == Status::Ok, curve.reason.c_str());
+        QVERIFY2(curve.status == Status::Ok, curve.reason.text().c_str());
         QCOMPARE(curve.points.size(), std::size_t(80));
         double previous = 0.0;
         for (const auto& pt : curve.points) {
@@ -88,7 +88,7 @@ void TestTradeoff::envelopeAgreesWithBest()
             if (!pt.onEnvelope)
                 continue;
             const BestResult best = bestForTransferTime(p, 5000.0 * ft, pt.transferTime, 4, 10);
-            QVERIFY2(best.ok(), best.reason.c_str());
+            QVERIFY2(best.ok(), best.reason.text().c_str());
             // Best is the least loss over N at this T_s, so never above an envelope point.
             QVERIFY2(best.best.schedule->gravityLoss <= pt.gravityLoss * (1.0 + 1e-9),
                      qPrintable(QStringLiteral("N=%1 T_s=%2 h").arg(curve.burns).arg(pt.transferTime / 3600.0)));

@@ -58,12 +58,12 @@ private slots:
         const EscapeProblem p = earth407();
         const AsymptoteTarget target{c3, rla * degree, dla * degree};
         const DepartureAim aim = aimDeparture(p, burns, target, inc * degree, withJ2());
-        QVERIFY2(aim.ok(), aim.reason.c_str());
+        QVERIFY2(aim.ok(), aim.reason.text().c_str());
         QCOMPARE(static_cast<int>(aim.solutions.size()), 2);
         QVERIFY(aim.solutions[0].branch == DepartureBranch::Ascending);
         QVERIFY(aim.solutions[1].branch == DepartureBranch::Descending);
         for (const AimedDeparture& s : aim.solutions) {
-            QVERIFY2(s.ok(), s.reason.c_str());
+            QVERIFY2(s.ok(), s.reason.text().c_str());
             const DepartureFlight f = flyDeparture(p, *aim.schedule, s.orientation, withJ2());
             QVERIFY(f.ok());
             QVERIFY2(angleTo(f.asymptote, target.rightAscension, target.declination) < 1e-6 * degree,
@@ -143,7 +143,7 @@ private slots:
         for (double inc : {0.0, 180.0}) {
             for (const DepartureOptions& o : {withJ2(), pointMass()}) {
                 const DepartureAim aim = aimDeparture(p, 2, {9.0e6, 123.0 * degree, 0.0}, inc * degree, o);
-                QVERIFY2(aim.ok(), aim.reason.c_str());
+                QVERIFY2(aim.ok(), aim.reason.text().c_str());
                 QCOMPARE(static_cast<int>(aim.solutions.size()), 1);
                 const AimedDeparture& s = aim.solutions.front();
                 QVERIFY(s.branch == DepartureBranch::Equatorial);
@@ -164,7 +164,7 @@ private slots:
         QVERIFY(aim.status == Status::OutOfRange);
         QVERIFY(aim.solutions.empty());
         QCOMPARE(aim.leastInclination, 30.0 * degree);
-        QVERIFY(aim.reason.find("DLA") != std::string::npos);
+        QVERIFY(aim.reason.text().find("DLA") != std::string::npos);
         const DepartureAim retro = aimDeparture(p, 3, {14.0625e6, 40.0 * degree, -30.0 * degree}, 160.0 * degree, withJ2());
         QVERIFY(retro.status == Status::OutOfRange);
         const DepartureAim eq = aimDeparture(p, 3, {14.0625e6, 40.0 * degree, 1e-3}, 0.0, withJ2());

@@ -26,6 +26,7 @@
 #include <Eigen/Geometry>
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace perigee;
@@ -57,19 +58,19 @@ private slots:
     {
         const EscapeProblem p = earth407();
         const DesignResult d = designDeparture(p, marsC3, 3);
-        QVERIFY2(d.ok(), d.reason.c_str());
+        QVERIFY2(d.ok(), d.reason.text().c_str());
         std::vector<BurnControl> controls;
         for (const DesignedBurn& b : d.burns)
             controls.push_back(b.control);
         DesignOptions fine;
         fine.stepsPerUnit = 8 * DesignOptions{}.stepsPerUnit;
         const DesignEvaluation reference = evaluateDesign(p, marsC3, controls, fine);
-        QVERIFY2(reference.ok, reference.reason.c_str());
+        QVERIFY2(reference.ok, reference.reason.text().c_str());
         const double dvi = requiredImpulse(p, std::sqrt(marsC3));
         for (const ParkingOrientation& o : {ParkingOrientation{0.0, 0.0, 0.0}, ParkingOrientation{28.5 * degree, 1.0, 2.0},
                                             ParkingOrientation{97.0 * degree, 4.0, -0.7}}) {
             const DepartureFlight f = flyDesignedDeparture(p, d, o, pointMass(1e-11));
-            QVERIFY2(f.ok(), f.reason.c_str());
+            QVERIFY2(f.ok(), f.reason.text().c_str());
             QCOMPARE(f.burns.size(), reference.burnTimes.size());
             for (std::size_t k = 0; k < f.burns.size(); ++k)
                 QVERIFY2(std::abs(f.burns[k].burnTime / reference.burnTimes[k] - 1.0) < 1e-8,
@@ -107,12 +108,12 @@ private slots:
         const EscapeProblem p = earth407();
         const AsymptoteTarget target{marsC3, rla * degree, dla * degree};
         const DepartureAim aim = aimDeparture(p, burns, target, inc * degree, designed(withJ2()));
-        QVERIFY2(aim.ok(), aim.reason.c_str());
+        QVERIFY2(aim.ok(), aim.reason.text().c_str());
         QVERIFY(aim.scheduleKind == DepartureSchedule::Design);
         QVERIFY(aim.design && !aim.schedule);
         QCOMPARE(static_cast<int>(aim.solutions.size()), 2);
         for (const AimedDeparture& s : aim.solutions) {
-            QVERIFY2(s.ok(), s.reason.c_str());
+            QVERIFY2(s.ok(), s.reason.text().c_str());
             const DepartureFlight f = flyDesignedDeparture(p, *aim.design, s.orientation, withJ2());
             QVERIFY(f.ok());
             const double miss = angleTo(f.asymptote, target.rightAscension, target.declination);
@@ -135,8 +136,8 @@ private slots:
         for (const DepartureOptions& field : {pointMass(), withJ2()}) {
             const DepartureAim singleton = aimDeparture(p, 3, target, 28.5 * degree, field);
             const DepartureAim design = aimDeparture(p, 3, target, 28.5 * degree, designed(field));
-            QVERIFY2(singleton.ok() && singleton.scheduleStatus == Status::Ok, singleton.reason.c_str());
-            QVERIFY2(design.ok(), design.reason.c_str());
+            QVERIFY2(singleton.ok() && singleton.scheduleStatus == Status::Ok, singleton.reason.text().c_str());
+            QVERIFY2(design.ok(), design.reason.text().c_str());
             QCOMPARE(singleton.solutions.size(), design.solutions.size());
             for (std::size_t k = 0; k < design.solutions.size(); ++k) {
                 const double a = design.solutions[k].flight.integratedLoss;
@@ -154,12 +155,15 @@ private slots:
         const DepartureAim singleton = aimDeparture(p, 1, target, 28.5 * degree, withJ2());
         QVERIFY(!singleton.ok());
         QVERIFY(singleton.scheduleStatus == Status::Infeasible);
-        QVERIFY2(QString::fromStdString(singleton.reason).contains(QStringLiteral("short-burn")), singleton.reason.c_str());
-        QVERIFY2(QString::fromStdString(singleton.reason).contains(QStringLiteral("--schedule design")), singleton.reason.c_str());
+        QVERIFY2(QString::fromStdString(singleton.reason.text()).contains(QStringLiteral("short-burn")), singleton.reason.text().c_str());
+        // It points at the design schedule, a setting each edge names its own way.
+        const auto& parts = singleton.reason.parts();
+        QVERIFY2(std::find(parts.begin(), parts.end(), Reason::Part(Setting::DesignSchedule)) != parts.end(),
+                 singleton.reason.text().c_str());
         const DepartureAim design = aimDeparture(p, 1, target, 28.5 * degree, designed(withJ2()));
-        QVERIFY2(design.ok(), design.reason.c_str());
+        QVERIFY2(design.ok(), design.reason.text().c_str());
         for (const AimedDeparture& s : design.solutions) {
-            QVERIFY2(s.ok(), s.reason.c_str());
+            QVERIFY2(s.ok(), s.reason.text().c_str());
             QVERIFY(s.flight.burns.front().burnTime > 1300.0);
             QVERIFY(s.flight.burns.front().burnTime > 1.4 * p.maxBurnTime());
             QVERIFY(angleTo(s.flight.asymptote, target.rightAscension, target.declination) < 1e-6 * degree);

@@ -45,7 +45,7 @@ private slots:
                 DepartureOptions options = pointMass(1e-9);
                 options.steering = law;
                 const DepartureFlight f = flyDeparture(p, *sr.schedule, o, options);
-                QVERIFY2(f.ok(), f.reason.c_str());
+                QVERIFY2(f.ok(), f.reason.text().c_str());
                 QCOMPARE(f.burns.size(), planar.burns.size());
                 for (std::size_t k = 0; k < f.burns.size(); ++k) {
                     QVERIFY(std::abs(f.burns[k].burnTime - planar.burns[k].burnTime) < 1e-4);  // s

@@ -53,14 +53,14 @@ private slots:
             const QString label = QStringLiteral("trial %1 (%6): %2 N=%3 i=%4 dla=%5").arg(trial).arg(QString::fromStdString(body->key))
                                       .arg(burns).arg(inc / degree).arg(dla / degree).arg(QString::fromLatin1(departureScheduleName(schedule)));
             if (!aim.ok()) {
-                qInfo("%s: %s (%s)", qPrintable(label), statusName(aim.status), aim.reason.c_str());
+                qInfo("%s: %s (%s)", qPrintable(label), statusName(aim.status), aim.reason.text().c_str());
                 QVERIFY2(!aim.reason.empty(), qPrintable(label));
                 continue;
             }
             const Vector3d target(std::cos(dla) * std::cos(rla), std::cos(dla) * std::sin(rla), std::sin(dla));
             for (const AimedDeparture& s : aim.solutions) {
                 if (!s.ok()) {
-                    qInfo("%s %s: %s (%s)", qPrintable(label), departureBranchName(s.branch), statusName(s.status), s.reason.c_str());
+                    qInfo("%s %s: %s (%s)", qPrintable(label), departureBranchName(s.branch), statusName(s.status), s.reason.text().c_str());
                     QVERIFY2(!s.reason.empty(), qPrintable(label));
                     continue;
                 }
@@ -69,7 +69,7 @@ private slots:
                          qPrintable(label));
                 const DepartureFlight f = aim.schedule ? flyDeparture(p, *aim.schedule, s.orientation, o)
                                                        : flyDesignedDeparture(p, *aim.design, s.orientation, o);
-                QVERIFY2(f.ok(), qPrintable(label + QStringLiteral(": ") + QString::fromStdString(f.reason)));
+                QVERIFY2(f.ok(), qPrintable(label + QStringLiteral(": ") + QString::fromStdString(f.reason.text())));
                 const double miss = std::atan2(f.asymptote.cross(target).norm(), f.asymptote.dot(target));
                 QVERIFY2(miss < 1e-6 * degree, qPrintable(label + QStringLiteral(": miss %1 deg").arg(miss / degree)));
                 QVERIFY2(std::abs(f.c3 / c3 - 1.0) < 1e-9, qPrintable(label));

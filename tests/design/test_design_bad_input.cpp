@@ -88,7 +88,7 @@ private slots:
         p.specificImpulse = 30.0;
         const DesignResult r = designDeparture(p, c3FromVinf(5000 * ft), 1, thesisOptions());
         QCOMPARE(r.status, Status::Infeasible);
-        QVERIFY2(r.reason.find("propellant") != std::string::npos, r.reason.c_str());
+        QVERIFY2(r.reason.text().find("propellant") != std::string::npos, r.reason.text().c_str());
         QVERIFY(finite(r));
     }
 
@@ -104,7 +104,7 @@ private slots:
         const DesignResult r = designDeparture(p, 0.0, 1, o);
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         QCOMPARE(r.status, Status::NotConverged);
-        QVERIFY2(r.reason.find("budget") != std::string::npos, r.reason.c_str());
+        QVERIFY2(r.reason.text().find("budget") != std::string::npos, r.reason.text().c_str());
         QVERIFY(r.functionEvaluations <= o.maxFunctionEvaluations + 10000);
         QVERIFY(seconds < 10.0); // "never hangs": generous for a loaded machine or ASan
         QVERIFY(finite(r));
@@ -122,7 +122,7 @@ private slots:
         spiral.specificImpulse = 92806.4;
         const DesignResult r = designDeparture(spiral, 2616.388e6, 1);
         QCOMPARE(r.status, Status::NotConverged);
-        QVERIFY2(r.reason.find("revolutions") != std::string::npos, r.reason.c_str());
+        QVERIFY2(r.reason.text().find("revolutions") != std::string::npos, r.reason.text().c_str());
         QVERIFY(r.tangentLoss && r.gravityLoss > *r.tangentLoss);
         QVERIFY(r.burns.size() == 1 && r.burns[0].burnTime > 5 * 5560.0);
         QVERIFY(finite(r));
@@ -134,8 +134,8 @@ private slots:
         QCOMPARE(r.status, Status::OutOfRange);
         // The reason names the range design accepts, 1 to limits::maxDesignBurns.
         const std::string range = "N = 1 to " + std::to_string(limits::maxDesignBurns);
-        QVERIFY2(r.reason.find(range) != std::string::npos, r.reason.c_str());
-        QVERIFY(r.reason.find(std::to_string(limits::maxDesignBurns + 1)) != std::string::npos);
+        QVERIFY2(r.reason.text().find(range) != std::string::npos, r.reason.text().c_str());
+        QVERIFY(r.reason.text().find(std::to_string(limits::maxDesignBurns + 1)) != std::string::npos);
         QVERIFY(r.burns.empty() && finite(r));
     }
 
@@ -157,19 +157,19 @@ private slots:
         for (int n : {2, 3, 6}) {
             const DesignResult r = designDeparture(p, c3, n, o);
             QCOMPARE(r.status, Status::Infeasible);
-            QVERIFY2(r.reason.find("floor") != std::string::npos, r.reason.c_str());
-            QVERIFY2(r.reason.find("N = 1") != std::string::npos, r.reason.c_str());
+            QVERIFY2(r.reason.text().find("floor") != std::string::npos, r.reason.text().c_str());
+            QVERIFY2(r.reason.text().find("N = 1") != std::string::npos, r.reason.text().c_str());
             QVERIFY(finite(r));
         }
         const DesignResult one = designDeparture(p, c3, 1, o);
-        QVERIFY2(one.ok(), one.reason.c_str());
+        QVERIFY2(one.ok(), one.reason.text().c_str());
         QVERIFY(one.burns[0].minPerigeeAltitude >= *o.perigeeFloorAltitude - 1e-3);
         // With the floor lowered below R/1.001 the same two burns have an intermediate orbit
         // to use (E between -mu/(2 R_floor) and the cap): the reason was the floor, not N.
         o.perigeeFloorAltitude = largestA - p.bodyRadius - 20000.0;
         const DesignResult lowered = designDeparture(p, c3, 2, o);
-        QVERIFY2(lowered.status != Status::Infeasible || lowered.reason.find("cannot hold") == std::string::npos,
-                 lowered.reason.c_str());
+        QVERIFY2(lowered.status != Status::Infeasible || lowered.reason.text().find("cannot hold") == std::string::npos,
+                 lowered.reason.text().c_str());
     }
 
     void requiredTimeTooShort()
@@ -180,7 +180,7 @@ private slots:
         o.totalTime = 0.5 * 3600.0;
         const DesignResult r = designDeparture(thesisProblem(), c3FromVinf(5000 * ft), 3, o);
         QCOMPARE(r.status, Status::Infeasible);
-        QVERIFY2(r.reason.find("shorter") != std::string::npos, r.reason.c_str());
+        QVERIFY2(r.reason.text().find("shorter") != std::string::npos, r.reason.text().c_str());
         // 1.0 h is above that bound but below what three burns with two full coasts need
         // (two periods of orbits above the 1.47 h parking orbit): infeasible, found by SLSQP.
         o.totalTime = 1.0 * 3600.0;

@@ -52,7 +52,7 @@ private slots:
             QVERIFY2(std::isfinite(r.gravityLoss) && std::isfinite(r.totalTime) && std::isfinite(r.propellantFraction), qPrintable(tag));
             if (!r.ok()) {
                 QVERIFY2(!r.reason.empty(), qPrintable(tag));
-                qInfo("%s: %s: %s", qPrintable(tag), statusName(r.status), r.reason.c_str());
+                qInfo("%s: %s: %s", qPrintable(tag), statusName(r.status), r.reason.text().c_str());
                 continue;
             }
             ++ok;

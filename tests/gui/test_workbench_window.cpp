@@ -413,7 +413,7 @@ private slots:
             QCOMPARE(QString::fromStdString(s.bodyKey), QString::fromStdString(preset->key));
             // Feasible: the core's time-open schedule for these inputs is Ok, and so is the window.
             const ScheduleResult core = solveForVinf(s.problem(), s.vinf, s.burns);
-            QVERIFY2(core.ok(), qPrintable(QString::fromStdString(preset->name + ": " + core.reason)));
+            QVERIFY2(core.ok(), qPrintable(QString::fromStdString(preset->name + ": " + core.reason.text())));
             QVERIFY2(w->model()->results().scheduleOk, qPrintable(w->problemLabel()->text()));
             QVERIFY(!w->problemLabel()->isVisibleTo(w.get()));
             QVERIFY(s.vinf > 0.0);
@@ -448,7 +448,7 @@ private slots:
         QCOMPARE(s.burns, burns);
         QCOMPARE(s.target().isBound(), bound);
         const ScheduleResult core = solveForTarget(s.problem(), s.target(), s.burns);
-        QVERIFY2(core.ok(), core.reason.c_str());
+        QVERIFY2(core.ok(), core.reason.text().c_str());
         QVERIFY2(w->model()->results().scheduleOk, qPrintable(w->problemLabel()->text()));
         QCOMPARE(w->scheduleChart()->burnCount(0), burns);
         QVERIFY(w->currentFile().isEmpty()); // Save asks where

@@ -384,7 +384,7 @@ void TestScheduleProperties::targetsJoinContinuouslyAtTheParabola()
         const std::string where = "case " + std::to_string(i) + ": " + describe(p, 0.0, burns);
         for (double sign : {-1.0, 1.0}) {
             const ScheduleResult r = solveForTarget(p, Target::fromC3(sign * 1e-9 * ve2), burns);
-            QVERIFY2(r.schedule, (where + ": no schedule beside V_inf = 0: " + r.reason).c_str());
+            QVERIFY2(r.schedule, (where + ": no schedule beside V_inf = 0: " + r.reason.text()).c_str());
             QVERIFY2(std::abs(r.schedule->totalImpulse / zero.schedule->totalImpulse - 1.0) < 1e-7, where.c_str());
             QVERIFY2(std::abs(r.schedule->gravityLoss / zero.schedule->gravityLoss - 1.0) < 1e-5, where.c_str());
             if (burns > 1)

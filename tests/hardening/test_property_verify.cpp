@@ -105,11 +105,11 @@ void TestVerifyProperties::coppsWithoutGravityIsExact()
         const double tau = in.massTimeConstant, a = in.thrustAcceleration, rho = speed / a;
         const CoppsEstimate e = estimateTimeToGo(in);
         const QString where = QStringLiteral("case %1: |Vg| %2 a_T %3 tau %4").arg(i).arg(speed).arg(a).arg(tau);
-        QVERIFY2(e.usable, qPrintable(where + QStringLiteral(": unusable: ") + QString::fromStdString(e.reason)));
+        QVERIFY2(e.usable, qPrintable(where + QStringLiteral(": unusable: ") + QString::fromStdString(e.reason.text())));
         QVERIFY2(std::abs(e.burnTime - tau * std::log1p(rho / tau)) <= 1e-10 * e.burnTime, qPrintable(where));
         QVERIFY2(std::abs(e.deltaV - speed) <= 1e-10 * speed, qPrintable(where));
         const CoppsIntegrated r = integrateCoppsBurn(in);
-        QVERIFY2(r.completed, qPrintable(where + QStringLiteral(": ") + QString::fromStdString(r.reason)));
+        QVERIFY2(r.completed, qPrintable(where + QStringLiteral(": ") + QString::fromStdString(r.reason.text())));
         const double burnTime = -tau * std::expm1(-rho / tau);
         // Odeint at 1e-12 relative, TOMS 748 on the dense output: 1e-8 leaves four digits.
         QVERIFY2(std::abs(r.burnTime - burnTime) <= 1e-8 * burnTime,

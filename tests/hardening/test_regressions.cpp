@@ -16,6 +16,8 @@
 
 #include <QtTest>
 
+#include <algorithm>
+
 using namespace perigee;
 
 Q_DECLARE_METATYPE(perigee::EscapeProblem)
@@ -170,13 +172,13 @@ void TestHardeningRegressions::familyBeyondVinfLimit()
     QVERIFY(range.minVinf <= range.maxVinf);
     QVERIFY2(range.minVinf >= vinfFloor * (1.0 - 1e-12), qPrintable(QString::number(range.minVinf)));
     QVERIFY(!range.minVinfShortBurn && !range.maxVinfShortBurn);
-    const std::string text = describeVinfRange(range);
+    const std::string text = describeVinfRange(range).text();
     QVERIFY2(text.find("above the V_inf input limit") != std::string::npos, text.c_str());
 
     const ScheduleResult s = solveForVinf(p, 0.5 * vinfLimit, 2, lambda);
-    QVERIFY2(s.status == Status::OutOfRange, s.reason.c_str());
+    QVERIFY2(s.status == Status::OutOfRange, s.reason.text().c_str());
     QVERIFY(!s.schedule);
-    QVERIFY2(s.reason.find("above the V_inf input limit") != std::string::npos, s.reason.c_str());
+    QVERIFY2(s.reason.text().find("above the V_inf input limit") != std::string::npos, s.reason.text().c_str());
 }
 
 // fuzz_solvers, fuzz/regressions/solvers/tradeoff-branch-jump: with c = 188 m/s the mass ratio
@@ -224,8 +226,10 @@ void TestHardeningRegressions::verifyStopsAtItsBudget()
     PropagationOptions options;
     options.samplesPerBurn = 10;
     const VerificationResult v = verifySchedule(p, schedule, options, [](const TrajectorySample&) {});
-    QVERIFY2(v.status == Status::NotConverged, v.reason.c_str());
-    QVERIFY2(v.reason.find("maxFunctionEvaluations") != std::string::npos, v.reason.c_str());
+    QVERIFY2(v.status == Status::NotConverged, v.reason.text().c_str());
+    // It names the budget as a setting, which each edge spells its own way (the CLI: --max-evaluations).
+    const auto& parts = v.reason.parts();
+    QVERIFY2(std::find(parts.begin(), parts.end(), Reason::Part(Setting::MaxEvaluations)) != parts.end(), v.reason.text().c_str());
     // Dormand-Prince 5(4) with FSAL costs 6 evaluations a step (7 on a rejected first try).
     QVERIFY(v.functionEvaluations > options.maxFunctionEvaluations);
     QVERIFY(v.functionEvaluations <= options.maxFunctionEvaluations + 7);
@@ -245,7 +249,7 @@ void TestHardeningRegressions::verifyBudgetBinds()
     tight.maxFunctionEvaluations = std::max(100L, full.functionEvaluations / 2);
     QVERIFY(tight.maxFunctionEvaluations < full.functionEvaluations);
     const VerificationResult cut = verifySchedule(p, *r.schedule, tight);
-    QVERIFY2(cut.status == Status::NotConverged, cut.reason.c_str());
+    QVERIFY2(cut.status == Status::NotConverged, cut.reason.text().c_str());
     QVERIFY(cut.functionEvaluations <= tight.maxFunctionEvaluations + 7);
     PropagationOptions bad;
     bad.maxFunctionEvaluations = 10; // below the range 1e2 .. 1e10
@@ -316,10 +320,10 @@ void TestHardeningRegressions::departTinyMuLongFlightHitsC3()
     for (const DepartureSchedule schedule : {DepartureSchedule::Singleton, DepartureSchedule::Design}) {
         o.schedule = schedule;
         const DepartureAim aim = aimDeparture(p, 3, target, 1.6929693744344996, o);
-        QVERIFY2(aim.ok(), aim.reason.c_str());
+        QVERIFY2(aim.ok(), aim.reason.text().c_str());
         const ZonalField field{p.gravitationalParameter, o.j2, o.j2ReferenceRadius};
         for (const AimedDeparture& s : aim.solutions) {
-            QVERIFY2(s.ok(), s.reason.c_str());
+            QVERIFY2(s.ok(), s.reason.text().c_str());
             QVERIFY(s.flight.totalTime > 40.0 * 365.25 * 86400.0);
             const double c3 = 2.0 * field.energy(s.flight.finalState.position, s.flight.finalState.velocity);
             QVERIFY2(std::abs(c3 / target.c3 - 1.0) <= limits::departureC3Tolerance,
@@ -347,7 +351,7 @@ void TestHardeningRegressions::departUnboundParkingCircle()
     QVERIFY(!aim.ok());
     for (const AimedDeparture& s : aim.solutions)
         QVERIFY(!s.ok());
-    QVERIFY2(QString::fromStdString(aim.reason).contains(QStringLiteral("not bound")), aim.reason.c_str());
+    QVERIFY2(QString::fromStdString(aim.reason.text()).contains(QStringLiteral("not bound")), aim.reason.text().c_str());
 }
 
 QTEST_APPLESS_MAIN(TestHardeningRegressions)

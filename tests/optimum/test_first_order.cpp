@@ -59,7 +59,7 @@ void TestFirstOrderSystem::residualAndShooting()
     const OptimumReport r = solveOptimumFrom(p, vinf, rec);
     const ExactSolution& fo = r.firstOrder;
     QCOMPARE(static_cast<int>(fo.impulses.size()), burns);
-    QVERIFY2(fo.status == Status::Ok || fo.status == Status::Infeasible, fo.reason.c_str());
+    QVERIFY2(fo.status == Status::Ok || fo.status == Status::Infeasible, fo.reason.text().c_str());
     // Each equation is a sum of terms of size Tb^2 that cancel; in double precision the
     // cancellation leaves a few eps (2.2e-16) times the terms. 1e-12 allows ~4500 eps: far
     // below any step the solver could still take, far above round-off.
@@ -162,11 +162,11 @@ void TestFirstOrderSystem::noRootPastTheFold()
     QVERIFY2(highest < 0.0, qPrintable(QString::number(highest)));
     const OptimumReport r = solveOptimumFrom(p, vinf, rec);
     QCOMPARE(r.firstOrder.status, Status::NoSolution);
-    QVERIFY2(QString::fromStdString(r.firstOrder.reason).contains("no root"), r.firstOrder.reason.c_str());
+    QVERIFY2(QString::fromStdString(r.firstOrder.reason.text()).contains("no root"), r.firstOrder.reason.text().c_str());
     QVERIFY(std::isfinite(r.firstOrder.residualNorm) && r.firstOrder.residualNorm > 1e-6);
     // The true optimum at the recursion's T_s exists.
     const OptimumReport fixed = solveOptimumFrom(p, vinf, rec, rec.transferTime);
-    QVERIFY2(fixed.trueOptimum.status == Status::Ok || fixed.trueOptimum.status == Status::Infeasible, fixed.trueOptimum.reason.c_str());
+    QVERIFY2(fixed.trueOptimum.status == Status::Ok || fixed.trueOptimum.status == Status::Infeasible, fixed.trueOptimum.reason.text().c_str());
     QVERIFY(fixed.trueOptimum.residualNorm < 1e-12);
 }
 

@@ -129,7 +129,7 @@ void TestOptimumInput::shortBurnBrokenIsInfeasible()
     const OptimumReport r = solveOptimumFrom(p, v, testing::recursionSchedule(p, v, 3, 0.0));
     for (const ExactSolution* s : {&r.firstOrder, &r.trueOptimum}) {
         QCOMPARE(s->status, Status::Infeasible);
-        QVERIFY2(QString::fromStdString(s->reason).contains("Tb_max"), s->reason.c_str());
+        QVERIFY2(QString::fromStdString(s->reason.text()).contains("Tb_max"), s->reason.text().c_str());
         QCOMPARE(static_cast<int>(s->impulses.size()), 3);
         QVERIFY(s->schedule.longestBurnTime > p.maxBurnTime());
         QVERIFY(s->residualNorm < 1e-12);
@@ -145,7 +145,7 @@ void TestOptimumInput::oneBurnCannotMeetTransferTime()
     Schedule one = evaluateSchedule(p, std::vector<double>{requiredImpulse(p, v)});
     const OptimumReport r = solveOptimumFrom(p, v, one, 3600.0);
     QCOMPARE(r.trueOptimum.status, Status::Infeasible);
-    QVERIFY(QString::fromStdString(r.trueOptimum.reason).contains("coast"));
+    QVERIFY(QString::fromStdString(r.trueOptimum.reason.text()).contains("coast"));
     QVERIFY(allFinite(r.trueOptimum));
 }
 
@@ -158,7 +158,7 @@ void TestOptimumInput::oneBurnIsTrivial()
     const double dvI = requiredImpulse(p, v);
     const OptimumReport r = solveOptimumFrom(p, v, evaluateSchedule(p, std::vector<double>{dvI}));
     for (const ExactSolution* s : {&r.firstOrder, &r.trueOptimum}) {
-        QVERIFY2(s->status == Status::Ok, s->reason.c_str());
+        QVERIFY2(s->status == Status::Ok, s->reason.text().c_str());
         QCOMPARE(static_cast<int>(s->impulses.size()), 1);
         QVERIFY(std::abs(s->impulses[0] - dvI) < 1e-12 * dvI);
         QVERIFY(allFinite(*s));
@@ -177,7 +177,7 @@ void TestOptimumInput::unreachableVinfReportsRecursion()
     QVERIFY(r.recursion.status != Status::Ok);
     for (const ExactSolution* s : {&r.firstOrder, &r.trueOptimum}) {
         QCOMPARE(s->status, r.recursion.status);
-        QVERIFY2(QString::fromStdString(s->reason).contains("no recursion schedule"), s->reason.c_str());
+        QVERIFY2(QString::fromStdString(s->reason.text()).contains("no recursion schedule"), s->reason.text().c_str());
         QVERIFY(s->impulses.empty());
         QVERIFY(allFinite(*s));
     }

@@ -145,7 +145,7 @@ void TestTrueOptimum::timeOpenMatchesRecursion()
     QCOMPARE(rec.burnCount(), burns);
     const OptimumReport r = solveOptimumFrom(p, vinf, rec);
     const ExactSolution& opt = r.trueOptimum;
-    QVERIFY2(opt.status == Status::Ok || opt.status == Status::Infeasible, opt.reason.c_str());
+    QVERIFY2(opt.status == Status::Ok || opt.status == Status::Infeasible, opt.reason.text().c_str());
     QVERIFY(opt.secondOrderOk);
 
     const auto d = testing::impulsesOf(rec);
@@ -198,7 +198,7 @@ void TestTrueOptimum::constraintsAndStationarity()
     const std::optional<double> ts = lambdaFt != 0.0 ? std::optional<double>(rec.transferTime) : std::nullopt;
     const OptimumReport r = solveOptimumFrom(p, vinf, rec, ts);
     const ExactSolution& opt = r.trueOptimum;
-    QVERIFY2(opt.status == Status::Ok, opt.reason.c_str());
+    QVERIFY2(opt.status == Status::Ok, opt.reason.text().c_str());
     QVERIFY(opt.residualNorm < 1e-12); // as in test_first_order: a few thousand eps
     QVERIFY(opt.secondOrderOk);
 
@@ -257,7 +257,7 @@ void TestTrueOptimum::perturbationsNeverLowerTheCost()
     QCOMPARE(rec.burnCount(), burns);
     const std::optional<double> ts = lambdaFt != 0.0 ? std::optional<double>(rec.transferTime) : std::nullopt;
     const ExactSolution opt = solveOptimumFrom(p, vinf, rec, ts).trueOptimum;
-    QVERIFY2(opt.status == Status::Ok, opt.reason.c_str());
+    QVERIFY2(opt.status == Status::Ok, opt.reason.text().c_str());
     const double best = opt.schedule.gravityLoss;
     // The recursion's own schedule is feasible too (its T_s is T_sd).
     QVERIFY(rec.gravityLoss >= best * (1.0 - 1e-14));
@@ -306,8 +306,8 @@ void TestTrueOptimum::appendixBFigure48()
     QCOMPARE(static_cast<int>(printed.size()), 4);
     const Schedule rec = testing::recursionSchedule(p, vinf, 5, 0.0);
     const OptimumReport r = solveOptimumFrom(p, vinf, rec);
-    QVERIFY2(r.trueOptimum.status == Status::Ok, r.trueOptimum.reason.c_str());
-    QVERIFY2(r.firstOrder.status == Status::Ok, r.firstOrder.reason.c_str());
+    QVERIFY2(r.trueOptimum.status == Status::Ok, r.trueOptimum.reason.text().c_str());
+    QVERIFY2(r.firstOrder.status == Status::Ok, r.firstOrder.reason.text().c_str());
     const auto d = testing::impulsesOf(rec);
     const auto shift = testing::predictedTimeOpenShift(p, d);
     double maxShift = 0.0;
@@ -328,7 +328,7 @@ void TestTrueOptimum::appendixBFigure48()
         for (int k = 0; k < 4; ++k)
             QVERIFY(std::abs(fixedRec.burns[k].impulse / ft - printedFixed[k]) < 1.0 + 1e-6);
         const ExactSolution opt = solveOptimumFrom(p, vinf, fixedRec, fixedRec.transferTime).trueOptimum;
-        QVERIFY2(opt.status == Status::Ok, opt.reason.c_str());
+        QVERIFY2(opt.status == Status::Ok, opt.reason.text().c_str());
         QVERIFY(opt.gravityLossDifference <= 1e-12 * fixedRec.gravityLoss);
         QVERIFY(std::abs(opt.schedule.transferTime - fixedRec.transferTime) < 1e-10 * fixedRec.transferTime);
     }
@@ -341,7 +341,7 @@ void TestTrueOptimum::fullApiAgreesWithSuppliedSchedule()
     const EscapeProblem p = appendixBProblem();
     const double vinf = 5000.0 * ft;
     const OptimumReport viaApi = solveOptimum(p, vinf, 5);
-    QVERIFY2(viaApi.recursion.ok(), viaApi.recursion.reason.c_str());
+    QVERIFY2(viaApi.recursion.ok(), viaApi.recursion.reason.text().c_str());
     const OptimumReport viaShooting = solveOptimumFrom(p, vinf, testing::recursionSchedule(p, vinf, 5, 0.0));
     QCOMPARE(viaApi.trueOptimum.status, Status::Ok);
     for (int k = 0; k < 5; ++k) {
@@ -352,8 +352,8 @@ void TestTrueOptimum::fullApiAgreesWithSuppliedSchedule()
     // Time-fixed through the API: T_sd = 18.79 h (Figure 4.8, lambda = 20000 ft).
     const double tsd = 18.79 * constants::hour;
     const OptimumReport fixed = solveOptimum(p, vinf, 5, tsd);
-    QVERIFY2(fixed.recursion.ok(), fixed.recursion.reason.c_str());
-    QVERIFY2(fixed.trueOptimum.status == Status::Ok, fixed.trueOptimum.reason.c_str());
+    QVERIFY2(fixed.recursion.ok(), fixed.recursion.reason.text().c_str());
+    QVERIFY2(fixed.trueOptimum.status == Status::Ok, fixed.trueOptimum.reason.text().c_str());
     QVERIFY(std::abs(fixed.trueOptimum.schedule.transferTime - tsd) < 1e-10 * tsd);
     QVERIFY(fixed.trueOptimum.multiplier > 0.0);
     QVERIFY(fixed.trueOptimum.gravityLossDifference <= 1e-9 * fixed.recursion.schedule->gravityLoss);

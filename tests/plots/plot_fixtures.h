@@ -59,7 +59,7 @@ inline perigee::Schedule figure48Schedule(double lambdaFt)
 {
     const perigee::ScheduleResult r = perigee::solveForVinf(appendixB(), vinf5000, 5, lambdaFt * foot);
     if (!r.schedule)
-        qFatal("no Figure 4.8 schedule for lambda = %g ft: %s", lambdaFt, r.reason.c_str());
+        qFatal("no Figure 4.8 schedule for lambda = %g ft: %s", lambdaFt, r.reason.text().c_str());
     return *r.schedule;
 }
 

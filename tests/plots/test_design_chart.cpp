@@ -229,7 +229,7 @@ private slots:
         QVERIFY(w->designChart()->waitForSweep());
         QCoreApplication::processEvents();
         const DesignResult core = designDeparture(s.problem(), s.target().c3(), 1, sweepOptions(1));
-        QVERIFY2(core.ok(), core.reason.c_str());
+        QVERIFY2(core.ok(), core.reason.text().c_str());
         const QString loss = plotstyle::quantity(core.gravityLoss, s.units, Quantity::Speed, 1);
         QVERIFY2(w->designOfferButton()->text().contains(QStringLiteral("N = 1 loses ") + loss), qPrintable(w->designOfferButton()->text()));
         QVERIFY(loss.contains(QString::fromLatin1(unitName(s.units, Quantity::Speed))));

@@ -179,7 +179,7 @@ private slots:
         const Schedule s = fixtures::figure48Schedule(0.0);
         std::vector<TrajectorySample> samples;
         const VerificationResult r = verifySchedule(problem, s, {}, [&](const TrajectorySample& x) { samples.push_back(x); });
-        QVERIFY2(r.ok(), r.reason.c_str());
+        QVERIFY2(r.ok(), r.reason.text().c_str());
         OrbitView view;
         view.setOrbits(problem, s, UnitSystem::Thesis);
         view.setTrajectory(samples);

@@ -155,13 +155,13 @@ private slots:
     {
         const CoppsEstimate weak = estimateTimeToGo({{100, 0, 0}, {0, 30, 0}, 400.0, 10.0});
         QVERIFY(!weak.usable);
-        QVERIFY(weak.reason.find("K''") != std::string::npos);
+        QVERIFY(weak.reason.text().find("K''") != std::string::npos);
         QCOMPARE(weak.burnTime, 0.0);
         QVERIFY(!integrateCoppsBurn({{100, 0, 0}, {0, 30, 0}, 400.0, 10.0}).completed);
         const CoppsInput runaway{{100, 0, 0}, {2.0, 0, 0}, 1e9, 1.0};
         const CoppsEstimate e = estimateTimeToGo(runaway);
         QVERIFY(!e.usable);
-        QVERIFY(e.reason.find("log") != std::string::npos);
+        QVERIFY(e.reason.text().find("log") != std::string::npos);
         const CoppsIntegrated t = integrateCoppsBurn(runaway);
         QVERIFY(!t.completed);
         QVERIFY(!t.reason.empty());

@@ -17,6 +17,7 @@
 #include "perigee/widgets/departurepanel.h"
 #include "perigee/widgets/designchart.h"
 #include "perigee/limits.h"
+#include "reasontext.h"
 
 #include <qcustomplot.h>
 
@@ -563,7 +564,7 @@ void MainWindow::updateDesignOffer()
     else if (point->design.ok())
         text = tr("Designed instead: N = %1 loses %2 (open)").arg(n).arg(plotstyle::quantity(point->design.gravityLoss, u, Quantity::Speed, 1));
     else
-        text = tr("No N = %1 design: %2 (open)").arg(n).arg(point->error.isEmpty() ? QString::fromStdString(point->design.reason) : point->error);
+        text = tr("No N = %1 design: %2 (open)").arg(n).arg(point->error.isEmpty() ? reasonText(point->design.reason, u) : point->error);
     m_designOffer->setText(text);
     m_designOffer->setToolTip(tr("Robbins' loss needs burns shorter than Tb_max; the finite-burn design optimises the integrated "
                                  "trajectory for any burn length. Opens the loss-against-N view on N = %1.")

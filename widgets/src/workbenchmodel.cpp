@@ -3,6 +3,7 @@
 #include "perigee/error.h"
 #include "perigee/units.h"
 #include "perigee/widgets/targettext.h"
+#include "reasontext.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -422,7 +423,7 @@ QString WorkbenchModel::problemText() const
     const int n = s.burns;
     if (r.schedule.status == Status::Infeasible && r.schedule.schedule) {
         const QString why = infeasibleReason(*r.schedule.schedule);
-        return QStringLiteral("The %1-burn schedule is not feasible: %2.").arg(n).arg(why.isEmpty() ? QString::fromStdString(r.schedule.reason) : why);
+        return QStringLiteral("The %1-burn schedule is not feasible: %2.").arg(n).arg(why.isEmpty() ? reasonText(r.schedule.reason, s.units) : why);
     }
     QString text;
     const FamilyRange* range = n >= 1 && n <= static_cast<int>(r.ranges.size()) ? &r.ranges[static_cast<std::size_t>(n - 1)] : nullptr;

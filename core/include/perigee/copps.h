@@ -3,6 +3,7 @@
 #include "perigee/limits.h"
 #include "perigee/model.h"
 #include "perigee/problem.h"
+#include "perigee/reason.h"
 
 #include <Eigen/Core>
 
@@ -29,7 +30,7 @@ struct CoppsInput {
 
 struct CoppsEstimate {
     bool usable = false;    // the memo's third output V3 (true: "zero, data usable")
-    std::string reason;     // why not, when not usable
+    Reason reason;          // why not, when not usable
     double burnTime = 0.0;  // s, Copps eq. (24) (0 when not usable)
     double deltaV = 0.0;    // m/s, a_T tau (exp(T/tau) - 1): the memo's a_T profile over T
     // Intermediate quantities of the memo, for display: K' (2) [1/s], K'' (3) [1/s],
@@ -48,7 +49,7 @@ CoppsEstimate estimateTimeToGo(const CoppsInput& input);
 
 struct CoppsIntegrated {
     bool completed = false; // v_g reached 0
-    std::string reason;
+    Reason reason;
     double burnTime = 0.0;  // s
     double deltaV = 0.0;    // m/s, integral of a_T dt = -a_T0 tau ln(1 - T/tau)
 };

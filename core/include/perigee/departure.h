@@ -5,6 +5,7 @@
 #include "perigee/model.h"
 #include "perigee/outcome.h"
 #include "perigee/propagation.h"
+#include "perigee/reason.h"
 
 #include <Eigen/Core>
 
@@ -87,7 +88,7 @@ struct DepartureBurn {
 
 struct DepartureFlight {
     Status status = Status::NoSolution;
-    std::string reason;
+    Reason reason;
     std::vector<DepartureBurn> burns;
     double totalTime = 0.0;          // s, burn 1's ignition to the end of the last burn
     double c3 = 0.0;                 // 2 (v^2/2 + U) at the end of the last burn, m^2/s^2
@@ -150,7 +151,7 @@ const char* departureBranchName(DepartureBranch branch); // "ascending" | "desce
 struct AimedDeparture {
     DepartureBranch branch = DepartureBranch::Ascending;
     Status status = Status::NoSolution;
-    std::string reason;
+    Reason reason;
     ParkingOrientation orientation;  // the answer in the field of the options
     ParkingOrientation noJ2;         // the point-mass answer (equals orientation when J2 is 0)
     double raanBias = 0.0;           // orientation.raan - noJ2.raan, rad, (-pi, pi]
@@ -163,7 +164,7 @@ struct AimedDeparture {
 
 struct DepartureAim {
     Status status = Status::NoSolution;
-    std::string reason;
+    Reason reason;
     double leastInclination = 0.0;   // rad: |DLA|, the least inclination that reaches it
     DepartureSchedule scheduleKind = DepartureSchedule::Singleton; // what was flown
     std::optional<Schedule> schedule;// Singleton: his schedule to V_inf = sqrt(C3), time-open

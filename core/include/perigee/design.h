@@ -4,6 +4,7 @@
 #include "perigee/outcome.h"
 #include "perigee/problem.h"
 #include "perigee/propagation.h"
+#include "perigee/reason.h"
 
 #include <optional>
 #include <string>
@@ -82,7 +83,7 @@ struct DesignedBurn {
 
 struct DesignResult {
     Status status = Status::NoSolution;
-    std::string reason;
+    Reason reason;
     int burnCount = 0;
     double c3 = 0.0;                       // m^2/s^2, the target
     double totalImpulse = 0.0;             // Delta-V_I = sqrt(VE^2 + C3) - V0, m/s
@@ -131,7 +132,7 @@ std::vector<TrajectorySample> designedTrajectory(const EscapeProblem& problem, c
 // ignored): what the optimiser sees. Constraint values are <= 0 when met.
 struct DesignEvaluation {
     bool ok = false;            // false: the trajectory could not be completed (reason says why)
-    std::string reason;
+    Reason reason;
     double gravityLoss = 0.0;   // m/s
     double finalC3 = 0.0;       // m^2/s^2 at the end of the last burn
     double totalTime = 0.0;     // s

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "perigee/reason.h"
 #include "perigee/target.h"
 
 #include "perigee/solver.h"
@@ -17,7 +18,7 @@ namespace perigee {
 
 struct ExactSolution {
     Status status = Status::NoSolution;
-    std::string reason;
+    Reason reason;
     std::vector<double> impulses;   // m/s
     Schedule schedule;              // evaluated with exact burn times and f_k
     // max of stationarityResidual and constraintResidual (both dimensionless, see below).

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "perigee/limits.h"
+#include "perigee/reason.h"
 
 #include "perigee/model.h"
 #include "perigee/outcome.h"
@@ -104,7 +105,7 @@ struct BurnVerification {
 
 struct VerificationResult {
     Status status = Status::NoSolution;
-    std::string reason;
+    Reason reason;
     SteeringLaw steering = SteeringLaw::Primer;
     double totalImpulse = 0.0;         // Delta-V_I of the schedule, m/s            (2.3-4)
     double predictedLoss = 0.0;        // Robbins for the steering law, m/s (primer: 3.1-2)

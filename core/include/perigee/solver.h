@@ -1,6 +1,7 @@
 #pragma once
 
 #include "perigee/limits.h"
+#include "perigee/reason.h"
 
 #include "perigee/model.h"
 #include "perigee/outcome.h"
@@ -54,10 +55,10 @@ struct FamilyRange {
 // non-finite lambda [m] (|lambda| <= limits::maxLambdaMagnitude).
 FamilyRange familyRange(const EscapeProblem& problem, int burns, double lambda = 0.0);
 
-// "V_inf from 0 to 1386.0 m/s (0 to 4547.3 ft/s)", the range in words (SI, with ft/s).
-std::string describeVinfRange(const FamilyRange& range);
+// "V_inf from 0.0 to 1386.0 m/s" | "V_inf from 0.0 to 4547.3 ft/s", the range in words.
+Reason describeVinfRange(const FamilyRange& range);
 // The same in C3 for a bound target (V_inf for an escape).
-std::string describeTargetRange(const FamilyRange& range, const Target& target);
+Reason describeTargetRange(const FamilyRange& range, const Target& target);
 // The target lies in the family's C3 reach; and there, in its short-burn part.
 bool reachesTarget(const FamilyRange& range, const Target& target);
 bool shortBurnAt(const FamilyRange& range, const Target& target);
@@ -107,12 +108,12 @@ struct ScheduleCandidate {
     double firstImpulse = 0.0;      // m/s
     Schedule schedule;
     bool chosen = false;
-    std::string note;               // e.g. "lowest gravity loss of 2 solutions"
+    Reason note;                    // e.g. "lowest gravity loss of 2 solutions"
 };
 
 struct ScheduleResult {
     Status status = Status::NoSolution;
-    std::string reason;             // human-readable; empty when Ok
+    Reason reason;                  // human-readable; empty when Ok
     // The returned schedule. Present when Ok, and also when Infeasible (it exists but breaks
     // the short-burn limit), so that callers can show it dimmed.
     std::optional<Schedule> schedule;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "perigee/reason.h"
 #include "perigee/solver.h"
 
 #include <vector>
@@ -21,7 +22,7 @@ struct TradeoffPoint {
 struct TradeoffCurve {
     int burns = 0;
     Status status = Status::NoSolution;
-    std::string reason;
+    Reason reason;
     std::vector<TradeoffPoint> points; // ordered by increasing transfer time
 };
 
@@ -49,14 +50,14 @@ TradeoffFamily traceTradeoff(const EscapeProblem& problem, const Target& target,
 struct BestCandidate {
     int burns = 0;
     Status status = Status::NoSolution;
-    std::string reason;            // why this N has no (valid) schedule
+    Reason reason;                 // why this N has no (valid) schedule
     double gravityLoss = 0.0;      // m/s, when Ok
     double lambda = 0.0;           // m, when Ok
 };
 
 struct BestResult {
     Status status = Status::NoSolution;
-    std::string reason;
+    Reason reason;
     int burns = 0;                 // the best N, when Ok
     ScheduleResult best;
     std::vector<BestCandidate> candidates;

@@ -2,6 +2,7 @@
 
 #include "perigee/error.h"
 #include "perigee/widgets/plotstyle.h"
+#include "reasontext.h"
 
 #include <qcustomplot.h>
 
@@ -354,8 +355,8 @@ void CoppsPanel::rebuild()
                                                    : QStringLiteral("–"));
         m_integratedLabel->setText(m_integrated.completed
                                        ? tr("%1 s, Δv %2").arg(number(m_integrated.burnTime, 3), quantity(m_integrated.deltaV, u, Quantity::Speed, 2))
-                                       : tr("no burn: %1").arg(QString::fromStdString(m_integrated.reason)));
-        m_usableLabel->setText(m_estimate.usable ? tr("yes") : tr("no: %1").arg(QString::fromStdString(m_estimate.reason)));
+                                       : tr("no burn: %1").arg(reasonText(m_integrated.reason, u)));
+        m_usableLabel->setText(m_estimate.usable ? tr("yes") : tr("no: %1").arg(reasonText(m_estimate.reason, u)));
     }
     m_usableLabel->setStyleSheet(m_inputError.isEmpty() && m_estimate.usable ? QString() : QStringLiteral("color: #8a1c12;"));
 

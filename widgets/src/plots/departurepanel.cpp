@@ -4,6 +4,7 @@
 #include "perigee/error.h"
 #include "perigee/gravity.h"
 #include "perigee/widgets/plotstyle.h"
+#include "reasontext.h"
 
 #include <qcustomplot.h>
 
@@ -305,14 +306,14 @@ QString DeparturePanel::statusText() const
                                                      ? tr("the design engine's burns")
                                                      : tr("Singleton's schedule"))};
     if (!m_aim.ok() && m_aim.solutions.empty()) {
-        lines << QString::fromStdString(m_aim.reason);
+        lines << reasonText(m_aim.reason, m_units);
         if (m_aim.status == Status::OutOfRange)
             lines << tr("Least inclination: %1°").arg(m_aim.leastInclination / kDegree, 0, 'f', 3);
         return lines.join(QLatin1Char('\n'));
     }
     for (const AimedDeparture& s : m_aim.solutions) {
         if (!s.ok()) {
-            lines << tr("%1: %2").arg(branchName(s.branch), QString::fromStdString(s.reason));
+            lines << tr("%1: %2").arg(branchName(s.branch), reasonText(s.reason, m_units));
             continue;
         }
         lines << tr("%1: RAAN %2°, ignition u %3° (no J2: %4°, %5°; miss if J2 ignored %6°), T %7 h")
@@ -325,7 +326,7 @@ QString DeparturePanel::statusText() const
                      .arg(s.flight.totalTime / constants::hour, 0, 'f', 2);
     }
     if (!m_aim.reason.empty())
-        lines << QString::fromStdString(m_aim.reason);
+        lines << reasonText(m_aim.reason, m_units);
     return lines.join(QLatin1Char('\n'));
 }
 

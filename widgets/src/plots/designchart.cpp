@@ -4,6 +4,7 @@
 #include "perigee/limits.h"
 #include "perigee/widgets/orbitview.h"
 #include "perigee/widgets/plotstyle.h"
+#include "reasontext.h"
 
 #include <qcustomplot.h>
 
@@ -426,9 +427,9 @@ QString DesignChart::statusText() const
                 text += QStringLiteral(" (") + compare.join(QStringLiteral(", ")) + QLatin1Char(')');
             lines << text + QLatin1Char('.');
             if (!d.ok())
-                lines << QString::fromStdString(d.reason);
+                lines << reasonText(d.reason, u);
         } else {
-            lines << tr("N = %1 %2: %3").arg(n).arg(statusWord(d.status), QString::fromStdString(d.reason));
+            lines << tr("N = %1 %2: %3").arg(n).arg(statusWord(d.status), reasonText(d.reason, u));
         }
     } else if (isCurrent()) {
         lines << tr("N = %1: not designed yet.").arg(n);

@@ -1,0 +1,14 @@
+#pragma once
+
+#include "perigee/reason.h"
+#include "perigee/units.h"
+
+#include <QString>
+
+namespace perigee::io {
+
+// A core reason as the CLI and every report print it: amounts in `units`, settings named by
+// their CLI options ("--max-evaluations").
+QString reasonText(const Reason& reason, UnitSystem units);
+
+} // namespace perigee::io

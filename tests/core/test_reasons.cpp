@@ -1,0 +1,74 @@
+// Reasons carry their amounts in SI and are rendered in the unit system asked for: one system's
+// unit only, never both. Expected texts come from the exact foot (0.3048 m, International
+// Yard and Pound Agreement 1959) and the statute mile (1609.344 m), and from Singleton's
+// 5000 ft/s target (Table 3.1), not from the code under test.
+
+#include "perigee/problem.h"
+#include "perigee/reason.h"
+#include "perigee/solver.h"
+
+#include <QtTest>
+
+#include <string>
+
+using namespace perigee;
+
+namespace {
+const double foot = 0.3048;
+const double mile = 1609.344;
+
+bool has(const std::string& text, const char* part) { return text.find(part) != std::string::npos; }
+} // namespace
+
+class TestReasons : public QObject {
+    Q_OBJECT
+private slots:
+    // 5000 ft/s = 1524 m/s exactly; 100 mi = 160.9344 km exactly.
+    void amountsInEitherSystem()
+    {
+        const Reason r = "V_inf = " + Reason(decimals(5000.0 * foot, Quantity::Speed, 1)) + ", floor at " +
+                         significant(100.0 * mile, Quantity::Distance, 7);
+        QCOMPARE(r.text(UnitSystem::SI), std::string("V_inf = 1524.0 m/s, floor at 160.9344 km"));
+        QCOMPARE(r.text(UnitSystem::Thesis), std::string("V_inf = 5000.0 ft/s, floor at 100 mi"));
+        // A range's lower end is bare: the unit is said once.
+        const Reason range = "from " + Reason(bare(decimals(0.0, Quantity::Speed, 1))) + " to " +
+                             decimals(3048.0, Quantity::Speed, 1);
+        QCOMPARE(range.text(UnitSystem::Thesis), std::string("from 0.0 to 10000.0 ft/s"));
+    }
+
+    // A reason quoting another keeps the other's amounts (and settings), so the composite is
+    // still rendered in one system.
+    void compositionKeepsAmounts()
+    {
+        const Reason inner = "burn 2 lost " + Reason(decimals(30.48, Quantity::Speed, 2)) + " (" + Setting::MaxEvaluations + ")";
+        Reason outer = "the flight failed: " + inner;
+        outer += "; see " + Reason(Setting::SteeringOrder);
+        auto names = [](Setting s) { return s == Setting::MaxEvaluations ? std::string("--budget") : std::string("--order"); };
+        QCOMPARE(outer.text(UnitSystem::Thesis, names), std::string("the flight failed: burn 2 lost 100.00 ft/s (--budget); see --order"));
+        QCOMPARE(outer.text(UnitSystem::SI, names), std::string("the flight failed: burn 2 lost 30.48 m/s (--budget); see --order"));
+        QCOMPARE(outer.text(UnitSystem::SI), std::string("the flight failed: burn 2 lost 30.48 m/s (maxFunctionEvaluations); see steeringOrder"));
+        QVERIFY(Reason(std::string()).empty());
+        QVERIFY(!inner.empty());
+        // Built piece by piece or at once, the same reason.
+        QCOMPARE(Reason("a") + "b" + "c", Reason("abc"));
+    }
+
+    // Core's own reason: no 5-burn schedule with lambda = -6200 ft reaches 5000 ft/s
+    // (test_solver_properties shows the family's reach falls below it). -6200 ft = -1889.76 m.
+    void scheduleReasonInTheUnitsAsked()
+    {
+        const ScheduleResult r = solveForVinf(appendixBProblem(), 5000.0 * foot, 5, -6200.0 * foot);
+        QCOMPARE(r.status, Status::OutOfRange);
+        const std::string si = r.reason.text(UnitSystem::SI);
+        const std::string thesis = r.reason.text(UnitSystem::Thesis);
+        QVERIFY2(has(si, "lambda = -1889.76 m reaches V_inf = 1524.0 m/s"), si.c_str());
+        QVERIFY2(has(si, "m/s") && !has(si, "ft"), si.c_str());
+        QVERIFY2(has(thesis, "lambda = -6200 ft reaches V_inf = 5000.0 ft/s"), thesis.c_str());
+        QVERIFY2(has(thesis, "ft/s") && !has(thesis, "m/s"), thesis.c_str());
+        // The family's reach is quoted in the same unit: its upper end is below the target.
+        QVERIFY2(has(thesis, "V_inf from ") && has(thesis, " ft/s; "), thesis.c_str());
+    }
+};
+
+QTEST_GUILESS_MAIN(TestReasons)
+#include "test_reasons.moc"
