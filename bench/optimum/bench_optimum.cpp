@@ -49,12 +49,12 @@ void BenchOptimum::fromSchedule()
     const double vinf = vinfFps * ft;
     const auto ts = transferTimeOf(transferTimeH);
     const ScheduleResult rec = ts ? solveForTransferTime(p, vinf, burns, *ts) : solveForVinf(p, vinf, burns);
-    QVERIFY2(rec.schedule.has_value(), rec.reason.c_str());
+    QVERIFY2(rec.schedule.has_value(), rec.reason.text().c_str());
     OptimumReport r;
     QBENCHMARK {
         r = solveOptimumFrom(p, vinf, *rec.schedule, ts);
     }
-    QVERIFY2(r.trueOptimum.status == Status::Ok, r.trueOptimum.reason.c_str());
+    QVERIFY2(r.trueOptimum.status == Status::Ok, r.trueOptimum.reason.text().c_str());
 }
 
 void BenchOptimum::fullSolve_data() { addCases(); }
@@ -71,7 +71,7 @@ void BenchOptimum::fullSolve()
     QBENCHMARK {
         r = solveOptimum(p, vinf, burns, ts);
     }
-    QVERIFY2(r.trueOptimum.status == Status::Ok, r.trueOptimum.reason.c_str());
+    QVERIFY2(r.trueOptimum.status == Status::Ok, r.trueOptimum.reason.text().c_str());
 }
 
 QTEST_APPLESS_MAIN(BenchOptimum)
