@@ -4,6 +4,7 @@
 // every report (report.cpp and the *_report.cpp files) renders with, so that the
 // CLI and the GUI's exports print numbers, nulls and quoting one way.
 
+#include "perigee/reason.h"
 #include "perigee/units.h"
 
 #include <QByteArray>
@@ -66,11 +67,21 @@ inline QString sig(double value, int digits)
 
 inline QString yesNo(bool value) { return value ? QStringLiteral("yes") : QStringLiteral("no"); }
 
-// The one place a core result's reason becomes report text, in the report's units.
-inline QString reasonText(const std::string& reason, UnitSystem units)
+// A setting as the CLI spells it (its option; app/cli/cli.cpp declares them).
+inline std::string cliSettingName(Setting setting)
 {
-    Q_UNUSED(units);
-    return QString::fromStdString(reason);
+    switch (setting) {
+    case Setting::MaxEvaluations: return "--max-evaluations";
+    case Setting::SteeringOrder: return "--steering-order";
+    case Setting::DesignSchedule: return "--schedule design";
+    }
+    return settingFieldName(setting);
+}
+
+// Every reason a report prints: its amounts in the report's units, its settings as CLI options.
+inline QString reasonText(const Reason& reason, UnitSystem units)
+{
+    return QString::fromStdString(reason.text(units, cliSettingName));
 }
 
 

@@ -226,7 +226,7 @@ QString scheduleSolutionsTable(const ScheduleResult& result, UnitSystem units)
         table.addRow({fixed(d.speed(candidate.firstImpulse), 2), fixed(d.speed(candidate.schedule.gravityLoss), 3),
                       fixed(d.hours(candidate.schedule.transferTime), 3), fixed(d.lambda(candidate.schedule.lambda), 1),
                       format::yesNo(candidate.schedule.shortBurnOk), candidate.chosen ? QStringLiteral("*") : QString(),
-                      QString::fromStdString(candidate.note)});
+                      format::reasonText(candidate.note, units)});
     table.setLeftAligned(6);
     return QStringLiteral("\n%1 solutions share this request:\n").arg(result.candidates.size()) + table.render();
 }
