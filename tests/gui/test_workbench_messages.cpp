@@ -67,27 +67,25 @@ private slots:
         QCOMPARE(icon, QMessageBox::Warning);
     }
 
-    void withoutMessageBoxesItGoesToTheStatusBarAndTheLog()
+    void otherwiseItGoesToTheStatusBarAndTheLog_data()
     {
-        auto w = windowWithoutSchedule(false, true);
+        QTest::addColumn<bool>("messageBoxes");
+        QTest::addColumn<bool>("shown");
+        QTest::newRow("message boxes off") << false << true;
+        QTest::newRow("window hidden") << true << false;
+    }
+
+    void otherwiseItGoesToTheStatusBarAndTheLog()
+    {
+        QFETCH(bool, messageBoxes);
+        QFETCH(bool, shown);
+        auto w = windowWithoutSchedule(messageBoxes, shown);
         QString text;
         QMessageBox::Icon icon = QMessageBox::NoIcon;
         closeNextBox(&text, &icon);
         QTest::ignoreMessage(QtWarningMsg, QRegularExpression(QStringLiteral("^perigee: Nothing to copy")));
         w->copySchedule();
         QVERIFY(text.isEmpty()); // no box opened
-        QVERIFY(w->statusBar()->currentMessage().startsWith(nothingToCopy));
-    }
-
-    void aHiddenWindowKeepsItInTheStatusBar()
-    {
-        auto w = windowWithoutSchedule(true, false);
-        QString text;
-        QMessageBox::Icon icon = QMessageBox::NoIcon;
-        closeNextBox(&text, &icon);
-        QTest::ignoreMessage(QtWarningMsg, QRegularExpression(QStringLiteral("^perigee: Nothing to copy")));
-        w->copySchedule();
-        QVERIFY(text.isEmpty());
         QVERIFY(w->statusBar()->currentMessage().startsWith(nothingToCopy));
     }
 };
