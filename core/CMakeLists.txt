@@ -12,6 +12,7 @@ add_library(perigee_core
   src/solver.cpp
   src/tradeoff.cpp
   src/optimum.cpp
+  src/kepler.cpp
   src/propagation.cpp
   src/copps.cpp
   src/design.cpp

@@ -109,19 +109,20 @@ CoppsEstimate estimateFromScalars(double speed, const Coefficients& k, double ta
 using SpeedState = std::array<double, 1>;
 
 // Copps eq. (4) with a constant-thrust engine: v_g' = K' v_g - sqrt(a_T^2 - K''^2 v_g^2),
-// a_T(t) = a_T0 / (1 - t/tau). Flags a negative radicand (the steering law fails).
+// a_T(t) = a_T0 / (1 - t/tau). A negative radicand (the steering law fails) is clamped here;
+// the caller watches radicand() to flag it.
 struct CoppsDynamics {
     Coefficients k;
     double tau = 0.0;
     double accel = 0.0;
-    bool* infeasible = nullptr;
-    void operator()(const SpeedState& x, SpeedState& dxdt, double t) const
+    double radicand(const SpeedState& x, double t) const
     {
         const double a = accel / (1.0 - t / tau);
-        const double radicand = a * a - k.kSecondSquared * x[0] * x[0];
-        if (radicand < 0.0 && infeasible)
-            *infeasible = true;
-        dxdt[0] = k.kPrime * x[0] - std::sqrt(std::max(0.0, radicand));
+        return a * a - k.kSecondSquared * x[0] * x[0];
+    }
+    void operator()(const SpeedState& x, SpeedState& dxdt, double t) const
+    {
+        dxdt[0] = k.kPrime * x[0] - std::sqrt(std::max(0.0, radicand(x, t)));
     }
 };
 
@@ -139,7 +140,12 @@ CoppsRun runCopps(const CoppsInput& in, const std::vector<double>& sampleTimes)
     const double speed0 = in.velocityToBeGained.norm();
     const double tau = in.massTimeConstant;
     bool infeasible = false;
-    const CoppsDynamics rhs{k, tau, in.thrustAcceleration, &infeasible};
+    const CoppsDynamics dynamics{k, tau, in.thrustAcceleration};
+    auto rhs = [&](const SpeedState& x, SpeedState& dxdt, double t) {
+        if (dynamics.radicand(x, t) < 0.0)
+            infeasible = true;
+        dynamics(x, dxdt, t);
+    };
     auto stepper = odeint::make_dense_output(1e-12 * speed0, 1e-12, odeint::runge_kutta_dopri5<SpeedState>());
     const double guess = std::min(speed0 / in.thrustAcceleration, 0.5 * tau);
     stepper.initialize(SpeedState{speed0}, 0.0, guess / 50.0);

@@ -4,6 +4,10 @@
 #include "perigee/error.h"
 #include "perigee/solver.h"
 
+#include "flight.h"
+#include "integrate.h"
+#include "kepler.h"
+
 #include <Eigen/Geometry>
 #include <boost/math/tools/roots.hpp>
 #include <boost/numeric/odeint/integrate/integrate_adaptive.hpp>
@@ -50,45 +54,16 @@ std::string degrees(double radians, int precision = 4)
     return os.str();
 }
 
+using flight::positionOf;
+using flight::powered;
+using flight::velocityOf;
+
 CoastState coastOf(const PoweredState& x) { return {x[0], x[1], x[2], x[3], x[4], x[5]}; }
-Vector3d positionOf(const PoweredState& x) { return {x[0], x[1], x[2]}; }
-Vector3d velocityOf(const PoweredState& x) { return {x[3], x[4], x[5]}; }
 Vector3d positionOf(const CoastState& x) { return {x[0], x[1], x[2]}; }
 Vector3d velocityOf(const CoastState& x) { return {x[3], x[4], x[5]}; }
-PoweredState powered(const Vector3d& r, const Vector3d& v, double mass)
-{
-    return {r.x(), r.y(), r.z(), v.x(), v.y(), v.z(), mass};
-}
 
-// Osculating two-body conic (mu = 1): energy, angular momentum, eccentricity vector, r_p.
-struct Conic {
-    double energy = 0.0;
-    Vector3d angularMomentum;
-    Vector3d eccentricity;
-    double perigeeRadius = 0.0;
-};
-
-Conic conicOf(const Vector3d& r, const Vector3d& v)
-{
-    Conic c;
-    c.energy = 0.5 * v.squaredNorm() - 1.0 / r.norm();
-    c.angularMomentum = r.cross(v);
-    c.eccentricity = v.cross(c.angularMomentum) - r.normalized();
-    c.perigeeRadius = c.angularMomentum.squaredNorm() / (1.0 + c.eccentricity.norm()); // p/(1+e)
-    return c;
-}
-
-// Kepler time to the next perigee at least half a period away (mu = 1), as verifySchedule:
-// e sin E0 = r.v / sqrt(a), e cos E0 = 1 - r/a, M0 = E0 - e sin E0 in (-pi, pi].
-double timeToNextPerigee(const Vector3d& r, const Vector3d& v)
-{
-    const double a = -1.0 / (2.0 * (0.5 * v.squaredNorm() - 1.0 / r.norm()));
-    const double n = std::sqrt(1.0 / (a * a * a));
-    const double eSinE = r.dot(v) / std::sqrt(a);
-    const double eCosE = 1.0 - r.norm() / a;
-    const double meanAnomaly = std::atan2(eSinE, eCosE) - eSinE;
-    return (twoPi - meanAnomaly) / n;
-}
+// The osculating two-body conic in scaled units (mu = 1).
+kepler::Osculating conicOf(const Vector3d& r, const Vector3d& v) { return kepler::osculate(1.0, r, v); }
 
 using DenseStepper = odeint::result_of::make_dense_output<odeint::runge_kutta_dopri5<CoastState>>::type;
 
@@ -97,7 +72,7 @@ using DenseStepper = odeint::result_of::make_dense_output<odeint::runge_kutta_do
 // earlier time, re-integrated from the last step boundary before it.
 class ZonalArc {
 public:
-    ZonalArc(const ZonalCoast& rhs, double tolerance, long* evaluations, long maxEvaluations, double t0, const CoastState& x0)
+    ZonalArc(const ZonalCoast& rhs, double tolerance, long& evaluations, long maxEvaluations, double t0, const CoastState& x0)
         : m_rhs(rhs), m_tolerance(tolerance), m_evaluations(evaluations), m_maxEvaluations(maxEvaluations)
     {
         m_checkpoints.emplace_back(t0, x0);
@@ -108,34 +83,25 @@ public:
     {
         auto stepper = odeint::make_dense_output(m_tolerance, m_tolerance, odeint::runge_kutta_dopri5<CoastState>());
         stepper.initialize(m_checkpoints.front().second, m_checkpoints.front().first, periodGuess / 200.0);
-        bool pastApoapsis = false;
         const double limit = m_checkpoints.front().first + 3.0 * periodGuess;
+        const auto system = detail::counted(m_rhs, m_evaluations);
         auto radialSpeed = [](const CoastState& x) { return positionOf(x).dot(velocityOf(x)); };
-        double previous = radialSpeed(m_checkpoints.front().second);
-        CoastState probe{};
-        while (*m_evaluations <= m_maxEvaluations) {
-            const auto [tOld, tNew] = stepper.do_step(m_rhs);
-            const double now = radialSpeed(stepper.current_state());
-            if (!pastApoapsis && previous > 0.0 && now <= 0.0)
-                pastApoapsis = true;
-            else if (pastApoapsis && previous < 0.0 && now >= 0.0) {
-                auto g = [&](double t) {
-                    stepper.calc_state(t, probe);
-                    return radialSpeed(probe);
-                };
-                std::uintmax_t iterations = 80;
-                const auto bracket = boost::math::tools::toms748_solve(g, tOld, tNew, previous, now,
-                                                                       boost::math::tools::eps_tolerance<double>(50), iterations);
-                m_perigeeTime = 0.5 * (bracket.first + bracket.second);
-                stepper.calc_state(m_perigeeTime, m_perigeeState);
-                return true;
-            }
-            m_checkpoints.emplace_back(tNew, stepper.current_state());
-            previous = now;
-            if (tNew > limit)
-                return false;
-        }
-        return false;
+        auto inward = [&](const CoastState& x) { return -radialSpeed(x); };
+        auto checkpoint = [&](double, double, auto& dense) { m_checkpoints.emplace_back(dense.current_time(), dense.current_state()); };
+        auto overBudget = [&] { return m_evaluations > m_maxEvaluations; };
+        // Past the apoapsis (r.v from + to -), then to the perigee (r.v from - to +).
+        const auto apoapsis = detail::integrateUntilEvent<CoastState, detail::Crossing::FromBelowAtStep>(
+            stepper, system, limit, inward, checkpoint, overBudget);
+        if (apoapsis.stop != detail::Stop::Event || stepper.current_time() > limit)
+            return false;
+        const auto perigee = detail::integrateUntilEvent<CoastState, detail::Crossing::FromBelow>(
+            stepper, system, limit, radialSpeed, checkpoint, overBudget);
+        if (perigee.stop != detail::Stop::Event)
+            return false;
+        m_checkpoints.pop_back(); // the step past the perigee: stateAt re-integrates from before it
+        m_perigeeTime = perigee.time;
+        stepper.calc_state(m_perigeeTime, m_perigeeState);
+        return true;
     }
 
     double perigeeTime() const { return m_perigeeTime; }
@@ -149,99 +115,44 @@ public:
         CoastState x = xc;
         if (t > tc)
             odeint::integrate_adaptive(odeint::make_controlled(m_tolerance, m_tolerance, odeint::runge_kutta_dopri5<CoastState>()),
-                                       m_rhs, x, tc, t, (t - tc) / 4.0);
+                                       detail::counted(m_rhs, m_evaluations), x, tc, t, (t - tc) / 4.0);
         return x;
     }
 
 private:
     ZonalCoast m_rhs;
     double m_tolerance;
-    long* m_evaluations;
+    long& m_evaluations;
     long m_maxEvaluations;
     std::vector<std::pair<double, CoastState>> m_checkpoints;
     double m_perigeeTime = 0.0;
     CoastState m_perigeeState{};
 };
 
-// One integrated burn in scaled variables; the last ends at the target J2 energy. The burn
-// is integrated in its own time from 0 (the right-hand side's steering times are referred to
-// its ignition): late in a long flight the absolute time's rounding would otherwise limit
-// where the energy event can be put, and with a thrust of many times the local gravity that
-// is a visible miss of the target energy.
-struct BurnRun {
-    bool ok = false;
-    bool overBudget = false;
-    std::string reason;
-    double duration = 0.0;
-    PoweredState end{};
-    PoweredState centroid{};
-};
-
-BurnRun runBurn(const PoweredZonal& rhs, double tolerance, long maxEvaluations, const PoweredState& start, double duration,
-                bool toTargetEnergy, double targetEnergy)
+// One integrated burn in scaled variables (flight::integrateBurn); the last ends at the
+// target J2 energy.
+flight::BurnRun runBurn(const PoweredZonal& rhs, flight::Integration& integration, const PoweredState& start, double duration,
+                        bool toTargetEnergy, double targetEnergy)
 {
-    BurnRun out;
-    auto stepper = odeint::make_dense_output(tolerance, tolerance, odeint::runge_kutta_dopri5<PoweredState>());
-    const double burnout = start[6] * rhs.exhaustVelocity / rhs.initialAcceleration;
-    const double limit = toTargetEnergy ? std::min(4.0 * duration, 0.999 * burnout) : duration;
-    stepper.initialize(start, 0.0, std::min(0.05, duration / 8.0));
-    const double tc = rhs.steering.centroidTime;
-    bool haveCentroid = false;
+    flight::BurnRun out;
     auto energyAt = [&](const PoweredState& x) { return rhs.field.energy(positionOf(x), velocityOf(x)); };
-    double previousGap = energyAt(start) - targetEnergy;
-    if (toTargetEnergy && !(previousGap < 0.0)) {
+    if (toTargetEnergy && !(energyAt(start) - targetEnergy < 0.0)) {
         // The parking circle and every coast start bound (checked), and a coast conserves the
         // J2 energy: only an integration error this large gets here.
         out.reason = "the orbit is already at or above the target energy at ignition (the coast's integrated energy "
                      "drifted; a tighter integrator tolerance may help)";
         return out;
     }
-    PoweredState probe{};
-    while (true) {
-        if (*rhs.evaluations > maxEvaluations) {
-            out.overBudget = true;
-            out.reason = "the integration used its budget of " + std::to_string(maxEvaluations) +
-                         " right-hand-side evaluations (maxFunctionEvaluations)";
-            return out;
-        }
-        const auto [tOld, tNew] = stepper.do_step(rhs);
-        double endTime = -1.0;
-        if (!toTargetEnergy) {
-            if (tNew >= limit)
-                endTime = limit;
-        } else {
-            const double gap = energyAt(stepper.current_state()) - targetEnergy;
-            if (gap >= 0.0) {
-                auto g = [&](double t) {
-                    stepper.calc_state(t, probe);
-                    return energyAt(probe) - targetEnergy;
-                };
-                std::uintmax_t iterations = 60;
-                const auto bracket = boost::math::tools::toms748_solve(g, tOld, tNew, previousGap, gap,
-                                                                       boost::math::tools::eps_tolerance<double>(50), iterations);
-                endTime = 0.5 * (bracket.first + bracket.second);
-            } else if (tNew >= limit) {
-                out.reason = "the target energy was not reached before the propellant ran out";
-                return out;
-            }
-            previousGap = gap;
-        }
-        const double upTo = endTime >= 0.0 ? endTime : tNew;
-        if (!haveCentroid && tc <= upTo) {
-            stepper.calc_state(std::max(tc, tOld), out.centroid);
-            haveCentroid = true;
-        }
-        if (endTime >= 0.0) {
-            stepper.calc_state(endTime, out.end);
-            out.duration = endTime;
-            break;
-        }
-    }
-    if (!haveCentroid) {
-        out.reason = "the burn ended before its planned centroid";
-        return out;
-    }
-    out.ok = true;
+    flight::BurnSpec spec;
+    spec.start = start;
+    spec.duration = duration;
+    spec.toTargetEnergy = toTargetEnergy;
+    spec.targetEnergy = targetEnergy;
+    spec.centroidTime = rhs.steering.centroidTime;
+    out = flight::integrateBurn(rhs, integration, spec, energyAt);
+    if (out.overBudget)
+        out.reason = "the integration used its budget of " + std::to_string(integration.maxEvaluations) +
+                     " right-hand-side evaluations (maxFunctionEvaluations)";
     return out;
 }
 
@@ -295,10 +206,9 @@ std::vector<Eigen::Vector2d> planeTrack(double inclination, double raan, int cou
 Vector3d asymptoteDirection(double mu, const OrbitState& state)
 {
     requireAbove("mu", mu, 0.0, std::numeric_limits<double>::max(), "m^3/s^2");
-    const Vector3d& r = state.position;
-    const Vector3d& v = state.velocity;
-    const Vector3d h = r.cross(v);
-    const Vector3d e = v.cross(h) / mu - r.normalized();
+    const kepler::Osculating conic = kepler::osculate(mu, state.position, state.velocity);
+    const Vector3d& h = conic.angularMomentum;
+    const Vector3d& e = conic.eccentricity;
     const double ecc = e.norm();
     if (!(ecc > 1.0) || !(h.norm() > 0.0))
         throw Error("asymptoteDirection: the orbit must be a hyperbola (e > 1)");
@@ -436,22 +346,16 @@ DepartureFlight flyChecked(const EscapeProblem& problem, const FlightPlan& plan,
     const ZonalField field{1.0, options.j2, options.j2ReferenceRadius / lengthUnit};
     const bool j2 = field.hasJ2();
     const double tol = options.relativeTolerance;
-    long evaluations = 0;
-    const ZonalCoast coastRhs{field, &evaluations};
+    flight::Integration integration{tol, tol, options.maxFunctionEvaluations};
+    long& evaluations = integration.evaluations;
+    const ZonalCoast coastRhs{field};
     const double primer = primerRate(problem, plan.vinf) * timeUnit;
     const double targetEnergy = 0.5 * std::pow(plan.vinf / speedUnit, 2);
-    // As verifySchedule: placement settles when the reference horizontal turns by less than
-    // this (rad) and the last burn's duration changes by less (scaled time).
-    const double placementTolerance = 1e-5;
-    const int maxPlacements = 12;
     auto stop = [&](Status status, std::string reason) {
         flight.status = status;
         flight.reason = std::move(reason);
         flight.functionEvaluations = evaluations;
         return flight;
-    };
-    auto costToGo = [targetEnergy](double energy, double perigee) {
-        return std::sqrt(2.0 * (targetEnergy + 1.0 / perigee)) - std::sqrt(std::max(0.0, 2.0 * (energy + 1.0 / perigee)));
     };
 
     PoweredState previous = powered(parking.position / lengthUnit, parking.velocity / speedUnit, 1.0);
@@ -473,7 +377,7 @@ DepartureFlight flyChecked(const EscapeProblem& problem, const FlightPlan& plan,
         const double startAcceleration = a0 / startMass;
         const Vector3d rPrev = positionOf(previous);
         const Vector3d vPrev = velocityOf(previous);
-        const Conic before = conicOf(rPrev, vPrev);
+        const kepler::Osculating before = conicOf(rPrev, vPrev);
         const double energyBefore = field.energy(rPrev, vPrev);
         if (k > 0 && !(energyBefore < 0.0 && before.energy < 0.0))
             return stop(Status::NoSolution, "the orbit escaped after burn " + std::to_string(k) + " of " + std::to_string(count));
@@ -487,8 +391,9 @@ DepartureFlight flyChecked(const EscapeProblem& problem, const FlightPlan& plan,
             duration = scheduled.burnTime / timeUnit;
             if (last && k > 0) {
                 // First guess: the impulse still owed plus the schedule's Robbins loss for the burn.
-                const double owed = costToGo(before.energy, before.perigeeRadius) + scheduled.gravityLoss / speedUnit;
-                duration = exhaust / startAcceleration * -std::expm1(-owed / exhaust);
+                const double owed =
+                    flight::costToGo(targetEnergy, before.energy, before.perigeeRadius) + scheduled.gravityLoss / speedUnit;
+                duration = flight::burnTimeFor(owed, exhaust, startAcceleration);
             }
         }
         if (!(duration * startAcceleration / exhaust < 1.0))
@@ -503,10 +408,10 @@ DepartureFlight flyChecked(const EscapeProblem& problem, const FlightPlan& plan,
             const double offset = thrustCentroidOffset(duration, startAcceleration, exhaust);
             radial = std::cos(offset) * rPrev + std::sin(offset) * vPrev;
         } else if (!j2) {
-            perigeeTime = previousTime + timeToNextPerigee(rPrev, vPrev);
+            perigeeTime = previousTime + kepler::timeToNextPerigee(1.0, rPrev, vPrev);
             radial = keplerPropagate(1.0, {rPrev, vPrev}, perigeeTime - previousTime).position;
         } else {
-            arc.emplace(coastRhs, tol, &evaluations, options.maxFunctionEvaluations, previousTime, coastOf(previous));
+            arc.emplace(coastRhs, tol, evaluations, options.maxFunctionEvaluations, previousTime, coastOf(previous));
             const double period = twoPi * std::pow(-0.5 / before.energy, 1.5);
             if (!arc->findPerigee(period))
                 return stop(evaluations > options.maxFunctionEvaluations ? Status::NotConverged : Status::NoSolution,
@@ -529,9 +434,9 @@ DepartureFlight flyChecked(const EscapeProblem& problem, const FlightPlan& plan,
             return powered(positionOf(s), velocityOf(s), startMass);
         };
 
-        PoweredZonal rhs{field, a0, exhaust, {}, &evaluations};
+        PoweredZonal rhs{field, a0, exhaust, {}};
         PitchProgramme pitch;
-        BurnRun run;
+        flight::BurnRun run;
         double startTime = 0.0;
         double centroidTime = 0.0;
         if (designed) {
@@ -543,52 +448,36 @@ DepartureFlight flyChecked(const EscapeProblem& problem, const FlightPlan& plan,
             pitch = {designed->control.pitch, 0.0, designed->control.pitchTimeScale / timeUnit};
             rhs.pitch = &pitch;
             rhs.steering.centroidTime = 0.0;
-            run = runBurn(rhs, tol, options.maxFunctionEvaluations, coastTo(startTime), duration, last, targetEnergy);
+            run = runBurn(rhs, integration, coastTo(startTime), duration, last, targetEnergy);
             if (!run.ok)
                 return stop(run.overBudget ? Status::NotConverged : Status::NoSolution,
                             "burn " + std::to_string(k + 1) + ": " + run.reason);
             centroidTime = startTime + thrustCentroidOffset(run.duration, startAcceleration, exhaust);
         } else {
-            centroidTime = perigeeTime;
-            bool converged = false;
-            int placements = 0;
-            while (placements < maxPlacements) {
-                ++placements;
-                const double offset = thrustCentroidOffset(duration, startAcceleration, exhaust);
-                startTime = k == 0 ? 0.0 : centroidTime - offset;
-                if (k == 0)
-                    centroidTime = offset;
-                if (k > 0 && !(startTime > previousTime))
-                    return stop(Status::NoSolution,
-                                "burn " + std::to_string(k + 1) + " would start before burn " + std::to_string(k) + " ends");
-                rhs.steering = ThrustSteering{options.steering, horizontal, radial, centroidTime - startTime, primer};
-                run = runBurn(rhs, tol, options.maxFunctionEvaluations, coastTo(startTime), duration, last, targetEnergy);
-                if (!run.ok)
-                    return stop(run.overBudget ? Status::NotConverged : Status::NoSolution,
-                                "burn " + std::to_string(k + 1) + ": " + run.reason);
-                const Vector3d rc = positionOf(run.centroid);
-                const Vector3d vc = velocityOf(run.centroid);
-                const Vector3d measuredRadial = rc.normalized();
-                const Vector3d measuredHorizontal = rc.cross(vc).normalized().cross(measuredRadial);
-                const double turn = std::atan2(horizontal.cross(measuredHorizontal).norm(), horizontal.dot(measuredHorizontal));
-                const bool durationSettled = !last || std::abs(run.duration - duration) < placementTolerance;
-                radial = measuredRadial;
-                horizontal = measuredHorizontal;
-                duration = run.duration;
-                if (turn < placementTolerance && durationSettled) {
-                    converged = true;
-                    break;
-                }
-            }
-            if (!converged)
-                return stop(Status::NotConverged, "burn " + std::to_string(k + 1) + ": the centroid did not settle at perigee in " +
-                                                      std::to_string(maxPlacements) + " placements");
+            flight::Placement placement;
+            placement.centroidTime = perigeeTime;
+            placement.duration = duration;
+            placement.radial = radial;
+            placement.horizontal = horizontal;
+            auto fly = [&](const flight::Placement& p) {
+                rhs.steering = ThrustSteering{options.steering, p.horizontal, p.radial, p.centroidTime - p.startTime, primer};
+                return runBurn(rhs, integration, coastTo(p.startTime), p.duration, last, targetEnergy);
+            };
+            // The centroid stays on the perigee passage of the coast before.
+            auto stays = [](const flight::Placement&) { return 0.0; };
+            const flight::Outcome placed =
+                flight::placeBurn(k, last, previousTime, startAcceleration, exhaust, placement, fly, stays);
+            if (!placed.ok())
+                return stop(placed.status, placed.reason);
+            centroidTime = placement.centroidTime;
+            startTime = placement.startTime;
+            run = std::move(placement.run);
         }
         const double endTime = startTime + run.duration;
 
         const Vector3d rEnd = positionOf(run.end);
         const Vector3d vEnd = velocityOf(run.end);
-        const Conic after = conicOf(rEnd, vEnd);
+        const kepler::Osculating after = conicOf(rEnd, vEnd);
         DepartureBurn b;
         b.index = k + 1;
         b.startTime = startTime * timeUnit;
@@ -649,7 +538,7 @@ DepartureFlight flyChecked(const EscapeProblem& problem, const FlightPlan& plan,
             if (evaluations > options.maxFunctionEvaluations)
                 return stop(Status::NotConverged, "the departure coast used the evaluation budget before reaching " +
                                                       std::to_string(options.asymptoteRadius) + " parking radii");
-            if (stepper.try_step(coastRhs, x, t, dt) == odeint::fail)
+            if (stepper.try_step(detail::counted(coastRhs, evaluations), x, t, dt) == odeint::fail)
                 continue;
         }
         far = {positionOf(x), velocityOf(x)};
@@ -967,7 +856,7 @@ LoiterRates loiterRatesChecked(const EscapeProblem& problem, double inclination,
     // Scaled: R, sqrt(R^3/mu).
     const ZonalField field{1.0, options.j2, options.j2ReferenceRadius / problem.parkingRadius};
     long evaluations = 0;
-    const ZonalCoast rhs{field, &evaluations};
+    const ZonalCoast rhs{field};
     const OrbitState s0 = parkingState(problem, {inclination, equatorial ? 0.0 : epoch.raan, epoch.argumentOfLatitude});
     const Vector3d r0 = s0.position / problem.parkingRadius;
     const Vector3d v0 = s0.velocity / problem.circularSpeed();
@@ -978,34 +867,29 @@ LoiterRates loiterRatesChecked(const EscapeProblem& problem, double inclination,
     auto stepper = odeint::make_dense_output(options.relativeTolerance, options.relativeTolerance,
                                              odeint::runge_kutta_dopri5<CoastState>());
     stepper.initialize(x0, 0.0, 0.01);
-    double previous = crossing(x0);
+    const auto system = detail::counted(rhs, evaluations);
+    auto stopped = [&] { return !(evaluations < options.maxFunctionEvaluations && stepper.current_time() < 6.0 * twoPi); };
+    auto nothing = [](double, double, auto&) {};
     CoastState probe{};
     std::vector<std::pair<double, double>> passages; // time (scaled), RAAN
-    while (evaluations < options.maxFunctionEvaluations && stepper.current_time() < 6.0 * twoPi) {
-        const auto [tOld, tNew] = stepper.do_step(rhs);
-        const CoastState& x = stepper.current_state();
-        const double now = crossing(x);
-        if (previous < 0.0 && now >= 0.0 && (!equatorial || x[0] > 0.0)) {
-            auto g = [&](double t) {
-                stepper.calc_state(t, probe);
-                return crossing(probe);
-            };
-            std::uintmax_t iterations = 80;
-            const auto root = boost::math::tools::toms748_solve(g, tOld, tNew, previous, now,
-                                                                boost::math::tools::eps_tolerance<double>(50), iterations);
-            const double t = 0.5 * (root.first + root.second);
-            stepper.calc_state(t, probe);
-            passages.emplace_back(t, equatorial ? 0.0 : raanOf(positionOf(probe).cross(velocityOf(probe))));
-            if (passages.size() == 2) {
-                const double unit = problem.maxBurnTime();
-                rates.firstNodeTime = passages[0].first * unit;
-                rates.firstNodeRaan = passages[0].second;
-                rates.nodalPeriod = (passages[1].first - passages[0].first) * unit;
-                rates.nodeRate = equatorial ? 0.0 : wrapPi(passages[1].second - passages[0].second) / rates.nodalPeriod;
-                return rates;
-            }
+    while (true) {
+        const auto crossed = detail::integrateUntilEvent<CoastState, detail::Crossing::FromBelow>(
+            stepper, system, std::numeric_limits<double>::infinity(), crossing, nothing, stopped);
+        if (crossed.stop != detail::Stop::Event)
+            break;
+        if (equatorial && !(stepper.current_state()[0] > 0.0))
+            continue;
+        const double t = crossed.time;
+        stepper.calc_state(t, probe);
+        passages.emplace_back(t, equatorial ? 0.0 : raanOf(positionOf(probe).cross(velocityOf(probe))));
+        if (passages.size() == 2) {
+            const double unit = problem.maxBurnTime();
+            rates.firstNodeTime = passages[0].first * unit;
+            rates.firstNodeRaan = passages[0].second;
+            rates.nodalPeriod = (passages[1].first - passages[0].first) * unit;
+            rates.nodeRate = equatorial ? 0.0 : wrapPi(passages[1].second - passages[0].second) / rates.nodalPeriod;
+            return rates;
         }
-        previous = now;
     }
     throw Error("loiterRates: no two nodal passages within the evaluation budget (maxFunctionEvaluations)");
 }

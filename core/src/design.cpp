@@ -7,6 +7,9 @@
 #include "perigee/solver.h"
 #include "perigee/target.h"
 
+#include "integrate.h"
+#include "kepler.h"
+
 #include <Eigen/Dense>
 #include <boost/math/tools/roots.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta_fehlberg78.hpp>
@@ -69,16 +72,10 @@ double flightPathAngle(const State& s)
 }
 
 // Time to the perigee passage at least half a period after (r, v), elliptic only (the one
-// verifySchedule places a burn's centroid on): M0 in (-pi, pi], dt = (2 pi - M0)/n.
+// verifySchedule places a burn's centroid on).
 double timeToNextPerigee(const State& s)
 {
-    const double energy = energyOf(s);
-    const double a = -1.0 / (2.0 * energy);
-    const double n = std::sqrt(1.0 / (a * a * a));
-    const double eSinE = (s[0] * s[2] + s[1] * s[3]) / std::sqrt(a);
-    const double eCosE = 1.0 - std::hypot(s[0], s[1]) / a;
-    const double meanAnomaly = std::atan2(eSinE, eCosE) - eSinE;
-    return (2.0 * pi - meanAnomaly) / n;
+    return kepler::timeToNextPerigee(1.0, energyOf(s), std::hypot(s[0], s[1]), s[0] * s[2] + s[1] * s[3]);
 }
 
 State coast(const State& s, double dt)
@@ -102,7 +99,6 @@ struct BurnRhs {
     double c = 1.0;
     const Control* control = nullptr; // null: tangent
     double ignition = 0.0;
-    long* evaluations = nullptr;
 
     double pitchAt(double t) const
     {
@@ -115,7 +111,6 @@ struct BurnRhs {
 
     void operator()(const State& x, State& dxdt, double t) const
     {
-        ++*evaluations;
         const double r2 = x[0] * x[0] + x[1] * x[1];
         const double r = std::sqrt(r2);
         const double g = -1.0 / (r2 * r);
@@ -192,6 +187,7 @@ struct BurnEnd {
 BurnEnd integrateBurn(Context& ctx, const BurnRhs& rhs, BurnTrace& trace, double duration, bool toTarget, bool recordPath)
 {
     odeint::runge_kutta_fehlberg78<State> stepper;
+    const auto system = detail::counted(rhs, ctx.evaluations);
     const double scale = rhs.control ? rhs.control->pitchTimeScale : duration;
     State x = trace.start;
     double t = trace.ignition;
@@ -228,7 +224,7 @@ BurnEnd integrateBurn(Context& ctx, const BurnRhs& rhs, BurnTrace& trace, double
             charge();
             const double next = i == n ? trace.ignition + duration
                                        : trace.ignition - std::expm1(-logRatio * static_cast<double>(i) / static_cast<double>(n)) * ms / massRate;
-            stepper.do_step(rhs, x, previous, next - previous);
+            stepper.do_step(system, x, previous, next - previous);
             previous = next;
             record(next, x);
         }
@@ -250,20 +246,20 @@ BurnEnd integrateBurn(Context& ctx, const BurnRhs& rhs, BurnTrace& trace, double
         if (!(step > 0.0))
             return {false, "the target energy was not reached before the propellant ran out"};
         State next = x;
-        stepper.do_step(rhs, next, t, step);
+        stepper.do_step(system, next, t, step);
         const double nextGap = energyOf(next) - ctx.targetEnergy;
         if (nextGap >= 0.0) {
             auto f = [&](double dt) {
                 charge();
                 State probe = x;
-                stepper.do_step(rhs, probe, t, dt);
+                stepper.do_step(system, probe, t, dt);
                 return energyOf(probe) - ctx.targetEnergy;
             };
             std::uintmax_t iterations = 60;
             const auto root = boost::math::tools::toms748_solve(f, 0.0, step, gap, nextGap,
                                                                 boost::math::tools::eps_tolerance<double>(52), iterations);
             const double dt = 0.5 * (root.first + root.second);
-            stepper.do_step(rhs, x, t, dt);
+            stepper.do_step(system, x, t, dt);
             t += dt;
             record(t, x);
             trace.end = x;
@@ -327,7 +323,7 @@ Shot shoot(Context& ctx, const std::vector<Control>& controls, bool tangent, boo
             shot.reason = "burn " + std::to_string(k + 1) + " would spend the whole mass";
             return shot;
         }
-        const BurnRhs rhs{ctx.a0, ctx.c, tangent ? nullptr : &control, trace.ignition, &ctx.evaluations};
+        const BurnRhs rhs{ctx.a0, ctx.c, tangent ? nullptr : &control, trace.ignition};
         const BurnEnd end = integrateBurn(ctx, rhs, trace, control.burnTime, last, recordPaths);
         if (!end.ok) {
             shot.reason = "burn " + std::to_string(k + 1) + ": " + end.reason;
@@ -778,7 +774,8 @@ std::vector<TrajectorySample> designedTrajectory(const EscapeProblem& problem, c
         // keplerPropagate is elliptic only: the open leg is integrated thrust-free (RKF78,
         // a parking-orbit period per coastSamples steps, four substeps each; a plot's accuracy).
         odeint::runge_kutta_fehlberg78<State> stepper;
-        const BurnRhs freeFlight{0.0, ctx.c, nullptr, t0, &ctx.evaluations};
+        const BurnRhs thrustFree{0.0, ctx.c, nullptr, t0};
+        const auto freeFlight = detail::counted(thrustFree, ctx.evaluations);
         const double step = 2.0 * pi / coastSamples;
         State s = x;
         double t = t0;
@@ -1049,7 +1046,7 @@ DesignResult designDeparture(const EscapeProblem& problem, double c3, int burns,
             d.minPerigeeAltitude = b.minPerigee * sc.length - problem.bodyRadius;
             d.control = {c.ignitionOffset * sc.time, k + 1 < burns ? c.burnTime * sc.time : d.burnTime, c.pitch,
                          c.pitchTimeScale * sc.time};
-            const BurnRhs rhs{ctx.a0, ctx.c, &c, 0.0, &ctx.evaluations};
+            const BurnRhs rhs{ctx.a0, ctx.c, &c, 0.0};
             for (int i = 0; i < options.samplesPerBurn; ++i) {
                 const double t = duration * i / (options.samplesPerBurn - 1);
                 d.steering.push_back({t * sc.time, rhs.pitchAt(t)});

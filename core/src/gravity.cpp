@@ -107,8 +107,6 @@ double PitchProgramme::pitchAt(double t) const
 
 void PoweredZonal::operator()(const PoweredState& x, PoweredState& dxdt, double t) const
 {
-    if (evaluations)
-        ++*evaluations;
     const Vector3d r(x[0], x[1], x[2]);
     const Vector3d v(x[3], x[4], x[5]);
     Vector3d u;

@@ -24,6 +24,12 @@ struct UntilEvent {
     double time = 0.0;
 };
 
+// When an event counts: `Reached`, at the first step ending with event(x) >= 0; `FromBelow`,
+// only on a step from event < 0 to event >= 0 (a crossing, so a start at or above zero does
+// not count). `FromBelowAtStep` is FromBelow without locating the root: it stops at the
+// step's end (time = the step's end, and observe sees the whole step).
+enum class Crossing { Reached, FromBelow, FromBelowAtStep };
+
 // No event: run to the limit.
 struct NoEvent {
     template <class State>
@@ -33,11 +39,22 @@ struct NoEvent {
     }
 };
 
-// Steps `stepper` (a dense-output stepper, initialised) with `system` until event(x) >= 0 or
-// t >= limit. After each step, observe(tOld, upTo, stepper) may sample the dense output on
-// [tOld, upTo] (upTo is the event or limit time on the last step). Before each step, abort()
-// returning true stops (at the stepper's current time).
-template <class State, class Stepper, class System, class Event, class Observe, class Abort>
+// `system` counting its calls into `evaluations`, for the budget checks of the callers.
+template <class System>
+auto counted(const System& system, long& evaluations)
+{
+    return [&system, &evaluations](const auto& x, auto& dxdt, double t) {
+        ++evaluations;
+        system(x, dxdt, t);
+    };
+}
+
+// Steps `stepper` (a dense-output stepper, initialised) with `system` until the event counts
+// (see Crossing) or t >= limit. After each step, observe(tOld, upTo, stepper) may sample the
+// dense output on [tOld, upTo] (upTo is the event or limit time on the last step). Before each
+// step, abort() returning true stops (at the stepper's current time).
+template <class State, Crossing crossing = Crossing::Reached, class Stepper, class System, class Event, class Observe,
+          class Abort>
 UntilEvent integrateUntilEvent(Stepper& stepper, System&& system, double limit, Event&& event, Observe&& observe,
                                       Abort&& abort)
 {
@@ -53,7 +70,11 @@ UntilEvent integrateUntilEvent(Stepper& stepper, System&& system, double limit, 
         const auto [tOld, tNew] = stepper.do_step(system);
         const double gap = event(stepper.current_state());
         double end = -1.0;
-        if (gap >= 0.0) {
+        const bool counts = gap >= 0.0 && (crossing == Crossing::Reached || previousGap < 0.0);
+        if (counts && crossing == Crossing::FromBelowAtStep) {
+            end = tNew;
+            out.stop = Stop::Event;
+        } else if (counts) {
             auto g = [&](double t) {
                 stepper.calc_state(t, probe);
                 return event(probe);

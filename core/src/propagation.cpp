@@ -3,12 +3,10 @@
 #include "perigee/constants.h"
 #include "perigee/error.h"
 
-#include "integrate.h"
+#include "flight.h"
+#include "kepler.h"
 
 #include <Eigen/Geometry>
-#include <boost/math/tools/roots.hpp>
-#include <boost/numeric/odeint/stepper/generation.hpp>
-#include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -18,8 +16,6 @@
 #include <sstream>
 #include <tuple>
 #include <utility>
-
-namespace odeint = boost::numeric::odeint;
 
 namespace perigee {
 
@@ -65,8 +61,6 @@ Vector3d ThrustSteering::direction(double t, const Vector3d& /*position*/, const
 
 void PoweredTwoBody::operator()(const PoweredState& x, PoweredState& dxdt, double t) const
 {
-    if (evaluations)
-        ++*evaluations;
     const Vector3d r(x[0], x[1], x[2]);
     const Vector3d v(x[3], x[4], x[5]);
     const double r2 = r.squaredNorm();
@@ -106,147 +100,11 @@ double thrustCentroidOffset(double burnTime, double startAcceleration, double ex
 
 namespace {
 
-Vector3d positionOf(const PoweredState& x) { return {x[0], x[1], x[2]}; }
-Vector3d velocityOf(const PoweredState& x) { return {x[3], x[4], x[5]}; }
-
-double specificEnergy(double mu, const Vector3d& r, const Vector3d& v) { return 0.5 * v.squaredNorm() - mu / r.norm(); }
-
-// Osculating conic of (r, v): angular momentum, eccentricity vector, perigee radius.
-struct Osculating {
-    double energy = 0.0;
-    Vector3d angularMomentum;
-    Vector3d eccentricity;
-    double perigeeRadius = 0.0;
-};
-
-Osculating osculate(double mu, const Vector3d& r, const Vector3d& v)
-{
-    Osculating o;
-    o.energy = specificEnergy(mu, r, v);
-    o.angularMomentum = r.cross(v);
-    o.eccentricity = v.cross(o.angularMomentum) / mu - r.normalized();
-    // r_p = p/(1+e), valid for every conic.
-    o.perigeeRadius = o.angularMomentum.squaredNorm() / (mu * (1.0 + o.eccentricity.norm()));
-    return o;
-}
+using flight::positionOf;
+using flight::velocityOf;
 
 // Signed angle from a to b about the axis n (unit).
 double signedAngle(const Vector3d& a, const Vector3d& b, const Vector3d& n) { return std::atan2(a.cross(b).dot(n), a.dot(b)); }
-
-// Time to the next perigee passage at least half a period away, elliptic orbits only:
-// e sin E0 = r.v / sqrt(mu a), e cos E0 = 1 - r/a, M0 = E0 - e sin E0 in (-pi, pi].
-double timeToNextPerigee(double mu, const Vector3d& r, const Vector3d& v)
-{
-    const double a = -mu / (2.0 * specificEnergy(mu, r, v));
-    const double n = std::sqrt(mu / (a * a * a));
-    const double eSinE = r.dot(v) / std::sqrt(mu * a);
-    const double eCosE = 1.0 - r.norm() / a;
-    const double meanAnomaly = std::atan2(eSinE, eCosE) - eSinE;
-    return (2.0 * constants::pi - meanAnomaly) / n;
-}
-
-// Rotates the pair (radial, horizontal) forward by angle about their common normal.
-void rotateFrame(Vector3d& radial, Vector3d& horizontal, double angle)
-{
-    const Vector3d r = std::cos(angle) * radial + std::sin(angle) * horizontal;
-    const Vector3d h = std::cos(angle) * horizontal - std::sin(angle) * radial;
-    radial = r;
-    horizontal = h;
-}
-
-// One integrated burn, in scaled variables (mu = 1).
-struct BurnPlan {
-    double startTime = 0.0;
-    PoweredState start{};
-    double duration = 0.0;         // fixed duration, or the first guess when toTargetEnergy
-    bool toTargetEnergy = false;
-    double targetEnergy = 0.0;
-    ThrustSteering steering;
-    double sampleSpacing = 0.0;    // > 0: record dense-output samples this far apart
-};
-
-struct BurnRun {
-    bool ok = false;
-    bool overBudget = false; // stopped at Integrator::maxEvaluations
-    std::string reason;
-    double endTime = 0.0;  // startTime + duration
-    double duration = 0.0; // from ignition to cut-off, resolved to its own precision
-    PoweredState end{};
-    PoweredState centroid{};
-    std::vector<std::pair<double, PoweredState>> samples;
-};
-
-struct Integrator {
-    double initialAcceleration = 0.0; // scaled a0
-    double exhaustVelocity = 0.0;     // scaled c
-    double absoluteTolerance = 0.0;
-    double relativeTolerance = 0.0;
-    long evaluations = 0;
-    long maxEvaluations = 0;
-
-    // The burn is integrated in its own time tau = t - startTime, so that its end is resolved to
-    // the precision of its duration, however late in the flight it starts.
-    BurnRun run(const BurnPlan& plan)
-    {
-        BurnRun out;
-        ThrustSteering steering = plan.steering;
-        steering.centroidTime -= plan.startTime;
-        const PoweredTwoBody rhs{1.0, initialAcceleration, exhaustVelocity, steering, &evaluations};
-        auto stepper = odeint::make_dense_output(absoluteTolerance, relativeTolerance,
-                                                 odeint::runge_kutta_dopri5<PoweredState>());
-        // The mass reaches zero at m_s c/a0; stop well before (the burn cannot finish).
-        const double burnout = plan.start[6] * exhaustVelocity / initialAcceleration;
-        const double limit = plan.toTargetEnergy ? std::min(4.0 * plan.duration, 0.999 * burnout) : plan.duration;
-        stepper.initialize(plan.start, 0.0, std::min(0.05, plan.duration / 8.0));
-        const double tc = steering.centroidTime;
-        bool haveCentroid = false;
-        int sampleIndex = 0;
-        PoweredState probe{};
-        auto observe = [&](double tOld, double upTo, auto& dense) {
-            if (!haveCentroid && tc <= upTo) {
-                dense.calc_state(std::max(tc, tOld), out.centroid);
-                haveCentroid = true;
-            }
-            if (plan.sampleSpacing > 0.0)
-                // Uniform samples i h short of the end (which is recorded exactly below).
-                for (double ts = sampleIndex * plan.sampleSpacing; ts < upTo - 1e-9 * plan.sampleSpacing;
-                     ts = (++sampleIndex) * plan.sampleSpacing) {
-                    dense.calc_state(std::max(ts, tOld), probe);
-                    out.samples.emplace_back(plan.startTime + ts, probe);
-                }
-        };
-        auto overBudget = [&] { return evaluations > maxEvaluations; };
-        auto energyGap = [&](const PoweredState& x) {
-            return specificEnergy(1.0, positionOf(x), velocityOf(x)) - plan.targetEnergy;
-        };
-        const auto run = plan.toTargetEnergy
-                             ? detail::integrateUntilEvent<PoweredState>(stepper, rhs, limit, energyGap, observe, overBudget)
-                             : detail::integrateUntilEvent<PoweredState>(stepper, rhs, limit, detail::NoEvent{}, observe, overBudget);
-        if (run.stop == detail::Stop::Aborted) {
-            out.overBudget = true;
-            out.reason = "the integration used its budget of " + std::to_string(maxEvaluations) +
-                         " right-hand-side evaluations (maxFunctionEvaluations) at " +
-                         std::to_string(static_cast<long long>(run.time / (2.0 * constants::pi))) +
-                         " parking-orbit revolutions into the burn";
-            return out;
-        }
-        if (plan.toTargetEnergy && run.stop == detail::Stop::Limit) {
-            out.reason = "the target energy was not reached before the propellant ran out";
-            return out;
-        }
-        stepper.calc_state(run.time, out.end);
-        out.duration = run.time;
-        out.endTime = plan.startTime + run.time;
-        if (plan.sampleSpacing > 0.0)
-            out.samples.emplace_back(out.endTime, out.end);
-        if (!haveCentroid) {
-            out.reason = "the burn ended before its planned centroid";
-            return out;
-        }
-        out.ok = true;
-        return out;
-    }
-};
 
 void checkOptions(const PropagationOptions& options)
 {
@@ -310,103 +168,274 @@ VerificationResult fail(VerificationResult result, Status status, std::string re
     return result;
 }
 
-
-// The departure hyperbola dt after (r, v) (energy > 0, e > 1), by the hyperbolic anomaly:
-// e sinh F - F = n (t - t_p), e cosh F = 1 - r/a, e sinh F = r.v / sqrt(-mu a) (a < 0).
-OrbitState hyperbolaPropagate(double mu, const Vector3d& r0, const Vector3d& v0, double dt)
-{
-    const Osculating o = osculate(mu, r0, v0);
-    const double a = -mu / (2.0 * o.energy); // negative
-    const double e = o.eccentricity.norm();
-    const double n = std::sqrt(mu / -(a * a * a));
-    const double f0 = std::asinh(r0.dot(v0) / (std::sqrt(-mu * a) * e));
-    const double target = e * std::sinh(f0) - f0 + n * dt;
-    auto kepler = [&](double f) {
-        return std::make_tuple(e * std::sinh(f) - f - target, e * std::cosh(f) - 1.0, e * std::sinh(f));
-    };
-    // |F| <= asinh(|M|/(e-1)) since e sinh F - F >= (e-1) sinh F for F >= 0.
-    const double bound = std::asinh(std::abs(target) / (e - 1.0)) + 1.0;
-    std::uintmax_t iterations = 100;
-    const double f = boost::math::tools::halley_iterate(kepler, std::asinh(target / e), -bound, bound,
-                                                        std::numeric_limits<double>::digits - 4, iterations);
-    const Vector3d p = o.eccentricity / e;
-    const Vector3d q = o.angularMomentum.normalized().cross(p);
-    const double b = -a * std::sqrt(e * e - 1.0);
-    const double radius = -a * (e * std::cosh(f) - 1.0);
-    return {-a * (e - std::cosh(f)) * p + b * std::sinh(f) * q,
-            std::sqrt(-mu * a) / radius * (-std::sinh(f) * p + std::sqrt(e * e - 1.0) * std::cosh(f) * q)};
-}
-} // namespace
-
-namespace {
-
-// An elliptic orbit's state after its eccentric anomaly has advanced by dE from (r0, v0), and
-// the time that takes: Kepler's equation in difference form,
-//   n dt = dE + e sinE0 (1 - cos dE) - e cosE0 sin dE,  e sinE0 = r.v/sqrt(mu a), e cosE0 = 1 - r/a,
-// with the f and g functions (exact for e = 0).
-struct EllipseGeometry {
-    double a = 0.0;
-    double n = 0.0;
-    double eSinE0 = 0.0;
-    double eCosE0 = 0.0;
-    double radius0 = 0.0;
+// One integrated burn, in scaled variables (mu = 1).
+struct BurnPlan {
+    double startTime = 0.0;
+    PoweredState start{};
+    double duration = 0.0;         // fixed duration, or the first guess when toTargetEnergy
+    bool toTargetEnergy = false;
+    double targetEnergy = 0.0;
+    ThrustSteering steering;
+    double sampleSpacing = 0.0;    // > 0: record dense-output samples this far apart
 };
 
-EllipseGeometry ellipseOf(double mu, const OrbitState& state)
-{
-    EllipseGeometry g;
-    g.radius0 = state.position.norm();
-    g.a = -mu / (2.0 * specificEnergy(mu, state.position, state.velocity));
-    g.n = std::sqrt(mu / (g.a * g.a * g.a));
-    g.eSinE0 = state.position.dot(state.velocity) / std::sqrt(mu * g.a);
-    g.eCosE0 = 1.0 - g.radius0 / g.a;
-    return g;
-}
+// A schedule flown in scaled units, mu = 1 (Singleton 2.2-2: lengths in R, time in
+// 1/omega_s = sqrt(R^3/mu), speeds in V0 = R omega_s), from its named steps: place a burn
+// (integrating it until its centroid settles at perigee), measure it, sample the coast before
+// it and the burn, and after the last burn sample the departure hyperbola.
+class ScheduleFlight {
+public:
+    ScheduleFlight(const EscapeProblem& problem, const Schedule& schedule, const Target& target,
+                   const PropagationOptions& options, const TrajectoryObserver& observer)
+        : m_problem(problem), m_schedule(schedule), m_options(options), m_observer(observer), m_target(target)
+    {
+        m_result.steering = options.steering;
+        m_result.totalImpulse = requiredImpulse(problem, m_target);
+        m_lengthUnit = problem.parkingRadius;
+        m_timeUnit = std::sqrt(m_lengthUnit * m_lengthUnit * m_lengthUnit / problem.gravitationalParameter);
+        m_speedUnit = m_lengthUnit / m_timeUnit;
+        m_exhaust = problem.exhaustVelocity() / m_speedUnit;
+        m_initialAcceleration = problem.initialAcceleration() * m_timeUnit / m_speedUnit;
+        m_integration.relativeTolerance = options.relativeTolerance;
+        m_integration.maxEvaluations = options.maxFunctionEvaluations;
+        m_integration.absoluteTolerance = options.absoluteTolerance > 0.0 ? options.absoluteTolerance : options.relativeTolerance;
+        m_primer = primerRate(problem, m_target) * m_timeUnit;
+        // C3/2 in scaled units; for an escape written from V_inf as before, to the last bit.
+        m_targetEnergy = m_target.isBound() ? 0.5 * schedule.c3 / (m_speedUnit * m_speedUnit)
+                                            : 0.5 * std::pow(schedule.vinf / m_speedUnit, 2);
+    }
 
-double anomalyTime(const EllipseGeometry& g, double dE)
-{
-    return (dE + g.eSinE0 * (1.0 - std::cos(dE)) - g.eCosE0 * std::sin(dE)) / g.n;
-}
+    VerificationResult fly()
+    {
+        const int count = m_schedule.burnCount();
+        for (int k = 0; k < count; ++k) {
+            const flight::Outcome outcome = flyBurn(k, count);
+            if (!outcome.ok())
+                return fail(m_result, outcome.status, outcome.reason, m_integration.evaluations);
+        }
+        sampleDeparture();
+        const double finalEnergy = kepler::specificEnergy(1.0, positionOf(m_previous), velocityOf(m_previous));
+        m_result.finalVinf = std::sqrt(std::max(0.0, 2.0 * finalEnergy)) * m_speedUnit;
+        m_result.finalC3 = 2.0 * finalEnergy * m_speedUnit * m_speedUnit;
+        m_result.propellantFraction = 1.0 - m_previous[6];
+        m_result.totalTime = m_previousTime * m_timeUnit;
+        for (const BurnVerification& b : m_result.burns) {
+            m_result.integratedLoss += b.integratedLoss;
+            m_result.predictedLoss += b.predictedLoss;
+        }
+        m_result.functionEvaluations = m_integration.evaluations;
+        m_result.status = Status::Ok;
+        return std::move(m_result);
+    }
 
-OrbitState ellipseAt(double mu, const OrbitState& state, const EllipseGeometry& g, double dE, double dt)
-{
-    const double s = std::sin(dE);
-    const double c = std::cos(dE);
-    const double radius = g.a + (g.radius0 - g.a) * c + g.eSinE0 * g.a * s;
-    const double f = 1.0 - g.a / g.radius0 * (1.0 - c);
-    const double gg = dt - (dE - s) / g.n;
-    const double fDot = -std::sqrt(mu * g.a) * s / (radius * g.radius0);
-    const double gDot = 1.0 - g.a / radius * (1.0 - c);
-    return {f * state.position + gg * state.velocity, fDot * state.position + gDot * state.velocity};
-}
+private:
+    // Burn k + 1 from the coast after burn k: placed, measured and sampled.
+    flight::Outcome flyBurn(int k, int count)
+    {
+        const Burn& scheduled = m_schedule.burns[static_cast<std::size_t>(k)];
+        const bool last = k == count - 1;
+        const double startMass = m_previous[6];
+        const double startAcceleration = m_initialAcceleration / startMass;
+        const Vector3d rPrev = positionOf(m_previous);
+        const Vector3d vPrev = velocityOf(m_previous);
+        const kepler::Osculating before = kepler::osculate(1.0, rPrev, vPrev);
+        if (k > 0 && !(before.energy < 0.0))
+            return {Status::NoSolution, "the orbit escaped after burn " + std::to_string(k) + " of " + std::to_string(count)};
+        if (k > 0 && !(before.energy < m_targetEnergy))
+            return {Status::NoSolution, "the orbit reached the target energy after burn " + std::to_string(k) + " of " +
+                                            std::to_string(count)};
+        flight::Placement placement;
+        placement.duration = scheduled.burnTime / m_timeUnit;
+        if (last && k > 0) {
+            // First guess for the last burn: the impulse still owed plus Robbins' loss for it.
+            const double owed = flight::costToGo(m_targetEnergy, before.energy, before.perigeeRadius) +
+                                predictBurn(m_problem, scheduled, m_target, m_options.steering).loss / m_speedUnit;
+            placement.duration = flight::burnTimeFor(owed, m_exhaust, startAcceleration);
+        }
+        if (!(placement.duration * startAcceleration / m_exhaust < 1.0))
+                return {Status::NoSolution, "burn " + std::to_string(k + 1) + " would spend the whole mass"};
+        const Vector3d normal = before.angularMomentum.normalized();
+        if (k == 0) {
+            // From the circle every instant is a perigee: burn 1 starts at t = 0.
+            placement.centroidTime = thrustCentroidOffset(placement.duration, startAcceleration, m_exhaust);
+            placement.radial = std::cos(placement.centroidTime) * rPrev + std::sin(placement.centroidTime) * vPrev;
+        } else {
+            placement.centroidTime =
+                m_previousTime + kepler::timeToNextPerigee(1.0, rPrev, vPrev) + m_options.timingOffset / m_timeUnit;
+            placement.radial = keplerPropagate(1.0, {rPrev, vPrev}, placement.centroidTime - m_previousTime).position;
+        }
+        placement.radial.normalize();
+        placement.horizontal = normal.cross(placement.radial);
 
-// Solves the difference form for dE given dt: its root lies within 2e of n dt and its
-// derivative r/a is positive (Boost.Math Halley).
-double anomalyChange(const EllipseGeometry& g, double dt)
-{
-    const double meanMotion = g.n * dt;
-    auto kepler = [&](double x) {
-        const double s = std::sin(x);
-        const double c = std::cos(x);
-        return std::make_tuple(x + g.eSinE0 * (1.0 - c) - g.eCosE0 * s - meanMotion, 1.0 + g.eSinE0 * s - g.eCosE0 * c,
-                               g.eSinE0 * c + g.eCosE0 * s);
-    };
-    const double margin = 2.0 * std::hypot(g.eSinE0, g.eCosE0) + 1e-12 * (1.0 + std::abs(meanMotion));
-    std::uintmax_t iterations = 50;
-    return boost::math::tools::halley_iterate(kepler, meanMotion, meanMotion - margin, meanMotion + margin,
-                                              std::numeric_limits<double>::digits - 4, iterations);
-}
+        BurnPlan plan;
+        plan.toTargetEnergy = last;
+        plan.targetEnergy = m_targetEnergy;
+        plan.sampleSpacing = m_observer && m_options.samplesPerBurn > 0 ? placement.duration / m_options.samplesPerBurn : 0.0;
+        auto fly = [&](const flight::Placement& p) {
+            plan.startTime = p.startTime;
+            const OrbitState start = k == 0 ? OrbitState{rPrev, vPrev}
+                                            : keplerPropagate(1.0, {rPrev, vPrev}, plan.startTime - m_previousTime);
+            plan.start = flight::powered(start.position, start.velocity, startMass);
+            plan.duration = p.duration;
+            plan.steering = ThrustSteering{m_options.steering, p.horizontal, p.radial, p.centroidTime, m_primer};
+            return integrateBurn(plan);
+        };
+        double previousCentroid = 0.0;
+        double previousRadialSpeed = 0.0;
+        auto shift = [&](const flight::Placement& p) {
+            if (k == 0 || m_options.timing != PerigeeTiming::OsculatingAtCentroid)
+                return 0.0;
+            // Root of the osculating radial speed r.v at the centroid as a function of the
+            // placement: secant, started with the coast's d(r.v)/dt = v^2 - mu/r = 2E + mu/r.
+            const Vector3d rc = positionOf(p.run.centroid);
+            const Vector3d vc = velocityOf(p.run.centroid);
+            const double radialSpeed = rc.dot(vc);
+            double slope = 2.0 * before.energy + 1.0 / rc.norm();
+            if (p.placements > 1 && p.centroidTime != previousCentroid && radialSpeed != previousRadialSpeed)
+                slope = (radialSpeed - previousRadialSpeed) / (p.centroidTime - previousCentroid);
+            previousCentroid = p.centroidTime;
+            previousRadialSpeed = radialSpeed;
+            return -radialSpeed / slope;
+        };
+        const flight::Outcome placed =
+            flight::placeBurn(k, last, m_previousTime, startAcceleration, m_exhaust, placement, fly, shift);
+        if (!placed.ok())
+            return placed;
+
+        m_result.burns.push_back(measureBurn(k, scheduled, before, startMass, normal, plan, placement));
+        if (m_observer) {
+            if (k > 0)
+                sampleCoast({rPrev, vPrev}, plan.startTime, startMass);
+            for (const auto& [t, x] : placement.run.samples)
+                emit(t, x, true);
+        }
+        m_previous = placement.run.end;
+        m_previousTime = plan.startTime + placement.run.duration;
+        return {};
+    }
+
+    // The burn is integrated in its own time tau = t - startTime, so that its end is resolved to
+    // the precision of its duration, however late in the flight it starts.
+    flight::BurnRun integrateBurn(const BurnPlan& plan)
+    {
+        ThrustSteering steering = plan.steering;
+        steering.centroidTime -= plan.startTime;
+        const PoweredTwoBody rhs{1.0, m_initialAcceleration, m_exhaust, steering};
+        flight::BurnSpec spec;
+        spec.start = plan.start;
+        spec.duration = plan.duration;
+        spec.toTargetEnergy = plan.toTargetEnergy;
+        spec.targetEnergy = plan.targetEnergy;
+        spec.centroidTime = steering.centroidTime;
+        spec.sampleSpacing = plan.sampleSpacing;
+        spec.sampleTimeOffset = plan.startTime;
+        flight::BurnRun out = flight::integrateBurn(rhs, m_integration, spec, [](const PoweredState& x) {
+            return kepler::specificEnergy(1.0, positionOf(x), velocityOf(x));
+        });
+        if (out.overBudget)
+            out.reason = "the integration used its budget of " + std::to_string(m_integration.maxEvaluations) +
+                         " right-hand-side evaluations (maxFunctionEvaluations) at " +
+                         std::to_string(static_cast<long long>(out.stoppedAt / (2.0 * constants::pi))) +
+                         " parking-orbit revolutions into the burn";
+        return out;
+    }
+
+    // The integrated burn against the impulsive one and Robbins' prediction.
+    BurnVerification measureBurn(int k, const Burn& scheduled, const kepler::Osculating& before, double startMass, const Vector3d& normal,
+                                 const BurnPlan& plan, const flight::Placement& placement) const
+    {
+        const flight::BurnRun& run = placement.run;
+        const Vector3d rEnd = positionOf(run.end);
+        const Vector3d vEnd = velocityOf(run.end);
+        const kepler::Osculating after = kepler::osculate(1.0, rEnd, vEnd);
+        const kepler::Osculating atCentroid = kepler::osculate(1.0, positionOf(run.centroid), velocityOf(run.centroid));
+        const Vector3d centroidRadial = positionOf(run.centroid).normalized();
+
+        BurnVerification bv;
+        bv.index = k + 1;
+        bv.startTime = plan.startTime * m_timeUnit;
+        bv.centroidTime = plan.steering.centroidTime * m_timeUnit;
+        bv.burnTime = run.duration * m_timeUnit;
+        bv.impulse = m_exhaust * std::log(startMass / run.end[6]) * m_speedUnit;
+        const double perigeeBefore = k == 0 ? 1.0 : before.perigeeRadius;
+        bv.impulsiveEquivalent = (flight::costToGo(m_targetEnergy, before.energy, perigeeBefore) -
+                                  flight::costToGo(m_targetEnergy, after.energy, after.perigeeRadius)) *
+                                 m_speedUnit;
+        bv.integratedLoss = bv.impulse - bv.impulsiveEquivalent;
+        const BurnPrediction prediction = predictBurn(m_problem, scheduled, m_target, m_options.steering);
+        bv.predictedLoss = prediction.loss;
+        bv.predictedDisplacement = prediction.turnRate * scheduled.secondMoment;
+        bv.perigeeDisplacement = (after.perigeeRadius - perigeeBefore) * m_lengthUnit;
+        const Vector3d apseBefore = k == 0 ? centroidRadial : before.eccentricity.normalized();
+        bv.perigeeDrift = signedAngle(apseBefore, after.eccentricity.normalized(), normal);
+        bv.centroidAnomaly = signedAngle(atCentroid.eccentricity.normalized(), centroidRadial, normal);
+        bv.timingIterations = placement.placements;
+        return bv;
+    }
+
+    // The Kepler coast from `from` (at the previous burn's end) to `until`, to the observer.
+    void sampleCoast(const OrbitState& from, double until, double mass) const
+    {
+        if (!m_options.sampleCoasts || m_options.samplesPerCoast <= 0)
+            return;
+        // Uniform in eccentric anomaly (dense near perigee, where the orbit curves most);
+        // the time of each sample follows from Kepler's equation without solving it.
+        const kepler::EllipseGeometry g = kepler::ellipseOf(1.0, from);
+        const double sweep = kepler::anomalyChange(g, until - m_previousTime);
+        for (int i = 0; i < m_options.samplesPerCoast; ++i) {
+            const double dE = sweep * i / m_options.samplesPerCoast;
+            const double dt = kepler::anomalyTime(g, dE);
+            const OrbitState s = kepler::ellipseAt(1.0, from, g, dE, dt);
+            emit(m_previousTime + dt, flight::powered(s.position, s.velocity, mass), false);
+        }
+    }
+
+    // The departure hyperbola after the last burn, for options.departureTime, to the observer.
+    void sampleDeparture() const
+    {
+        const Vector3d rFinal = positionOf(m_previous);
+        const Vector3d vFinal = velocityOf(m_previous);
+        if (!m_observer || !m_options.sampleCoasts || m_options.samplesPerCoast <= 0 || !(m_options.departureTime > 0.0) ||
+            !(kepler::osculate(1.0, rFinal, vFinal).eccentricity.norm() > 1.0))
+            return;
+        const double span = m_options.departureTime / m_timeUnit;
+        for (int i = 1; i <= m_options.samplesPerCoast; ++i) {
+            const double dt = span * i / m_options.samplesPerCoast;
+            const OrbitState s = kepler::hyperbolaPropagate(1.0, rFinal, vFinal, dt);
+            emit(m_previousTime + dt, flight::powered(s.position, s.velocity, m_previous[6]), false);
+        }
+    }
+
+    void emit(double t, const PoweredState& x, bool thrusting) const
+    {
+        TrajectorySample s;
+        s.time = t * m_timeUnit;
+        s.position = positionOf(x) * m_lengthUnit;
+        s.velocity = velocityOf(x) * m_speedUnit;
+        s.massFraction = x[6];
+        s.thrusting = thrusting;
+        m_observer(s);
+    }
+
+    const EscapeProblem& m_problem;
+    const Schedule& m_schedule;
+    const PropagationOptions& m_options;
+    const TrajectoryObserver& m_observer;
+    const Target m_target;
+    VerificationResult m_result;
+    double m_lengthUnit = 0.0;
+    double m_timeUnit = 0.0;
+    double m_speedUnit = 0.0;
+    double m_exhaust = 0.0;             // scaled c
+    double m_initialAcceleration = 0.0; // scaled a0
+    double m_primer = 0.0;              // scaled |lambda-dot|
+    double m_targetEnergy = 0.0;
+    flight::Integration m_integration;
+    PoweredState m_previous{1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0}; // the parking circle at t = 0
+    double m_previousTime = 0.0;
+};
 
 } // namespace
-
-OrbitState keplerPropagate(double mu, const OrbitState& state, double dt)
-{
-    requireAbove("mu", mu, 0.0, std::numeric_limits<double>::max(), "m^3/s^2");
-    if (!(specificEnergy(mu, state.position, state.velocity) < 0.0) || !std::isfinite(dt))
-        throw Error("keplerPropagate: the orbit must be elliptic (specific energy < 0) and dt finite");
-    const EllipseGeometry g = ellipseOf(mu, state);
-    return ellipseAt(mu, state, g, anomalyChange(g, dt), dt);
-}
 
 VerificationResult verifySchedule(const EscapeProblem& problem, const Schedule& schedule,
                                   const PropagationOptions& options, const TrajectoryObserver& observer)
@@ -421,230 +450,7 @@ VerificationResult verifySchedule(const EscapeProblem& problem, const Schedule& 
         requireAbove("schedule burn time", b.burnTime, 0.0, 1.0e9, "s");
         requireAbove("schedule burn start mass fraction", b.startMassFraction, 0.0, 1.0);
     }
-
-    VerificationResult result;
-    result.steering = options.steering;
-    result.totalImpulse = requiredImpulse(problem, target);
-
-    // Scales: R, 1/omega_s = sqrt(R^3/mu), V0 = R omega_s (Singleton 2.2-2); mu = 1.
-    const double lengthUnit = problem.parkingRadius;
-    const double timeUnit = std::sqrt(lengthUnit * lengthUnit * lengthUnit / problem.gravitationalParameter);
-    const double speedUnit = lengthUnit / timeUnit;
-    const double exhaust = problem.exhaustVelocity() / speedUnit;
-    Integrator integrator;
-    integrator.initialAcceleration = problem.initialAcceleration() * timeUnit / speedUnit;
-    integrator.exhaustVelocity = exhaust;
-    integrator.relativeTolerance = options.relativeTolerance;
-    integrator.maxEvaluations = options.maxFunctionEvaluations;
-    auto stop = [&](Status status, std::string reason) {
-        return fail(result, status, std::move(reason), integrator.evaluations);
-    };
-    integrator.absoluteTolerance = options.absoluteTolerance > 0.0 ? options.absoluteTolerance : options.relativeTolerance;
-    const double primer = primerRate(problem, target) * timeUnit;
-    // C3/2 in scaled units; for an escape written from V_inf as before, to the last bit.
-    const double targetEnergy = target.isBound() ? 0.5 * schedule.c3 / (speedUnit * speedUnit)
-                                                 : 0.5 * std::pow(schedule.vinf / speedUnit, 2);
-    // Placement converges when the centroid moves by less than this (scaled time and rad);
-    // a miss of 1e-8 changes the loss by ~1e-16 of dV (A-20 is quadratic in it).
-    // Placement iterates until the reference direction turns by less than this (rad) and the
-    // centroid moves by less than this (scaled time); a miss of 1e-5 changes the loss by
-    // ~(1/2)(1e-5)^2 dV < 1e-7 m/s (A-20 is quadratic in both).
-    const double placementTolerance = 1e-5;
-    const int maxPlacements = 12;
-
-    auto emit = [&](double t, const PoweredState& x, bool thrusting) {
-        TrajectorySample s;
-        s.time = t * timeUnit;
-        s.position = positionOf(x) * lengthUnit;
-        s.velocity = velocityOf(x) * speedUnit;
-        s.massFraction = x[6];
-        s.thrusting = thrusting;
-        observer(s);
-    };
-    // The impulsive cost-to-go of an orbit: the perigee impulse that takes it to the target
-    // energy, sqrt(2(E_t + mu/r_p)) - sqrt(2(E + mu/r_p)). Coasts keep it; it is Delta-V_I on
-    // the parking circle and 0 at the target, so the burns' drops of it sum to Delta-V_I.
-    auto costToGo = [targetEnergy](double energy, double perigee) {
-        return std::sqrt(2.0 * (targetEnergy + 1.0 / perigee)) - std::sqrt(std::max(0.0, 2.0 * (energy + 1.0 / perigee)));
-    };
-
-    PoweredState previous{1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0}; // the parking circle at t = 0
-    double previousTime = 0.0;
-    const int count = schedule.burnCount();
-    for (int k = 0; k < count; ++k) {
-        const Burn& scheduled = schedule.burns[static_cast<std::size_t>(k)];
-        const bool last = k == count - 1;
-        const double startMass = previous[6];
-        const double startAcceleration = integrator.initialAcceleration / startMass;
-        const Vector3d rPrev = positionOf(previous);
-        const Vector3d vPrev = velocityOf(previous);
-        const Osculating before = osculate(1.0, rPrev, vPrev);
-        if (k > 0 && !(before.energy < 0.0))
-            return stop(Status::NoSolution,
-                        "the orbit escaped after burn " + std::to_string(k) + " of " + std::to_string(count));
-        if (k > 0 && !(before.energy < targetEnergy))
-            return stop(Status::NoSolution, "the orbit reached the target energy after burn " + std::to_string(k) +
-                                                " of " + std::to_string(count));
-
-        double duration = scheduled.burnTime / timeUnit;
-        if (last && k > 0) {
-            // First guess for the last burn: the impulse still owed plus Robbins' loss for it.
-            const double owed = costToGo(before.energy, before.perigeeRadius) +
-                                predictBurn(problem, scheduled, target, options.steering).loss / speedUnit;
-            duration = exhaust / startAcceleration * -std::expm1(-owed / exhaust);
-        }
-        if (!(duration * startAcceleration / exhaust < 1.0))
-                return stop(Status::NoSolution, "burn " + std::to_string(k + 1) + " would spend the whole mass");
-        const Vector3d normal = before.angularMomentum.normalized();
-        double centroidTime = 0.0;
-        Vector3d radial;
-        if (k == 0) {
-            // From the circle every instant is a perigee: burn 1 starts at t = 0.
-            centroidTime = thrustCentroidOffset(duration, startAcceleration, exhaust);
-            radial = std::cos(centroidTime) * rPrev + std::sin(centroidTime) * vPrev;
-        } else {
-            centroidTime = previousTime + timeToNextPerigee(1.0, rPrev, vPrev) + options.timingOffset / timeUnit;
-            radial = keplerPropagate(1.0, {rPrev, vPrev}, centroidTime - previousTime).position;
-        }
-        radial.normalize();
-        Vector3d horizontal = normal.cross(radial);
-
-        BurnPlan plan;
-        plan.toTargetEnergy = last;
-        plan.targetEnergy = targetEnergy;
-        plan.sampleSpacing = observer && options.samplesPerBurn > 0 ? duration / options.samplesPerBurn : 0.0;
-        BurnRun run;
-        int placements = 0;
-        bool converged = false;
-        double previousCentroid = 0.0;
-        double previousRadialSpeed = 0.0;
-        while (placements < maxPlacements) {
-            ++placements;
-            const double offset = thrustCentroidOffset(duration, startAcceleration, exhaust);
-            plan.startTime = k == 0 ? 0.0 : centroidTime - offset;
-            if (k == 0)
-                centroidTime = offset;
-            if (k > 0 && !(plan.startTime > previousTime))
-                return stop(Status::NoSolution,
-                            "burn " + std::to_string(k + 1) + " would start before burn " + std::to_string(k) + " ends");
-            const OrbitState start = k == 0 ? OrbitState{rPrev, vPrev}
-                                            : keplerPropagate(1.0, {rPrev, vPrev}, plan.startTime - previousTime);
-            plan.start = {start.position.x(), start.position.y(), start.position.z(),
-                          start.velocity.x(), start.velocity.y(), start.velocity.z(), startMass};
-            plan.duration = duration;
-            plan.steering = ThrustSteering{options.steering, horizontal, radial, centroidTime, primer};
-            run = integrator.run(plan);
-            if (!run.ok)
-                return stop(run.overBudget ? Status::NotConverged : Status::NoSolution,
-                            "burn " + std::to_string(k + 1) + ": " + run.reason);
-
-            const Vector3d rc = positionOf(run.centroid);
-            const Vector3d vc = velocityOf(run.centroid);
-            const Vector3d measuredRadial = rc.normalized();
-            const Vector3d measuredHorizontal = rc.cross(vc).normalized().cross(measuredRadial);
-            const double turn = std::atan2(horizontal.cross(measuredHorizontal).norm(), horizontal.dot(measuredHorizontal));
-            double shift = 0.0;
-            if (k > 0 && options.timing == PerigeeTiming::OsculatingAtCentroid) {
-                // Root of the osculating radial speed r.v at the centroid as a function of the
-                // placement: secant, started with the coast's d(r.v)/dt = v^2 - mu/r = 2E + mu/r.
-                const double radialSpeed = rc.dot(vc);
-                double slope = 2.0 * before.energy + 1.0 / rc.norm();
-                if (placements > 1 && centroidTime != previousCentroid && radialSpeed != previousRadialSpeed)
-                    slope = (radialSpeed - previousRadialSpeed) / (centroidTime - previousCentroid);
-                previousCentroid = centroidTime;
-                previousRadialSpeed = radialSpeed;
-                shift = -radialSpeed / slope;
-            }
-            const double newDuration = run.duration;
-            const bool durationSettled = !last || std::abs(newDuration - duration) < placementTolerance;
-            radial = measuredRadial;
-            horizontal = measuredHorizontal;
-            rotateFrame(radial, horizontal, rc.cross(vc).norm() / rc.squaredNorm() * shift);
-            centroidTime += shift;
-            duration = newDuration;
-            if (std::abs(shift) < placementTolerance && turn < placementTolerance && durationSettled) {
-                converged = true;
-                break;
-            }
-        }
-        if (!converged)
-            return stop(Status::NotConverged,
-                        "burn " + std::to_string(k + 1) + ": the centroid did not settle at perigee in " +
-                            std::to_string(maxPlacements) + " placements");
-
-        const Vector3d rEnd = positionOf(run.end);
-        const Vector3d vEnd = velocityOf(run.end);
-        const Osculating after = osculate(1.0, rEnd, vEnd);
-        const Osculating atCentroid = osculate(1.0, positionOf(run.centroid), velocityOf(run.centroid));
-        const Vector3d centroidRadial = positionOf(run.centroid).normalized();
-
-        BurnVerification bv;
-        bv.index = k + 1;
-        bv.startTime = plan.startTime * timeUnit;
-        bv.centroidTime = plan.steering.centroidTime * timeUnit;
-        bv.burnTime = run.duration * timeUnit;
-        bv.impulse = exhaust * std::log(startMass / run.end[6]) * speedUnit;
-        const double perigeeBefore = k == 0 ? 1.0 : before.perigeeRadius;
-        bv.impulsiveEquivalent = (costToGo(before.energy, perigeeBefore) - costToGo(after.energy, after.perigeeRadius)) * speedUnit;
-        bv.integratedLoss = bv.impulse - bv.impulsiveEquivalent;
-        const BurnPrediction prediction = predictBurn(problem, scheduled, target, options.steering);
-        bv.predictedLoss = prediction.loss;
-        bv.predictedDisplacement = prediction.turnRate * scheduled.secondMoment;
-        bv.perigeeDisplacement = (after.perigeeRadius - perigeeBefore) * lengthUnit;
-        const Vector3d apseBefore = k == 0 ? centroidRadial : before.eccentricity.normalized();
-        bv.perigeeDrift = signedAngle(apseBefore, after.eccentricity.normalized(), normal);
-        bv.centroidAnomaly = signedAngle(atCentroid.eccentricity.normalized(), centroidRadial, normal);
-        bv.timingIterations = placements;
-        result.burns.push_back(bv);
-
-        if (observer) {
-            if (k > 0 && options.sampleCoasts && options.samplesPerCoast > 0) {
-                // Uniform in eccentric anomaly (dense near perigee, where the orbit curves most);
-                // the time of each sample follows from Kepler's equation without solving it.
-                const OrbitState from{rPrev, vPrev};
-                const EllipseGeometry g = ellipseOf(1.0, from);
-                const double sweep = anomalyChange(g, plan.startTime - previousTime);
-                for (int i = 0; i < options.samplesPerCoast; ++i) {
-                    const double dE = sweep * i / options.samplesPerCoast;
-                    const double dt = anomalyTime(g, dE);
-                    const OrbitState s = ellipseAt(1.0, from, g, dE, dt);
-                    emit(previousTime + dt, {s.position.x(), s.position.y(), s.position.z(), s.velocity.x(),
-                                             s.velocity.y(), s.velocity.z(), startMass},
-                         false);
-                }
-            }
-            for (const auto& [t, x] : run.samples)
-                emit(t, x, true);
-        }
-        previous = run.end;
-        previousTime = run.endTime;
-    }
-
-    const Vector3d rFinal = positionOf(previous);
-    const Vector3d vFinal = velocityOf(previous);
-    const double finalEnergy = specificEnergy(1.0, rFinal, vFinal);
-    if (observer && options.sampleCoasts && options.samplesPerCoast > 0 && options.departureTime > 0.0 &&
-        osculate(1.0, rFinal, vFinal).eccentricity.norm() > 1.0) {
-        const double span = options.departureTime / timeUnit;
-        for (int i = 1; i <= options.samplesPerCoast; ++i) {
-            const double dt = span * i / options.samplesPerCoast;
-            const OrbitState s = hyperbolaPropagate(1.0, rFinal, vFinal, dt);
-            emit(previousTime + dt, {s.position.x(), s.position.y(), s.position.z(), s.velocity.x(), s.velocity.y(),
-                                     s.velocity.z(), previous[6]},
-                 false);
-        }
-    }
-    result.finalVinf = std::sqrt(std::max(0.0, 2.0 * finalEnergy)) * speedUnit;
-    result.finalC3 = 2.0 * finalEnergy * speedUnit * speedUnit;
-    result.propellantFraction = 1.0 - previous[6];
-    result.totalTime = previousTime * timeUnit;
-    for (const BurnVerification& b : result.burns) {
-        result.integratedLoss += b.integratedLoss;
-        result.predictedLoss += b.predictedLoss;
-    }
-    result.functionEvaluations = integrator.evaluations;
-    result.status = Status::Ok;
-    return result;
+    return ScheduleFlight(problem, schedule, target, options, observer).fly();
 }
 
 } // namespace perigee

@@ -82,7 +82,6 @@ struct PoweredZonal {
     double initialAcceleration = 0.0; // a0 = F/m0
     double exhaustVelocity = 1.0;     // c
     ThrustSteering steering;
-    long* evaluations = nullptr;
     const PitchProgramme* pitch = nullptr; // when set, replaces `steering`
     void operator()(const PoweredState& x, PoweredState& dxdt, double t) const;
 };

@@ -164,13 +164,12 @@ struct ThrustSteering {
 
 // Odeint right-hand side of a constant-thrust burn in an inverse-square field, in any
 // consistent units: r' = v, v' = -mu r/|r|^3 + (a0/m) u, m' = -a0/c, with m = m/m0 and
-// a0 = F/m0. Counts its calls into *evaluations when given.
+// a0 = F/m0.
 struct PoweredTwoBody {
     double mu = 1.0;
     double initialAcceleration = 0.0; // a0 = F/m0
     double exhaustVelocity = 1.0;     // c
     ThrustSteering steering;
-    long* evaluations = nullptr;
     void operator()(const PoweredState& x, PoweredState& dxdt, double t) const;
 };
 
