@@ -84,7 +84,6 @@ inline QString reasonText(const Reason& reason, UnitSystem units)
     return QString::fromStdString(reason.text(units, cliSettingName));
 }
 
-
 // An aligned text table: a header row, a rule, right-aligned cells.
 class TextTable {
 public:

@@ -31,7 +31,7 @@ struct Display {
     QString lambdaUnit() const { return unit(Quantity::Lambda); }
     QString muUnit() const { return unit(Quantity::GravitationalParameter); }
     QString accelUnit() const { return unit(Quantity::Acceleration); }
-    QString reason(const std::string& text) const { return format::reasonText(text, system); }
+    QString reason(const Reason& text) const { return format::reasonText(text, system); }
 };
 
 // unit_system and units, the start of every report's JSON.
