@@ -66,6 +66,17 @@ QCommandLineOption valueOption(const QString& name, const QString& description, 
     return QCommandLineOption(QStringList{name}, description, valueName);
 }
 
+// --max-evaluations: the budget of right-hand-side evaluations per `per` (a steering law, a
+// flight, a design), past which `stopping` stops as not converged.
+QCommandLineOption evaluationBudgetOption(const QString& per, const QString& stopping, double lo, double hi, double fallback)
+{
+    return valueOption(QStringLiteral("max-evaluations"),
+                       QStringLiteral("Budget of right-hand-side evaluations per %1, %2 to %3. Default %4; past it %5 "
+                                      "stops as not converged.")
+                           .arg(per, num(lo), num(hi), num(fallback), stopping),
+                       QStringLiteral("N"));
+}
+
 QString bodyKeys()
 {
     QStringList keys;
@@ -194,7 +205,10 @@ Command departCommand()
                          QStringLiteral("Integrator tolerance, %1 to %2. Default %3.")
                              .arg(num(limits::minRelativeTolerance), num(limits::maxRelativeTolerance),
                                   num(DepartureOptions{}.relativeTolerance)),
-                         QStringLiteral("X"))}};
+                         QStringLiteral("X")),
+             evaluationBudgetOption(QStringLiteral("flight"), QStringLiteral("the flight"), static_cast<double>(limits::minFunctionEvaluations),
+                                    static_cast<double>(limits::maxFunctionEvaluations),
+                                    static_cast<double>(DepartureOptions{}.maxFunctionEvaluations))}};
 }
 
 const QList<Command>& commands()
@@ -239,13 +253,10 @@ const QList<Command>& commands()
           valueOption(QStringLiteral("tolerance"),
                       QStringLiteral("Integrator relative tolerance, %1 to %2. Default %3.").arg(num(limits::minRelativeTolerance), num(limits::maxRelativeTolerance), num(PropagationOptions{}.relativeTolerance)),
                       QStringLiteral("X")),
-          valueOption(QStringLiteral("max-evaluations"),
-                      QStringLiteral("Budget of right-hand-side evaluations per steering law, %1 to %2. Default %3; past "
-                                     "it the integration stops as not converged (a burn spanning thousands of revolutions).")
-                          .arg(num(static_cast<double>(limits::minFunctionEvaluations)),
-                               num(static_cast<double>(limits::maxFunctionEvaluations)),
-                               num(static_cast<double>(PropagationOptions{}.maxFunctionEvaluations))),
-                      QStringLiteral("N")),
+          evaluationBudgetOption(QStringLiteral("steering law"),
+                                 QStringLiteral("the integration"),
+                                 static_cast<double>(limits::minFunctionEvaluations), static_cast<double>(limits::maxFunctionEvaluations),
+                                 static_cast<double>(PropagationOptions{}.maxFunctionEvaluations)),
           valueOption(QStringLiteral("trajectory"),
                       QStringLiteral("Write the sampled trajectory as CSV: steering, t, position, velocity, mass, "
                                      "thrusting, in the chosen units."),
@@ -269,12 +280,8 @@ const QList<Command>& commands()
                           .arg(limits::maxSteeringOrder)
                           .arg(DesignOptions{}.steeringOrder),
                       QStringLiteral("K")),
-          valueOption(QStringLiteral("max-evaluations"),
-                      QStringLiteral("Budget of right-hand-side evaluations per design, %1 to %2. Default %3; past it "
-                                     "the design stops as not converged.")
-                          .arg(num(limits::minDesignEvaluations), num(limits::maxDesignEvaluations),
-                               num(static_cast<double>(DesignOptions{}.maxFunctionEvaluations))),
-                      QStringLiteral("N"))}},
+          evaluationBudgetOption(QStringLiteral("design"), QStringLiteral("the design"), limits::minDesignEvaluations, limits::maxDesignEvaluations,
+                                 static_cast<double>(DesignOptions{}.maxFunctionEvaluations))}},
         {QStringLiteral("families"), QStringLiteral("the data behind Singleton's Figures 3.1-4.4"),
          QStringLiteral("The time-open scan of Figures 4.1 and 4.2 (V_inf and T_s against the first impulse, each N-burn "
                         "family) and, for each V_inf of --vinfs, loss and T_s against N of the optimal time-open solution "
@@ -424,6 +431,12 @@ double parsePlain(const Context& context, const char* name, const QString& what,
     if ((openLow ? value <= lo : value < lo) || value > hi)
         throw UsageError(QStringLiteral("%1 %2%3 is out of range: %4").arg(optionName(name), context.text(name), unitSuffix, rangeText));
     return value;
+}
+
+// --max-evaluations, a whole budget of right-hand-side evaluations in [lo, hi].
+long parseEvaluationBudget(const Context& context, double lo, double hi)
+{
+    return static_cast<long>(std::llround(parsePlain(context, "max-evaluations", QStringLiteral("the evaluation budget"), lo, hi)));
 }
 
 int parseInteger(const Context& context, const char* name, const QString& what, int lo, int hi)
@@ -787,9 +800,8 @@ int runVerify(const Context& context, QTextStream& out)
         options.relativeTolerance =
             parsePlain(context, "tolerance", QStringLiteral("the relative tolerance"), limits::minRelativeTolerance, limits::maxRelativeTolerance);
     if (context.has("max-evaluations"))
-        options.maxFunctionEvaluations = static_cast<long>(std::llround(
-            parsePlain(context, "max-evaluations", QStringLiteral("the evaluation budget"),
-                       static_cast<double>(limits::minFunctionEvaluations), static_cast<double>(limits::maxFunctionEvaluations))));
+        options.maxFunctionEvaluations = parseEvaluationBudget(context, static_cast<double>(limits::minFunctionEvaluations),
+                                                               static_cast<double>(limits::maxFunctionEvaluations));
     const bool wantTrajectory = context.has("trajectory");
     if (wantTrajectory && context.text("trajectory").isEmpty())
         throw UsageError(QStringLiteral("--trajectory needs a file name"));
@@ -839,9 +851,7 @@ int runDesign(const Context& context, QTextStream& out)
     if (context.has("steering-order"))
         options.steeringOrder = parseInteger(context, "steering-order", QStringLiteral("the steering order"), 0, limits::maxSteeringOrder);
     if (context.has("max-evaluations"))
-        options.maxFunctionEvaluations = static_cast<long>(std::llround(
-            parsePlain(context, "max-evaluations", QStringLiteral("the evaluation budget"), limits::minDesignEvaluations,
-                       limits::maxDesignEvaluations)));
+        options.maxFunctionEvaluations = parseEvaluationBudget(context, limits::minDesignEvaluations, limits::maxDesignEvaluations);
     io::DesignReport report;
     report.c3 = c3;
     report.totalTime = options.totalTime;
@@ -998,6 +1008,9 @@ int runDepart(const Context& context, QTextStream& out, QTextStream& err)
     if (context.has("tolerance"))
         options.relativeTolerance = parsePlain(context, "tolerance", QStringLiteral("the tolerance"), limits::minRelativeTolerance,
                                                limits::maxRelativeTolerance);
+    if (context.has("max-evaluations"))
+        options.maxFunctionEvaluations = parseEvaluationBudget(context, static_cast<double>(limits::minFunctionEvaluations),
+                                                               static_cast<double>(limits::maxFunctionEvaluations));
     // J2: the body's model unless --mu replaced the body; --j2 VALUE needs a radius then.
     const bool bodyInUse = context.has("body") || !context.has("mu");
     const std::string bodyKey = context.has("body") ? context.text("body").toStdString() : std::string("thesis-earth");

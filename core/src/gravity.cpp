@@ -85,8 +85,6 @@ void validateZonalField(const ZonalField& field)
 
 void ZonalCoast::operator()(const CoastState& x, CoastState& dxdt, double /*t*/) const
 {
-    if (evaluations)
-        ++*evaluations;
     const Vector3d a = field.acceleration(Vector3d(x[0], x[1], x[2]));
     dxdt[0] = x[3];
     dxdt[1] = x[4];
@@ -141,7 +139,7 @@ OrbitState propagateZonal(const ZonalField& field, const OrbitState& state, doub
     // Scaled: lengths in |r0|, time in sqrt(|r0|^3/mu), so one tolerance suits every component.
     const double time = std::sqrt(length * length * length / field.gravitationalParameter);
     const double speed = length / time;
-    ZonalCoast rhs{{1.0, field.j2, field.referenceRadius / length}, nullptr};
+    ZonalCoast rhs{{1.0, field.j2, field.referenceRadius / length}};
     CoastState x{state.position.x() / length, state.position.y() / length, state.position.z() / length,
                  state.velocity.x() / speed,  state.velocity.y() / speed,  state.velocity.z() / speed};
     const double end = dt / time;

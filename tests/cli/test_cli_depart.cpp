@@ -222,6 +222,19 @@ private slots:
         QVERIFY(o.value("solutions").toArray().isEmpty());
     }
 
+    // 100 right-hand-side evaluations (the least budget) are about 16 Dormand-Prince steps, too
+    // few for even the first of three burns of several minutes at the 1e-10 tolerance: the flight
+    // stops as not converged, and its reason names the option that raises the budget.
+    void tinyBudgetNamesItsOption()
+    {
+        const Run r = run(kCase + QStringLiteral("--c3 14.0625 --max-evaluations 100"));
+        QCOMPARE(r.code, 3);
+        const QJsonObject o = json(r);
+        QCOMPARE(o.value("status").toString(), QStringLiteral("not_converged"));
+        QVERIFY2(o.value("reason").toString().contains(QStringLiteral("(--max-evaluations)")), qPrintable(o.value("reason").toString()));
+        QVERIFY(!o.value("reason").toString().contains(QStringLiteral("maxFunctionEvaluations")));
+    }
+
     void badInputExits2_data()
     {
         QTest::addColumn<QString>("arguments");
@@ -249,6 +262,8 @@ private slots:
         QTest::newRow("design with steering")
             << base + "--c3 10 --rla 0 --dla 0 --inclination 28.5 --schedule design --steering tangent" << "--steering";
         QTest::newRow("steering all") << base + "--c3 10 --rla 0 --dla 0 --inclination 28.5 --steering all" << "--steering";
+        QTest::newRow("budget under 100") << base + "--c3 10 --rla 0 --dla 0 --inclination 28.5 --max-evaluations 99"
+                                          << "--max-evaluations";
     }
     void badInputExits2()
     {

@@ -37,7 +37,7 @@ struct Crossing {
 std::vector<Crossing> crossings(const ZonalField& field, const CoastState& x0, double duration,
                                 const std::function<double(const CoastState&)>& g)
 {
-    const ZonalCoast rhs{field, nullptr};
+    const ZonalCoast rhs{field};
     auto stepper = odeint::make_dense_output(1e-12, 1e-12, odeint::runge_kutta_dopri5<CoastState>());
     // Absolute tolerance in SI metres would be meaningless; integrate in km and km/s instead.
     stepper.initialize(x0, 0.0, 1.0);

@@ -47,10 +47,9 @@ void validateZonalField(const ZonalField& field);
 
 using CoastState = std::array<double, 6>; // position, velocity
 
-// Odeint right-hand side of a coast: r' = v, v' = a_zonal(r). Counts calls when asked.
+// Odeint right-hand side of a coast: r' = v, v' = a_zonal(r).
 struct ZonalCoast {
     ZonalField field;
-    long* evaluations = nullptr;
     void operator()(const CoastState& x, CoastState& dxdt, double t) const;
 };
 
