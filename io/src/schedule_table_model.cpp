@@ -43,11 +43,11 @@ QVariant ScheduleTableModel::data(const QModelIndex& index, int role) const
         return QVariant::fromValue(Qt::Alignment(Qt::AlignRight | Qt::AlignVCenter));
     if (role == TotalsRole)
         return totals;
+    if (role != Qt::DisplayRole && role != ExactRole && role != OverLimitRole)
+        return {}; // the view asks for every role of every cell: answer the others without the rows
     const auto rows = schedule::burnRows(*m_schedule);
     if (role == OverLimitRole)
         return !totals && c.key == QLatin1String("burn_time_s") && !rows[static_cast<std::size_t>(index.row())].burn->shortBurnOk;
-    if (role != Qt::DisplayRole && role != ExactRole)
-        return {};
     if (!totals) {
         const auto& row = rows[static_cast<std::size_t>(index.row())];
         return role == ExactRole ? columns::csvCell(m_units, c, row) : columns::tableCell(m_units, c, row);
