@@ -240,6 +240,15 @@ void LinkedParameter::setSuffix(const QString& unit)
 
 void LinkedParameter::setLabel(const QString& text) { m_label->setText(text); }
 
+void LinkedParameter::setDecimals(int decimals)
+{
+    if (m_spin->decimals() == decimals)
+        return;
+    const QSignalBlocker a(m_spin);
+    const QSignalBlocker b(m_slider);
+    m_spin->setDecimals(decimals);
+}
+
 void LinkedParameter::setValue(double value)
 {
     const QSignalBlocker a(m_spin);
@@ -698,7 +707,7 @@ void ParameterPanel::refreshTarget()
         const double top = reachC3 > 0.0 ? std::min(vinfMax, Target::fromC3(reachC3).vinf().value_or(vinfMax)) : vinfMax;
         m_vinf->setLogarithmic(false);
         m_vinf->setLabel(tr("Excess speed V\u221E"));
-        m_vinf->spinBox()->setDecimals(1);
+        m_vinf->setDecimals(1);
         m_vinf->setRange(toDisplay(u, Quantity::Speed, vinfMin), toDisplay(u, Quantity::Speed, std::max(top, s.vinf)), 0.0,
                          toDisplay(u, Quantity::Speed, limits::maxVinfOverEscapeSpeed * p.escapeSpeed()));
         m_vinf->setSuffix(unit(Quantity::Speed));
@@ -715,7 +724,7 @@ void ParameterPanel::refreshTarget()
         }
         m_vinf->setLogarithmic(false);
         m_vinf->setLabel(tr("Energy C3 (< 0: bound ellipse)"));
-        m_vinf->spinBox()->setDecimals(u == UnitSystem::SI ? 3 : 0);
+        m_vinf->setDecimals(u == UnitSystem::SI ? 3 : 0);
         double typedHi = hi;
         try {
             typedHi = maxTargetC3(p);
@@ -739,7 +748,7 @@ void ParameterPanel::refreshTarget()
         m_vinf->setFinePoints({});
         m_vinf->setLogarithmic(true);
         m_vinf->setLabel(tr("Apogee altitude (bound target)"));
-        m_vinf->spinBox()->setDecimals(0);
+        m_vinf->setDecimals(0);
         m_vinf->setRange(toDisplay(u, Quantity::Distance, std::min(lo, altitude)), toDisplay(u, Quantity::Distance, hi));
         m_vinf->setSuffix(unit(Quantity::Distance));
         m_vinf->setValue(toDisplay(u, Quantity::Distance, altitude));

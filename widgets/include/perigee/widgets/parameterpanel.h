@@ -50,6 +50,9 @@ public:
     double sliderMaximum() const { return m_hi; }
     static constexpr double fineFactor = 10.0; // Shift: this many times finer
     void setSuffix(const QString& unit);
+    // The spin box's decimals. Emits nothing: QDoubleSpinBox::setDecimals rounds the shown
+    // value and signals it, which would turn a unit switch into an edit of the rounded value.
+    void setDecimals(int decimals);
     void setValue(double value);                   // display units, emits nothing
     double value() const;
     void setLabel(const QString& text);
