@@ -10,8 +10,8 @@
 #include "fuzz_input.h"
 #include "fuzz_problem.h"
 
-#include "perigee/departure.h"
-#include "perigee/error.h"
+#include "perigee/base/error.h"
+#include "perigee/departure/departure.h"
 
 #include <Eigen/Geometry>
 

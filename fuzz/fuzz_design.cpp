@@ -8,8 +8,8 @@
 #include "fuzz_input.h"
 #include "fuzz_problem.h"
 
-#include "perigee/design.h"
-#include "perigee/error.h"
+#include "perigee/base/error.h"
+#include "perigee/design/design.h"
 
 #include <cmath>
 #include <cstdint>

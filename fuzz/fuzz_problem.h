@@ -2,7 +2,7 @@
 
 #include "fuzz_input.h"
 
-#include "perigee/problem.h"
+#include "perigee/base/problem.h"
 
 #include <cstdio>
 #include <string>

@@ -4,7 +4,7 @@
 
 #include "fuzz_input.h"
 
-#include "perigee/error.h"
+#include "perigee/base/error.h"
 #include "perigee/io/session.h"
 
 #include <QByteArray>

@@ -7,10 +7,10 @@
 #include "fuzz_problem.h"
 #include "invariants.h"
 
-#include "perigee/error.h"
-#include "perigee/optimum.h"
-#include "perigee/solver.h"
-#include "perigee/tradeoff.h"
+#include "perigee/base/error.h"
+#include "perigee/singleton/optimum.h"
+#include "perigee/singleton/solver.h"
+#include "perigee/singleton/tradeoff.h"
 
 #include <algorithm>
 #include <climits>

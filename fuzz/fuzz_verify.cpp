@@ -7,11 +7,11 @@
 #include "fuzz_problem.h"
 #include "invariants.h"
 
-#include "perigee/copps.h"
-#include "perigee/error.h"
-#include "perigee/model.h"
-#include "perigee/propagation.h"
-#include "perigee/solver.h"
+#include "perigee/base/error.h"
+#include "perigee/copps/copps.h"
+#include "perigee/singleton/model.h"
+#include "perigee/singleton/solver.h"
+#include "perigee/singleton/verify.h"
 
 #include <cstdint>
 #include <vector>

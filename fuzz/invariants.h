@@ -6,12 +6,12 @@
 // the result is valid, else a message naming the first broken invariant. Shared by the fuzz
 // harnesses (which abort on a message) and the property tests (which QVERIFY it).
 
-#include "perigee/copps.h"
-#include "perigee/model.h"
-#include "perigee/optimum.h"
-#include "perigee/propagation.h"
-#include "perigee/solver.h"
-#include "perigee/tradeoff.h"
+#include "perigee/copps/copps.h"
+#include "perigee/singleton/model.h"
+#include "perigee/singleton/optimum.h"
+#include "perigee/singleton/solver.h"
+#include "perigee/singleton/tradeoff.h"
+#include "perigee/singleton/verify.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,14 +1,14 @@
 #include "cli.h"
 
-#include "perigee/constants.h"
-#include "perigee/error.h"
-#include "perigee/design.h"
-#include "perigee/families.h"
-#include "perigee/io/design_report.h"
+#include "perigee/base/constants.h"
+#include "perigee/base/error.h"
+#include "perigee/design/design.h"
 #include "perigee/io/departure_report.h"
+#include "perigee/io/design_report.h"
 #include "perigee/io/families_report.h"
 #include "perigee/io/reason_text.h"
 #include "perigee/io/report.h"
+#include "perigee/singleton/families.h"
 
 #include <QCommandLineOption>
 #include <QCommandLineParser>

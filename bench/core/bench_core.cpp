@@ -4,9 +4,9 @@
 // Also a bound target (the lunar-transfer preset): one schedule and one tradeoff family.
 // Run: perigee-bench-core -median 9   (or `cmake --build build --target bench`)
 
-#include "perigee/constants.h"
-#include "perigee/solver.h"
-#include "perigee/tradeoff.h"
+#include "perigee/base/constants.h"
+#include "perigee/singleton/solver.h"
+#include "perigee/singleton/tradeoff.h"
 
 #include <QtTest>
 

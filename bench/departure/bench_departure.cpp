@@ -4,9 +4,9 @@
 // with J2 for the miss. Target (issue 13): <= 100 ms with J2. aimDesigned: the same with
 // --schedule design (one designDeparture, then every flight flies its burns), and the
 // design-schedule flight alone.
-#include "perigee/constants.h"
-#include "perigee/departure.h"
-#include "perigee/gravity.h"
+#include "perigee/base/constants.h"
+#include "perigee/departure/departure.h"
+#include "perigee/flight/dynamics.h"
 
 #include <QtTest>
 

@@ -1,8 +1,8 @@
 // QBENCHMARK: the N-dimensional solves of item 8 (Singleton (3.2-13)/C.5 and the true optimum),
 // from a recursion schedule already in hand, and the whole solveOptimum (recursion included).
 
-#include "perigee/constants.h"
-#include "perigee/optimum.h"
+#include "perigee/base/constants.h"
+#include "perigee/singleton/optimum.h"
 
 #include <QtTest>
 

@@ -1,7 +1,7 @@
 // QBENCHMARK medians: verifySchedule on the thesis's 5-burn time-open case (V_inf = 5000 ft/s,
 // Appendix B) at the default tolerance, per steering law, and one Copps estimate / integration.
-#include "perigee/copps.h"
-#include "perigee/propagation.h"
+#include "perigee/copps/copps.h"
+#include "perigee/singleton/verify.h"
 #include "thesisschedule.h"
 
 #include <QtTest>

@@ -4,7 +4,7 @@
 // table, clipboard TSV, the GUI's table model and the --help key list are all rendered, so that
 // they cannot disagree.
 
-#include "perigee/units.h"
+#include "perigee/base/units.h"
 
 #include "format.h"
 

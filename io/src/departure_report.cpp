@@ -1,6 +1,6 @@
 #include "perigee/io/departure_report.h"
 
-#include "perigee/constants.h"
+#include "perigee/base/constants.h"
 #include "perigee/io/report.h"
 
 #include "columns.h"

@@ -1,8 +1,8 @@
 #include "perigee/io/design_report.h"
 
-#include "perigee/constants.h"
+#include "perigee/base/constants.h"
+#include "perigee/base/target.h"
 #include "perigee/io/report.h"
-#include "perigee/target.h"
 
 #include "columns.h"
 #include "format.h"

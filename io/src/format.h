@@ -4,8 +4,8 @@
 // every report (report.cpp and the *_report.cpp files) renders with, so that the
 // CLI and the GUI's exports print numbers, nulls and quoting one way.
 
-#include "perigee/reason.h"
-#include "perigee/units.h"
+#include "perigee/base/reason.h"
+#include "perigee/base/units.h"
 
 #include <QByteArray>
 #include <QJsonValue>

@@ -2,7 +2,7 @@
 
 #include "report_common.h"
 
-#include "perigee/constants.h"
+#include "perigee/base/constants.h"
 
 #include <QJsonDocument>
 #include <QJsonValue>

@@ -2,7 +2,7 @@
 // Internal to perigee::io: the schedule's columns, shared by the schedule report (JSON, CSV,
 // table, TSV), best (which repeats them) and ScheduleTableModel (the GUI's table).
 
-#include "perigee/model.h"
+#include "perigee/singleton/model.h"
 
 #include "columns.h"
 

@@ -1,7 +1,7 @@
 #include "perigee/io/session.h"
 
-#include "perigee/constants.h"
-#include "perigee/error.h"
+#include "perigee/base/constants.h"
+#include "perigee/base/error.h"
 
 #include <QFile>
 #include <QJsonDocument>

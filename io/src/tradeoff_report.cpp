@@ -1,6 +1,6 @@
 #include "perigee/io/report.h"
 
-#include "perigee/constants.h"
+#include "perigee/base/constants.h"
 
 #include "report_common.h"
 

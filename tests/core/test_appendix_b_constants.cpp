@@ -4,10 +4,10 @@
 
 #include "thesis_csv.h"
 
-#include "perigee/approximate.h"
-#include "perigee/constants.h"
-#include "perigee/model.h"
-#include "perigee/problem.h"
+#include "perigee/base/constants.h"
+#include "perigee/base/problem.h"
+#include "perigee/singleton/approximate.h"
+#include "perigee/singleton/model.h"
 
 #include <QRegularExpression>
 #include <QtTest>

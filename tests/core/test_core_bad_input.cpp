@@ -2,11 +2,11 @@
 // parameter raise perigee::Error whose message names the parameter (the range follows it,
 // from perigee::requireInRange). V_inf = 0 (parabolic escape) and lambda = 0 or < 0 are valid.
 
-#include "perigee/approximate.h"
-#include "perigee/constants.h"
-#include "perigee/error.h"
-#include "perigee/solver.h"
-#include "perigee/tradeoff.h"
+#include "perigee/base/constants.h"
+#include "perigee/base/error.h"
+#include "perigee/singleton/approximate.h"
+#include "perigee/singleton/solver.h"
+#include "perigee/singleton/tradeoff.h"
 
 #include <QtTest>
 

@@ -4,7 +4,7 @@
 // 1 - f ~ u^2/60 (the leading term of coth's Laurent series), and for continuity where the
 // implementation switches from series to closed form.
 
-#include "perigee/model.h"
+#include "perigee/singleton/model.h"
 
 #include <QtTest>
 

@@ -6,10 +6,10 @@
 #include "appendixbfamilies.h"
 #include "thesis_csv.h"
 
-#include "perigee/constants.h"
-#include "perigee/error.h"
-#include "perigee/families.h"
-#include "perigee/problem.h"
+#include "perigee/base/constants.h"
+#include "perigee/base/error.h"
+#include "perigee/base/problem.h"
+#include "perigee/singleton/families.h"
 
 #include <QtTest>
 

@@ -5,8 +5,8 @@
 
 #include "thesis_csv.h"
 
-#include "perigee/constants.h"
-#include "perigee/solver.h"
+#include "perigee/base/constants.h"
+#include "perigee/singleton/solver.h"
 
 #include <QtTest>
 

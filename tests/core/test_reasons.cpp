@@ -3,9 +3,9 @@
 // Yard and Pound Agreement 1959) and the statute mile (1609.344 m), and from Singleton's
 // 5000 ft/s target (Table 3.1), not from the code under test.
 
-#include "perigee/problem.h"
-#include "perigee/reason.h"
-#include "perigee/solver.h"
+#include "perigee/base/problem.h"
+#include "perigee/base/reason.h"
+#include "perigee/singleton/solver.h"
 
 #include <QtTest>
 

@@ -4,10 +4,10 @@
 
 #include "thesis_csv.h"
 
-#include "perigee/approximate.h"
-#include "perigee/constants.h"
-#include "perigee/solver.h"
-#include "perigee/tradeoff.h"
+#include "perigee/base/constants.h"
+#include "perigee/singleton/approximate.h"
+#include "perigee/singleton/solver.h"
+#include "perigee/singleton/tradeoff.h"
 
 #include <QtTest>
 

@@ -4,8 +4,8 @@
 
 #include "thesis_csv.h"
 
-#include "perigee/approximate.h"
-#include "perigee/constants.h"
+#include "perigee/base/constants.h"
+#include "perigee/singleton/approximate.h"
 
 #include <QtTest>
 

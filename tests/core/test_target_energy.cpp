@@ -2,11 +2,11 @@
 // core: vis-viva for Delta-V_I and the final ellipse, a test-side time-open recursion (3.2-19)
 // solved by bisection, Robbins' loss (3.1-2/3.1-3) with V_inf^2 read as C3, Kepler's third law.
 
-#include "perigee/approximate.h"
-#include "perigee/error.h"
-#include "perigee/propagation.h"
-#include "perigee/solver.h"
-#include "perigee/tradeoff.h"
+#include "perigee/base/error.h"
+#include "perigee/singleton/approximate.h"
+#include "perigee/singleton/solver.h"
+#include "perigee/singleton/tradeoff.h"
+#include "perigee/singleton/verify.h"
 
 #include <QtTest>
 

@@ -2,8 +2,8 @@
 // runRecursion/evaluateSchedule; traced through the fold of the lambda parametrisation; the
 // lower envelope cross-checked against bestForTransferTime, which solves each N separately.
 
-#include "perigee/constants.h"
-#include "perigee/tradeoff.h"
+#include "perigee/base/constants.h"
+#include "perigee/singleton/tradeoff.h"
 
 #include <QtTest>
 

@@ -1,10 +1,10 @@
 // Shared cases of the departure tests: Earth, a 407 km parking orbit, F/W 0.2, Isp 450 s.
 #pragma once
 
-#include "perigee/constants.h"
-#include "perigee/departure.h"
-#include "perigee/gravity.h"
-#include "perigee/problem.h"
+#include "perigee/base/constants.h"
+#include "perigee/base/problem.h"
+#include "perigee/departure/departure.h"
+#include "perigee/flight/dynamics.h"
 
 namespace departure_cases {
 

@@ -10,7 +10,7 @@
 // the agreement asked is 15 % (measured: 3-7 %).
 #include "departure_cases.h"
 
-#include "perigee/solver.h"
+#include "perigee/singleton/solver.h"
 
 #include <Eigen/Geometry>
 #include <QtTest>

@@ -2,8 +2,8 @@
 // its range; none crashes, hangs or returns NaN.
 #include "departure_cases.h"
 
-#include "perigee/error.h"
-#include "perigee/solver.h"
+#include "perigee/base/error.h"
+#include "perigee/singleton/solver.h"
 
 #include <QtTest>
 

@@ -20,8 +20,8 @@
 //   is flown and aimed.
 #include "departure_cases.h"
 
-#include "perigee/design.h"
-#include "perigee/solver.h"
+#include "perigee/design/design.h"
+#include "perigee/singleton/solver.h"
 
 #include <Eigen/Geometry>
 #include <QtTest>

@@ -12,8 +12,8 @@
 // against the J2 turn that remains beyond r, ~ J2 (Re/r)^2 (R/r) rad.
 #include "departure_cases.h"
 
-#include "perigee/propagation.h"
-#include "perigee/solver.h"
+#include "perigee/singleton/solver.h"
+#include "perigee/singleton/verify.h"
 
 #include <Eigen/Geometry>
 #include <QtTest>

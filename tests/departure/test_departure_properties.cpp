@@ -7,7 +7,7 @@
 // an aim (nothing the code computes is compared with itself).
 #include "departure_cases.h"
 
-#include "perigee/solver.h"
+#include "perigee/singleton/solver.h"
 
 #include <Eigen/Geometry>
 #include <QtTest>

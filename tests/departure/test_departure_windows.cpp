@@ -8,7 +8,7 @@
 // the RAAN mismatch within half a nodal period's regression.
 #include "departure_cases.h"
 
-#include "perigee/error.h"
+#include "perigee/base/error.h"
 
 #include <Eigen/Geometry>
 #include <QtTest>

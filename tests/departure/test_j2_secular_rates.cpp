@@ -8,8 +8,8 @@
 // the gradient of the potential (central differences).
 #include "departure_cases.h"
 
-#include "perigee/error.h"
-#include "perigee/gravity.h"
+#include "perigee/base/error.h"
+#include "perigee/flight/dynamics.h"
 
 #include <Eigen/Geometry>
 #include <QtTest>

@@ -1,8 +1,8 @@
 #pragma once
 
-#include "perigee/constants.h"
-#include "perigee/design.h"
-#include "perigee/propagation.h"
+#include "perigee/base/constants.h"
+#include "perigee/design/design.h"
+#include "perigee/singleton/verify.h"
 
 #include <boost/numeric/odeint.hpp>
 

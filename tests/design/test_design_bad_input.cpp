@@ -3,7 +3,7 @@
 // NaN anywhere in the result.
 #include "design_support.h"
 
-#include "perigee/error.h"
+#include "perigee/base/error.h"
 
 #include <QtTest>
 

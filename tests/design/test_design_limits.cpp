@@ -9,7 +9,7 @@
 // - Loss against N falls as N rises, and every design is at or below its tangent baseline.
 #include "design_support.h"
 
-#include "perigee/model.h"
+#include "perigee/singleton/model.h"
 
 #include <QtTest>
 

@@ -14,8 +14,8 @@
 // - A required total time: the constrained optimum meets it and cannot beat the time-open one.
 #include "design_support.h"
 
-#include "perigee/model.h"
-#include "perigee/propagation.h"
+#include "perigee/singleton/model.h"
+#include "perigee/singleton/verify.h"
 
 #include <QtTest>
 

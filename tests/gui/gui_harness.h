@@ -3,7 +3,7 @@
 // Shared by the GUI tests: a main window that neither reads nor writes the user's QSettings
 // and never asks questions or waits on a message box, and the thesis's Figure 4.8 table.
 
-#include "perigee/constants.h"
+#include "perigee/base/constants.h"
 #include "perigee/widgets/mainwindow.h"
 
 #include <QFile>

@@ -5,7 +5,7 @@
 
 #include "thesisschedule.h"
 
-#include "perigee/constants.h"
+#include "perigee/base/constants.h"
 #include "perigee/io/report.h"
 #include "perigee/io/schedule_table_model.h"
 

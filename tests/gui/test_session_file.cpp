@@ -1,6 +1,6 @@
 // Session files (.perigee): round trip, and every way a file can be missing, truncated,
 // hostile or from a newer version. A failed load must say why and return no settings.
-#include "perigee/constants.h"
+#include "perigee/base/constants.h"
 #include "perigee/io/session.h"
 
 #include <QFile>

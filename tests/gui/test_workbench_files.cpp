@@ -5,7 +5,7 @@
 
 #include "cli.h"
 #include "perigee/io/report.h"
-#include "perigee/solver.h"
+#include "perigee/singleton/solver.h"
 #include "perigee/widgets/application.h"
 #include "perigee/widgets/scheduletable.h"
 

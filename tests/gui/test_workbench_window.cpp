@@ -3,8 +3,8 @@
 // answer for the same inputs and against Singleton's Figure 4.8.
 #include "gui_harness.h"
 
-#include "perigee/solver.h"
-#include "perigee/tradeoff.h"
+#include "perigee/singleton/solver.h"
+#include "perigee/singleton/tradeoff.h"
 #include "perigee/widgets/familieschart.h"
 #include "perigee/widgets/orbitview.h"
 #include "perigee/widgets/parameterpanel.h"

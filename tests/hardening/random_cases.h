@@ -9,7 +9,7 @@
 // The number of cases is the test's default times PERIGEE_PROPERTY_SCALE when set (e.g. 10 for
 // a long run, 0.25 for the sanitizer build; see scripts/test).
 
-#include "perigee/problem.h"
+#include "perigee/base/problem.h"
 
 #include <QtGlobal>
 

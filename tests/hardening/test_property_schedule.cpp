@@ -6,11 +6,11 @@
 #include "invariants.h"
 #include "random_cases.h"
 
-#include "perigee/approximate.h"
-#include "perigee/error.h"
-#include "perigee/optimum.h"
-#include "perigee/solver.h"
-#include "perigee/tradeoff.h"
+#include "perigee/base/error.h"
+#include "perigee/singleton/approximate.h"
+#include "perigee/singleton/optimum.h"
+#include "perigee/singleton/solver.h"
+#include "perigee/singleton/tradeoff.h"
 
 #include <QElapsedTimer>
 #include <QtTest>

@@ -6,11 +6,11 @@
 #include "invariants.h"
 #include "random_cases.h"
 
-#include "perigee/approximate.h"
-#include "perigee/copps.h"
-#include "perigee/error.h"
-#include "perigee/propagation.h"
-#include "perigee/solver.h"
+#include "perigee/base/error.h"
+#include "perigee/copps/copps.h"
+#include "perigee/singleton/approximate.h"
+#include "perigee/singleton/solver.h"
+#include "perigee/singleton/verify.h"
 
 #include <QElapsedTimer>
 #include <QtTest>

@@ -5,14 +5,14 @@
 
 #include "invariants.h"
 
-#include "perigee/constants.h"
-#include "perigee/copps.h"
-#include "perigee/departure.h"
-#include "perigee/error.h"
-#include "perigee/optimum.h"
-#include "perigee/propagation.h"
-#include "perigee/solver.h"
-#include "perigee/tradeoff.h"
+#include "perigee/base/constants.h"
+#include "perigee/base/error.h"
+#include "perigee/copps/copps.h"
+#include "perigee/departure/departure.h"
+#include "perigee/singleton/optimum.h"
+#include "perigee/singleton/solver.h"
+#include "perigee/singleton/tradeoff.h"
+#include "perigee/singleton/verify.h"
 
 #include <QtTest>
 

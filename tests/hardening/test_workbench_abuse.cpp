@@ -9,8 +9,8 @@
 // median and maximum it measured.
 
 #include "perigee/io/session.h"
-#include "perigee/widgets/figureexport.h"
 #include "perigee/widgets/designchart.h"
+#include "perigee/widgets/figureexport.h"
 #include "perigee/widgets/mainwindow.h"
 #include "perigee/widgets/parameterpanel.h"
 #include "perigee/widgets/verificationchart.h"

@@ -7,7 +7,7 @@
 //  - the *exact-burn-time* recursion that the exact first-order conditions (3.2-13) with f = 1
 //    reduce to (derivation below), to check optimum.cpp's N-dimensional solve by another route.
 
-#include "perigee/model.h"
+#include "perigee/singleton/model.h"
 
 #include <cmath>
 #include <functional>

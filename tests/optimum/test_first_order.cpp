@@ -2,8 +2,8 @@
 // solver reaches, agreement with an independent solution of the same equations by shooting,
 // and the way the exact conditions depart from the recursion (3.2-19).
 
-#include "perigee/constants.h"
-#include "perigee/optimum.h"
+#include "perigee/base/constants.h"
+#include "perigee/singleton/optimum.h"
 
 #include "shooting.h"
 

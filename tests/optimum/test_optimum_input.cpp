@@ -1,9 +1,9 @@
 // solveOptimum / solveOptimumFrom on bad input (perigee::Error naming the parameter and its
 // range) and on expected failures (a Status with a reason, never NaN).
 
-#include "perigee/constants.h"
-#include "perigee/error.h"
-#include "perigee/optimum.h"
+#include "perigee/base/constants.h"
+#include "perigee/base/error.h"
+#include "perigee/singleton/optimum.h"
 
 #include "shooting.h"
 

@@ -3,8 +3,8 @@
 // by finite differences of evaluateSchedule (not optimum.cpp's derivatives), random feasible
 // perturbations, the predicted distance from the recursion, and Figure 4.8.
 
-#include "perigee/constants.h"
-#include "perigee/optimum.h"
+#include "perigee/base/constants.h"
+#include "perigee/singleton/optimum.h"
 
 #include "shooting.h"
 

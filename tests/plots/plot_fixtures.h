@@ -3,9 +3,9 @@
 // Shared inputs of the plot tests: the thesis's Appendix B case and its Figure 4.8 schedules,
 // read from tests/data (PERIGEE_TEST_DATA).
 
-#include "perigee/constants.h"
-#include "perigee/problem.h"
-#include "perigee/solver.h"
+#include "perigee/base/constants.h"
+#include "perigee/base/problem.h"
+#include "perigee/singleton/solver.h"
 
 #include <qcustomplot.h>
 

@@ -5,7 +5,7 @@
 
 #include "plot_fixtures.h"
 
-#include "perigee/constants.h"
+#include "perigee/base/constants.h"
 #include "perigee/widgets/coppspanel.h"
 
 #include <QPushButton>

@@ -6,10 +6,10 @@
 // breaks the short-burn limit must offer the design.
 #include "plot_fixtures.h"
 
-#include "perigee/design.h"
+#include "perigee/base/limits.h"
+#include "perigee/design/design.h"
 #include "perigee/io/session.h"
-#include "perigee/limits.h"
-#include "perigee/solver.h"
+#include "perigee/singleton/solver.h"
 #include "perigee/widgets/designchart.h"
 #include "perigee/widgets/designsweep.h"
 #include "perigee/widgets/mainwindow.h"

@@ -4,7 +4,7 @@
 #include "appendixbfamilies.h"
 #include "plot_fixtures.h"
 
-#include "perigee/error.h"
+#include "perigee/base/error.h"
 #include "perigee/widgets/familieschart.h"
 
 #include <QTabWidget>

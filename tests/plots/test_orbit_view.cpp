@@ -5,7 +5,7 @@
 
 #include "plot_fixtures.h"
 
-#include "perigee/propagation.h"
+#include "perigee/singleton/verify.h"
 #include "perigee/widgets/orbitview.h"
 
 #include <cmath>

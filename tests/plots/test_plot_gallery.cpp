@@ -4,8 +4,8 @@
 
 #include "plot_fixtures.h"
 
-#include "perigee/propagation.h"
-#include "perigee/tradeoff.h"
+#include "perigee/singleton/tradeoff.h"
+#include "perigee/singleton/verify.h"
 #include "perigee/widgets/coppspanel.h"
 #include "perigee/widgets/familieschart.h"
 #include "perigee/widgets/orbitview.h"

@@ -1,8 +1,8 @@
 #pragma once
 
-#include "perigee/constants.h"
-#include "perigee/model.h"
-#include "perigee/problem.h"
+#include "perigee/base/constants.h"
+#include "perigee/base/problem.h"
+#include "perigee/singleton/model.h"
 
 #include <boost/math/tools/roots.hpp>
 

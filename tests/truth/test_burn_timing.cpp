@@ -1,7 +1,7 @@
 // Burn timing: each burn's thrust-acceleration centroid sits at the perigee passage of the
 // coast before it (the impulse time t_k of Singleton A-20), and a deliberate timing error
 // costs what A-20's timing term says.
-#include "perigee/propagation.h"
+#include "perigee/singleton/verify.h"
 #include "thesisschedule.h"
 
 #include <QtTest>

@@ -1,8 +1,8 @@
 // Copps (1965) time-to-go and delta-v: the estimate against the "actual" burn (eq. 4
 // integrated with a constant-thrust engine), the degenerate cases by their derived limits,
 // the unusable case, and bad input.
-#include "perigee/copps.h"
-#include "perigee/error.h"
+#include "perigee/base/error.h"
+#include "perigee/copps/copps.h"
 
 #include <Eigen/Geometry>
 #include <QtTest>

@@ -1,6 +1,6 @@
 // The delta-v-remaining meter: Copps's estimate re-evaluated along the integrated burn.
-#include "perigee/copps.h"
-#include "perigee/error.h"
+#include "perigee/base/error.h"
+#include "perigee/copps/copps.h"
 
 #include <QtTest>
 

@@ -1,7 +1,7 @@
 // Kepler coasts: keplerPropagate against the analytic two-body solution, and the coasts of a
 // verified trajectory (observer samples) against conservation of energy and angular momentum.
-#include "perigee/error.h"
-#include "perigee/propagation.h"
+#include "perigee/base/error.h"
+#include "perigee/singleton/verify.h"
 #include "thesisschedule.h"
 
 #include <Eigen/Geometry>

@@ -1,6 +1,6 @@
 // Issue 3's accuracy requirement: halving the integration tolerance changes the integrated
 // loss by less than 0.01 ft/s, for every steering law, at the default tolerance and around it.
-#include "perigee/propagation.h"
+#include "perigee/singleton/verify.h"
 #include "thesisschedule.h"
 
 #include <QtTest>

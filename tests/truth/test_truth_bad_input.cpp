@@ -1,7 +1,7 @@
 // Bad input to the propagator: a perigee::Error naming the parameter; outcomes that are not
 // errors (an orbit escaping early) come back with a Status and reason.
-#include "perigee/error.h"
-#include "perigee/propagation.h"
+#include "perigee/base/error.h"
+#include "perigee/singleton/verify.h"
 #include "thesisschedule.h"
 
 #include <QtTest>

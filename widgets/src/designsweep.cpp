@@ -1,8 +1,8 @@
 #include "perigee/widgets/designsweep.h"
 
-#include "perigee/error.h"
-#include "perigee/solver.h"
-#include "perigee/target.h"
+#include "perigee/base/error.h"
+#include "perigee/base/target.h"
+#include "perigee/singleton/solver.h"
 
 #include <QEventLoop>
 #include <QTimer>

@@ -1,10 +1,10 @@
 #include "perigee/widgets/parameterpanel.h"
 
-#include "perigee/constants.h"
-#include "perigee/error.h"
-#include "perigee/opening.h"
+#include "perigee/base/constants.h"
+#include "perigee/base/error.h"
+#include "perigee/base/units.h"
+#include "perigee/singleton/opening.h"
 #include "perigee/widgets/targettext.h"
-#include "perigee/units.h"
 
 #include <QComboBox>
 #include <QKeyEvent>

@@ -1,7 +1,7 @@
 #include "perigee/widgets/workbenchmodel.h"
 
-#include "perigee/error.h"
-#include "perigee/units.h"
+#include "perigee/base/error.h"
+#include "perigee/base/units.h"
 #include "perigee/widgets/targettext.h"
 #include "reasontext.h"
 

@@ -1,6 +1,6 @@
 #include "perigee/widgets/coppspanel.h"
 
-#include "perigee/error.h"
+#include "perigee/base/error.h"
 #include "perigee/widgets/plotstyle.h"
 #include "reasontext.h"
 

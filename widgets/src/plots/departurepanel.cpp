@@ -1,8 +1,8 @@
 #include "perigee/widgets/departurepanel.h"
 
-#include "perigee/constants.h"
-#include "perigee/error.h"
-#include "perigee/gravity.h"
+#include "perigee/base/constants.h"
+#include "perigee/base/error.h"
+#include "perigee/flight/dynamics.h"
 #include "perigee/widgets/plotstyle.h"
 #include "reasontext.h"
 

@@ -1,7 +1,7 @@
 #include "perigee/widgets/designchart.h"
 
-#include "perigee/constants.h"
-#include "perigee/limits.h"
+#include "perigee/base/constants.h"
+#include "perigee/base/limits.h"
 #include "perigee/widgets/orbitview.h"
 #include "perigee/widgets/plotstyle.h"
 #include "reasontext.h"

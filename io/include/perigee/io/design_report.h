@@ -1,8 +1,8 @@
 #pragma once
 
-#include "perigee/design.h"
-#include "perigee/problem.h"
-#include "perigee/units.h"
+#include "perigee/base/problem.h"
+#include "perigee/base/units.h"
+#include "perigee/design/design.h"
 
 #include <QByteArray>
 #include <QJsonObject>

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "perigee/reason.h"
-#include "perigee/units.h"
+#include "perigee/base/reason.h"
+#include "perigee/base/units.h"
 
 #include <QString>
 

@@ -1,14 +1,14 @@
 #pragma once
 
-#include "perigee/approximate.h"
-#include "perigee/copps.h"
-#include "perigee/model.h"
-#include "perigee/optimum.h"
-#include "perigee/problem.h"
-#include "perigee/propagation.h"
-#include "perigee/solver.h"
-#include "perigee/tradeoff.h"
-#include "perigee/units.h"
+#include "perigee/base/problem.h"
+#include "perigee/base/units.h"
+#include "perigee/copps/copps.h"
+#include "perigee/singleton/approximate.h"
+#include "perigee/singleton/model.h"
+#include "perigee/singleton/optimum.h"
+#include "perigee/singleton/solver.h"
+#include "perigee/singleton/tradeoff.h"
+#include "perigee/singleton/verify.h"
 
 #include <QByteArray>
 #include <QJsonObject>

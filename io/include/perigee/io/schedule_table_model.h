@@ -1,7 +1,7 @@
 #pragma once
 
-#include "perigee/model.h"
-#include "perigee/units.h"
+#include "perigee/base/units.h"
+#include "perigee/singleton/model.h"
 
 #include <QAbstractTableModel>
 

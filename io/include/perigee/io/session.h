@@ -1,9 +1,9 @@
 #pragma once
 
-#include "perigee/problem.h"
-#include "perigee/propagation.h"
-#include "perigee/target.h"
-#include "perigee/units.h"
+#include "perigee/base/problem.h"
+#include "perigee/base/target.h"
+#include "perigee/base/units.h"
+#include "perigee/singleton/verify.h"
 
 #include <QByteArray>
 #include <QString>

@@ -1,8 +1,8 @@
 #pragma once
 
-#include "perigee/copps.h"
-#include "perigee/model.h"
-#include "perigee/problem.h"
+#include "perigee/base/problem.h"
+#include "perigee/copps/copps.h"
+#include "perigee/singleton/model.h"
 #include "perigee/widgets/plotbase.h"
 
 #include <vector>

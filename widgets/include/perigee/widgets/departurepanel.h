@@ -1,7 +1,7 @@
 #pragma once
 
-#include "perigee/departure.h"
-#include "perigee/problem.h"
+#include "perigee/base/problem.h"
+#include "perigee/departure/departure.h"
 #include "perigee/widgets/plotbase.h"
 
 #include <QFutureWatcher>

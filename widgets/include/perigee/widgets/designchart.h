@@ -1,6 +1,6 @@
 #pragma once
 
-#include "perigee/problem.h"
+#include "perigee/base/problem.h"
 #include "perigee/widgets/designsweep.h"
 #include "perigee/widgets/plotbase.h"
 

@@ -1,8 +1,8 @@
 #pragma once
 
-#include "perigee/design.h"
-#include "perigee/problem.h"
-#include "perigee/propagation.h"
+#include "perigee/base/problem.h"
+#include "perigee/design/design.h"
+#include "perigee/singleton/verify.h"
 
 #include <QFutureWatcher>
 #include <QObject>

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "perigee/families.h"
-#include "perigee/problem.h"
+#include "perigee/base/problem.h"
+#include "perigee/singleton/families.h"
 #include "perigee/widgets/plotbase.h"
 
 #include <vector>

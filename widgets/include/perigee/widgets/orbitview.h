@@ -1,8 +1,8 @@
 #pragma once
 
-#include "perigee/model.h"
-#include "perigee/problem.h"
-#include "perigee/propagation.h"
+#include "perigee/base/problem.h"
+#include "perigee/singleton/model.h"
+#include "perigee/singleton/verify.h"
 #include "perigee/widgets/plotbase.h"
 
 #include <QRectF>

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "perigee/units.h"
+#include "perigee/base/units.h"
 
 #include <QColor>
 #include <QFont>

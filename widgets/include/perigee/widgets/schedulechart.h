@@ -1,7 +1,7 @@
 #pragma once
 
-#include "perigee/model.h"
-#include "perigee/problem.h"
+#include "perigee/base/problem.h"
+#include "perigee/singleton/model.h"
 #include "perigee/widgets/plotbase.h"
 
 #include <optional>

@@ -1,9 +1,9 @@
 #pragma once
 
+#include "perigee/base/problem.h"
+#include "perigee/base/target.h"
+#include "perigee/base/units.h"
 #include "perigee/io/session.h"
-#include "perigee/problem.h"
-#include "perigee/target.h"
-#include "perigee/units.h"
 
 #include <QString>
 

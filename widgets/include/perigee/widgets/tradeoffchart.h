@@ -1,6 +1,6 @@
 #pragma once
 
-#include "perigee/tradeoff.h"
+#include "perigee/singleton/tradeoff.h"
 #include "perigee/widgets/plotbase.h"
 
 #include <QMap>

@@ -1,10 +1,10 @@
 #pragma once
 
 #include "perigee/io/session.h"
+#include "perigee/singleton/solver.h"
+#include "perigee/singleton/tradeoff.h"
+#include "perigee/singleton/verify.h"
 #include "perigee/widgets/familieschart.h"
-#include "perigee/propagation.h"
-#include "perigee/solver.h"
-#include "perigee/tradeoff.h"
 
 #include <QFutureWatcher>
 #include <QObject>

@@ -1,0 +1,50 @@
+#pragma once
+
+#include "perigee/base/limits.h"
+
+#include <string>
+#include <vector>
+
+namespace perigee {
+
+// The escape problem of Singleton (1971) ch. 2: a circular parking orbit of radius R about a
+// central body of gravitational parameter mu, and a constant-thrust engine. All SI.
+struct EscapeProblem {
+    double gravitationalParameter = 0.0; // mu, m^3/s^2
+    double parkingRadius = 0.0;          // R, m (from the body's centre)
+    double thrustToWeight = 0.0;         // F / (m0 g0), dimensionless, g0 = standard gravity
+    double specificImpulse = 0.0;        // Isp, s
+    // The central body's radius, m, for altitudes at the edges (apogee altitude); 0 when
+    // unknown (a custom mu). No physics uses it.
+    double bodyRadius = 0.0;
+
+    // Throws perigee::Error naming the first parameter out of its valid range.
+    void validate() const;
+
+    double exhaustVelocity() const;        // c = Isp g0, m/s
+    double initialAcceleration() const;    // F/m0 = (F/W) g0, m/s^2
+    double circularSpeed() const;          // V0 = sqrt(mu/R), m/s            Singleton (2.2-6)
+    double escapeSpeed() const;            // VE = sqrt(2) V0, m/s            Singleton (2.2-5)
+    double circularPeriod() const;         // T0 = 2 pi sqrt(R^3/mu), s
+    double maxBurnTime() const;            // Tb_max = sqrt(R^3/mu), s        Singleton (2.2-3)
+};
+
+
+// A central body preset. Constants cite their sources in bodies.cpp.
+struct CentralBody {
+    std::string key;                     // "earth", "moon", ... (CLI --body)
+    std::string name;                    // "Earth"
+    double gravitationalParameter = 0.0; // m^3/s^2
+    double radius = 0.0;                 // m, used to turn an altitude into a radius
+    double defaultAltitude = 0.0;        // m
+    std::string source;
+};
+
+const std::vector<CentralBody>& centralBodies();
+// Returns nullptr when no preset has this key (case-insensitive).
+const CentralBody* findBody(const std::string& key);
+
+// The thesis's Appendix B case: mu = 1.4076e16 ft^3/s^2, R = 4063.2 mi, F/W = 0.1, Isp = 800 s.
+EscapeProblem appendixBProblem();
+
+} // namespace perigee

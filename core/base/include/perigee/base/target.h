@@ -1,0 +1,58 @@
+#pragma once
+
+#include "perigee/base/limits.h"
+
+#include "perigee/base/problem.h"
+
+#include <optional>
+#include <string>
+
+// The target orbit's energy: C3 = v^2 - 2 mu/r, twice the specific orbital energy (m^2/s^2).
+// C3 = V_inf^2 > 0 is an escape hyperbola, C3 = 0 the parabola, C3 < 0 a bound ellipse whose
+// perigee is the parking radius. Singleton's model carries over once V_inf^2 reads C3: the
+// final perigee speed is V_P = sqrt(VE^2 + C3) (2.3-4), which enters (2.3-7) and (3.1-3).
+namespace perigee {
+
+
+class Target {
+public:
+    // V_inf [m/s] >= 0: C3 = V_inf^2.
+    static Target fromVinf(double vinf) { return Target(vinf * vinf); }
+    // C3 [m^2/s^2].
+    static Target fromC3(double c3) { return Target(c3); }
+    // A bound ellipse with perigee at the parking radius R and apogee radius [m] >= R:
+    // C3 = -mu/a, a = (R + r_a)/2 (vis-viva).
+    static Target fromApogeeRadius(const EscapeProblem& problem, double apogeeRadius);
+
+    double c3() const { return m_c3; }
+    bool isBound() const { return m_c3 < 0.0; }
+    // sqrt(C3) for C3 >= 0; empty for a bound target.
+    std::optional<double> vinf() const;
+
+private:
+    explicit Target(double c3) : m_c3(c3) {}
+    double m_c3 = 0.0;
+};
+
+// Range of the target energy: above the parking circle's own energy, -mu/R (where
+// Delta-V_I = 0), up to the V_inf input limit, (limits::maxVinfOverEscapeSpeed VE)^2 = 200 mu/R.
+double minTargetC3(const EscapeProblem& problem); // exclusive, m^2/s^2
+double maxTargetC3(const EscapeProblem& problem); // inclusive, m^2/s^2
+// Throws perigee::Error naming "C3" and its range unless the target is in range and finite.
+void validateTarget(const EscapeProblem& problem, const Target& target);
+// The V_inf form's target, Target::fromVinf(vinf), once the problem is valid and 0 <= V_inf <=
+// limits::maxVinfOverEscapeSpeed VE; throws perigee::Error naming "V_inf" and its range otherwise.
+Target vinfTarget(const EscapeProblem& problem, double vinf);
+
+// The final orbit of a bound target (perigee at R). Empty for C3 >= 0 (no final ellipse).
+struct FinalOrbit {
+    double semiMajorAxis = 0.0; // m, -mu/C3
+    double apogeeRadius = 0.0;  // m, 2a - R
+    double period = 0.0;        // s, 2 pi sqrt(a^3/mu)
+};
+std::optional<FinalOrbit> finalOrbit(const EscapeProblem& problem, const Target& target);
+
+// C3 reached when the perigee speed at R is V0 + totalImpulse [m/s]: (V0 + x)^2 - VE^2.
+double c3FromTotalImpulse(const EscapeProblem& problem, double totalImpulse);
+
+} // namespace perigee

@@ -1,0 +1,954 @@
+#include "perigee/departure/departure.h"
+
+#include "perigee/base/constants.h"
+#include "perigee/base/error.h"
+#include "perigee/singleton/solver.h"
+
+#include "perigee/astro/kepler.h"
+#include "perigee/flight/flight.h"
+#include "perigee/flight/integrate.h"
+
+#include <Eigen/Geometry>
+#include <boost/math/tools/roots.hpp>
+#include <boost/numeric/odeint/integrate/integrate_adaptive.hpp>
+#include <boost/numeric/odeint/stepper/generation.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+namespace odeint = boost::numeric::odeint;
+
+namespace perigee {
+
+using Eigen::Vector3d;
+
+namespace {
+
+constexpr double pi = constants::pi;
+constexpr double twoPi = 2.0 * constants::pi;
+
+double wrapTwoPi(double angle)
+{
+    const double a = std::fmod(angle, twoPi);
+    return a < 0.0 ? a + twoPi : a;
+}
+
+double wrapPi(double angle)
+{
+    const double a = wrapTwoPi(angle);
+    return a > pi ? a - twoPi : a;
+}
+
+std::string degrees(double radians, int precision = 4)
+{
+    std::ostringstream os;
+    os.setf(std::ios::fixed);
+    os.precision(precision);
+    os << radians * 180.0 / pi << " deg";
+    return os.str();
+}
+
+using flight::positionOf;
+using flight::powered;
+using flight::velocityOf;
+
+CoastState coastOf(const PoweredState& x) { return {x[0], x[1], x[2], x[3], x[4], x[5]}; }
+Vector3d positionOf(const CoastState& x) { return {x[0], x[1], x[2]}; }
+Vector3d velocityOf(const CoastState& x) { return {x[3], x[4], x[5]}; }
+
+// The osculating two-body conic in scaled units (mu = 1).
+kepler::Osculating conicOf(const Vector3d& r, const Vector3d& v) { return kepler::osculate(1.0, r, v); }
+
+using DenseStepper = odeint::result_of::make_dense_output<odeint::runge_kutta_dopri5<CoastState>>::type;
+
+// An integrated coast in the zonal field from (t0, x0): the next perigee passage (r.v
+// crossing - to + after the apoapsis, TOMS 748 on the dense output) and the state at any
+// earlier time, re-integrated from the last step boundary before it.
+class ZonalArc {
+public:
+    ZonalArc(const ZonalCoast& rhs, double tolerance, long& evaluations, long maxEvaluations, double t0, const CoastState& x0)
+        : m_rhs(rhs), m_tolerance(tolerance), m_evaluations(evaluations), m_maxEvaluations(maxEvaluations)
+    {
+        m_checkpoints.emplace_back(t0, x0);
+    }
+
+    // False when the budget ran out (or the orbit is not bound) before the passage.
+    bool findPerigee(double periodGuess)
+    {
+        auto stepper = odeint::make_dense_output(m_tolerance, m_tolerance, odeint::runge_kutta_dopri5<CoastState>());
+        stepper.initialize(m_checkpoints.front().second, m_checkpoints.front().first, periodGuess / 200.0);
+        const double limit = m_checkpoints.front().first + 3.0 * periodGuess;
+        const auto system = detail::counted(m_rhs, m_evaluations);
+        auto radialSpeed = [](const CoastState& x) { return positionOf(x).dot(velocityOf(x)); };
+        auto inward = [&](const CoastState& x) { return -radialSpeed(x); };
+        auto checkpoint = [&](double, double, auto& dense) { m_checkpoints.emplace_back(dense.current_time(), dense.current_state()); };
+        auto overBudget = [&] { return m_evaluations > m_maxEvaluations; };
+        // Past the apoapsis (r.v from + to -), then to the perigee (r.v from - to +).
+        const auto apoapsis = detail::integrateUntilEvent<CoastState, detail::Crossing::FromBelowAtStep>(
+            stepper, system, limit, inward, checkpoint, overBudget);
+        if (apoapsis.stop != detail::Stop::Event || stepper.current_time() > limit)
+            return false;
+        const auto perigee = detail::integrateUntilEvent<CoastState, detail::Crossing::FromBelow>(
+            stepper, system, limit, radialSpeed, checkpoint, overBudget);
+        if (perigee.stop != detail::Stop::Event)
+            return false;
+        m_checkpoints.pop_back(); // the step past the perigee: stateAt re-integrates from before it
+        m_perigeeTime = perigee.time;
+        stepper.calc_state(m_perigeeTime, m_perigeeState);
+        return true;
+    }
+
+    double perigeeTime() const { return m_perigeeTime; }
+    const CoastState& perigeeState() const { return m_perigeeState; }
+
+    CoastState stateAt(double t) const
+    {
+        auto it = std::upper_bound(m_checkpoints.begin(), m_checkpoints.end(), t,
+                                   [](double value, const auto& c) { return value < c.first; });
+        const auto& [tc, xc] = *std::prev(it == m_checkpoints.begin() ? std::next(it) : it);
+        CoastState x = xc;
+        if (t > tc)
+            odeint::integrate_adaptive(odeint::make_controlled(m_tolerance, m_tolerance, odeint::runge_kutta_dopri5<CoastState>()),
+                                       detail::counted(m_rhs, m_evaluations), x, tc, t, (t - tc) / 4.0);
+        return x;
+    }
+
+private:
+    ZonalCoast m_rhs;
+    double m_tolerance;
+    long& m_evaluations;
+    long m_maxEvaluations;
+    std::vector<std::pair<double, CoastState>> m_checkpoints;
+    double m_perigeeTime = 0.0;
+    CoastState m_perigeeState{};
+};
+
+// One integrated burn in scaled variables (flight::integrateBurn); the last ends at the
+// target J2 energy.
+flight::BurnRun runBurn(const PoweredZonal& rhs, flight::Integration& integration, const PoweredState& start, double duration,
+                        bool toTargetEnergy, double targetEnergy)
+{
+    flight::BurnRun out;
+    auto energyAt = [&](const PoweredState& x) { return rhs.field.energy(positionOf(x), velocityOf(x)); };
+    if (toTargetEnergy && !(energyAt(start) - targetEnergy < 0.0)) {
+        // The parking circle and every coast start bound (checked), and a coast conserves the
+        // J2 energy: only an integration error this large gets here.
+        out.reason = "the orbit is already at or above the target energy at ignition (the coast's integrated energy "
+                     "drifted; a tighter integrator tolerance may help)";
+        return out;
+    }
+    flight::BurnSpec spec;
+    spec.start = start;
+    spec.duration = duration;
+    spec.toTargetEnergy = toTargetEnergy;
+    spec.targetEnergy = targetEnergy;
+    spec.centroidTime = rhs.steering.centroidTime;
+    out = flight::integrateBurn(rhs, integration, spec, energyAt);
+    if (out.overBudget)
+        out.reason = "the integration used its budget of " + std::to_string(integration.maxEvaluations) +
+                     " right-hand-side evaluations (" + Reason(Setting::MaxEvaluations) + ")";
+    return out;
+}
+
+void checkOptions(const DepartureOptions& options, const EscapeProblem& problem)
+{
+    requireInRange("relativeTolerance", options.relativeTolerance, limits::minRelativeTolerance, limits::maxRelativeTolerance);
+    requireInRange("asymptoteRadius", options.asymptoteRadius, limits::minAsymptoteRadius, limits::maxAsymptoteRadius,
+                   "parking radii");
+    requireInRange("maxFunctionEvaluations", static_cast<double>(options.maxFunctionEvaluations),
+                   static_cast<double>(limits::minFunctionEvaluations), static_cast<double>(limits::maxFunctionEvaluations));
+    validateZonalField({problem.gravitationalParameter, options.j2, options.j2ReferenceRadius});
+}
+
+Vector3d orbitNormal(double inclination, double raan)
+{
+    return {std::sin(raan) * std::sin(inclination), -std::cos(raan) * std::sin(inclination), std::cos(inclination)};
+}
+
+// RAAN of the plane with normal h; 0 for an equatorial plane.
+double raanOf(const Vector3d& h)
+{
+    const double nodeX = -h.y();
+    const double nodeY = h.x();
+    if (std::hypot(nodeX, nodeY) < 1e-14 * h.norm())
+        return 0.0;
+    return wrapTwoPi(std::atan2(nodeY, nodeX));
+}
+
+} // namespace
+
+double rightAscensionOf(const Vector3d& d) { return wrapTwoPi(std::atan2(d.y(), d.x())); }
+double declinationOf(const Vector3d& d) { return std::atan2(d.z(), std::hypot(d.x(), d.y())); }
+
+std::vector<Eigen::Vector2d> planeTrack(double inclination, double raan, int count)
+{
+    requireInRange("inclination", inclination, 0.0, pi, "rad");
+    requireInRange("raan", raan, -1.0e4, 1.0e4, "rad");
+    requireInRange("count", count, 2, 1000000);
+    const Vector3d node(std::cos(raan), std::sin(raan), 0.0);
+    const Vector3d q = orbitNormal(inclination, raan).cross(node);
+    std::vector<Eigen::Vector2d> points;
+    points.reserve(static_cast<std::size_t>(count));
+    for (int k = 0; k < count; ++k) {
+        const double u = twoPi * k / (count - 1);
+        const Vector3d d = std::cos(u) * node + std::sin(u) * q;
+        points.emplace_back(rightAscensionOf(d), declinationOf(d));
+    }
+    return points;
+}
+
+Vector3d asymptoteDirection(double mu, const OrbitState& state)
+{
+    requireAbove("mu", mu, 0.0, std::numeric_limits<double>::max(), "m^3/s^2");
+    const kepler::Osculating conic = kepler::osculate(mu, state.position, state.velocity);
+    const Vector3d& h = conic.angularMomentum;
+    const Vector3d& e = conic.eccentricity;
+    const double ecc = e.norm();
+    if (!(ecc > 1.0) || !(h.norm() > 0.0))
+        throw Error("asymptoteDirection: the orbit must be a hyperbola (e > 1)");
+    // True anomaly of the asymptote: 1 + e cos(nu) = 0.
+    const double cosNu = -1.0 / ecc;
+    const double sinNu = std::sqrt(1.0 - cosNu * cosNu);
+    const Vector3d p = e / ecc;
+    const Vector3d q = h.normalized().cross(p);
+    return cosNu * p + sinNu * q;
+}
+
+OrbitState parkingState(const EscapeProblem& problem, const ParkingOrientation& o)
+{
+    problem.validate();
+    requireInRange("inclination", o.inclination, 0.0, pi, "rad");
+    requireInRange("raan", o.raan, -1.0e4, 1.0e4, "rad");
+    requireInRange("ignition argument of latitude", o.ignitionArgumentOfLatitude, -1.0e4, 1.0e4, "rad");
+    const Vector3d node(std::cos(o.raan), std::sin(o.raan), 0.0);
+    const Vector3d q = orbitNormal(o.inclination, o.raan).cross(node);
+    const double u = o.ignitionArgumentOfLatitude;
+    const double radius = problem.parkingRadius;
+    const double speed = problem.circularSpeed();
+    return {radius * (std::cos(u) * node + std::sin(u) * q), speed * (-std::sin(u) * node + std::cos(u) * q)};
+}
+
+const char* departureScheduleName(DepartureSchedule schedule)
+{
+    return schedule == DepartureSchedule::Design ? "design" : "singleton";
+}
+
+const char* departureBranchName(DepartureBranch branch)
+{
+    switch (branch) {
+    case DepartureBranch::Ascending: return "ascending";
+    case DepartureBranch::Descending: return "descending";
+    case DepartureBranch::Equatorial: return "equatorial";
+    }
+    return "ascending";
+}
+
+namespace {
+
+// What a flight flies: Singleton's schedule (centroids on the perigee passages, the steering
+// law) or the design engine's controls (ignition offsets from the perigee passages, pitch
+// programmes). Exactly one of the two is set.
+struct FlightPlan {
+    double vinf = 0.0;                    // m/s, sqrt(C3 target)
+    const Schedule* schedule = nullptr;
+    const DesignResult* design = nullptr;
+    int burnCount() const { return schedule ? schedule->burnCount() : static_cast<int>(design->burns.size()); }
+};
+
+DepartureFlight flyChecked(const EscapeProblem& problem, const FlightPlan& plan, const ParkingOrientation& orientation,
+                           const DepartureOptions& options);
+
+DepartureFlight flyPlan(const EscapeProblem& problem, const FlightPlan& plan, const ParkingOrientation& orientation,
+                        const DepartureOptions& options)
+{
+    try {
+        return flyChecked(problem, plan, orientation, options);
+    } catch (const Error&) {
+        throw;
+    } catch (const std::exception& error) {
+        // Odeint gives up on a step it cannot shrink enough (step_adjustment_error), and
+        // Boost.Math's root finders raise domain or evaluation errors on a function that rounding
+        // or a loose tolerance has made inconsistent: a field or a burn the integrator cannot
+        // follow is an outcome, not a broken precondition.
+        DepartureFlight flight;
+        flight.status = Status::NotConverged;
+        flight.reason = std::string("the integrator could not continue: ") + error.what();
+        return flight;
+    }
+}
+
+} // namespace
+
+DepartureFlight flyDeparture(const EscapeProblem& problem, const Schedule& schedule, const ParkingOrientation& orientation,
+                             const DepartureOptions& options)
+{
+    problem.validate();
+    checkOptions(options, problem);
+    if (schedule.burns.empty())
+        throw Error("schedule has no burns: it must have 1 .. " + std::to_string(limits::maxBurns));
+    requireAbove("schedule.vinf", schedule.vinf, 0.0, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), "m/s");
+    for (const Burn& b : schedule.burns) {
+        requireAbove("schedule burn time", b.burnTime, 0.0, 1.0e9, "s");
+        requireAbove("schedule burn start mass fraction", b.startMassFraction, 0.0, 1.0);
+    }
+    FlightPlan plan;
+    plan.vinf = schedule.vinf;
+    plan.schedule = &schedule;
+    return flyPlan(problem, plan, orientation, options);
+}
+
+DepartureFlight flyDesignedDeparture(const EscapeProblem& problem, const DesignResult& design,
+                                     const ParkingOrientation& orientation, const DepartureOptions& options)
+{
+    problem.validate();
+    checkOptions(options, problem);
+    if (!design.ok())
+        throw Error("flyDesignedDeparture: the design is not ok (" + design.reason.text() + ")");
+    if (design.burns.empty() || static_cast<int>(design.burns.size()) > limits::maxBurns)
+        throw Error("design has " + std::to_string(design.burns.size()) + " burns: it must have 1 .. " +
+                    std::to_string(limits::maxBurns));
+    const double maxVinf = limits::maxVinfOverEscapeSpeed * problem.escapeSpeed();
+    requireAbove("design.c3", design.c3, 0.0, maxVinf * maxVinf, "m^2/s^2");
+    for (const DesignedBurn& b : design.burns) {
+        requireAbove("design burn time", b.control.burnTime, 0.0, 1.0e9, "s");
+        requireAbove("design pitch time scale", b.control.pitchTimeScale, 0.0, 1.0e9, "s");
+        requireInRange("design ignition offset", b.control.ignitionOffset, -1.0e9, 1.0e9, "s");
+        if (b.control.pitch.empty())
+            throw Error("design burn " + std::to_string(b.index) + " has no pitch programme");
+        for (double c : b.control.pitch)
+            requireInRange("design pitch coefficient", c, -1.0e3, 1.0e3, "rad");
+    }
+    FlightPlan plan;
+    plan.vinf = std::sqrt(design.c3);
+    plan.design = &design;
+    return flyPlan(problem, plan, orientation, options);
+}
+
+namespace {
+DepartureFlight flyChecked(const EscapeProblem& problem, const FlightPlan& plan, const ParkingOrientation& orientation,
+                           const DepartureOptions& options)
+{
+    const OrbitState parking = parkingState(problem, orientation);
+
+    DepartureFlight flight;
+    // Scales: R, 1/omega_s = sqrt(R^3/mu), V0 (Singleton 2.2-2); mu = 1.
+    const double lengthUnit = problem.parkingRadius;
+    const double timeUnit = problem.maxBurnTime();
+    const double speedUnit = lengthUnit / timeUnit;
+    const double exhaust = problem.exhaustVelocity() / speedUnit;
+    const double a0 = problem.initialAcceleration() * timeUnit / speedUnit;
+    const ZonalField field{1.0, options.j2, options.j2ReferenceRadius / lengthUnit};
+    const bool j2 = field.hasJ2();
+    const double tol = options.relativeTolerance;
+    flight::Integration integration{tol, tol, options.maxFunctionEvaluations};
+    long& evaluations = integration.evaluations;
+    const ZonalCoast coastRhs{field};
+    const double primer = primerRate(problem, plan.vinf) * timeUnit;
+    const double targetEnergy = 0.5 * std::pow(plan.vinf / speedUnit, 2);
+    auto stop = [&](Status status, Reason reason) {
+        flight.status = status;
+        flight.reason = std::move(reason);
+        flight.functionEvaluations = evaluations;
+        return flight;
+    };
+
+    PoweredState previous = powered(parking.position / lengthUnit, parking.velocity / speedUnit, 1.0);
+    {
+        const double parkingEnergy = field.energy(positionOf(previous), velocityOf(previous));
+        if (!(parkingEnergy < 0.0)) {
+            std::ostringstream os;
+            os << "the parking circle is not bound in this field: its J2 energy v^2/2 + U is " << parkingEnergy
+               << " mu/R (J2 (Re/R)^2 = " << field.j2 * field.referenceRadius * field.referenceRadius
+               << "; the field is far from a point mass)";
+            return stop(Status::NoSolution, os.str());
+        }
+    }
+    double previousTime = 0.0;
+    const int count = plan.burnCount();
+    for (int k = 0; k < count; ++k) {
+        const bool last = k == count - 1;
+        const double startMass = previous[6];
+        const double startAcceleration = a0 / startMass;
+        const Vector3d rPrev = positionOf(previous);
+        const Vector3d vPrev = velocityOf(previous);
+        const kepler::Osculating before = conicOf(rPrev, vPrev);
+        const double energyBefore = field.energy(rPrev, vPrev);
+        if (k > 0 && !(energyBefore < 0.0 && before.energy < 0.0))
+            return stop(Status::NoSolution, "the orbit escaped after burn " + std::to_string(k) + " of " + std::to_string(count));
+
+        const DesignedBurn* designed = plan.design ? &plan.design->burns[static_cast<std::size_t>(k)] : nullptr;
+        double duration = 0.0;
+        if (designed) {
+            duration = (last ? designed->burnTime : designed->control.burnTime) / timeUnit;
+        } else {
+            const Burn& scheduled = plan.schedule->burns[static_cast<std::size_t>(k)];
+            duration = scheduled.burnTime / timeUnit;
+            if (last && k > 0) {
+                // First guess: the impulse still owed plus the schedule's Robbins loss for the burn.
+                const double owed =
+                    flight::costToGo(targetEnergy, before.energy, before.perigeeRadius) + scheduled.gravityLoss / speedUnit;
+                duration = flight::burnTimeFor(owed, exhaust, startAcceleration);
+            }
+        }
+        if (!(duration * startAcceleration / exhaust < 1.0))
+            return stop(Status::NoSolution, "burn " + std::to_string(k + 1) + " would spend the whole mass");
+
+        // The perigee passage of the coast before (burns 2..N).
+        std::optional<ZonalArc> arc;
+        double perigeeTime = 0.0;
+        Vector3d radial;
+        Vector3d normal = before.angularMomentum.normalized();
+        if (k == 0) {
+            const double offset = thrustCentroidOffset(duration, startAcceleration, exhaust);
+            radial = std::cos(offset) * rPrev + std::sin(offset) * vPrev;
+        } else if (!j2) {
+            perigeeTime = previousTime + kepler::timeToNextPerigee(1.0, rPrev, vPrev);
+            radial = keplerPropagate(1.0, {rPrev, vPrev}, perigeeTime - previousTime).position;
+        } else {
+            arc.emplace(coastRhs, tol, evaluations, options.maxFunctionEvaluations, previousTime, coastOf(previous));
+            const double period = twoPi * std::pow(-0.5 / before.energy, 1.5);
+            if (!arc->findPerigee(period))
+                return stop(evaluations > options.maxFunctionEvaluations ? Status::NotConverged : Status::NoSolution,
+                            "coast " + std::to_string(k) + ": no perigee passage was found" +
+                                (evaluations > options.maxFunctionEvaluations ? " within the evaluation budget" : ""));
+            perigeeTime = arc->perigeeTime();
+            radial = positionOf(arc->perigeeState());
+            normal = radial.cross(velocityOf(arc->perigeeState())).normalized();
+        }
+        radial.normalize();
+        Vector3d horizontal = normal.cross(radial);
+        auto coastTo = [&](double time) {
+            if (k == 0)
+                return previous;
+            if (!j2) {
+                const OrbitState s = keplerPropagate(1.0, {rPrev, vPrev}, time - previousTime);
+                return powered(s.position, s.velocity, startMass);
+            }
+            const CoastState s = arc->stateAt(time);
+            return powered(positionOf(s), velocityOf(s), startMass);
+        };
+
+        PoweredZonal rhs{field, a0, exhaust, {}};
+        PitchProgramme pitch;
+        flight::BurnRun run;
+        double startTime = 0.0;
+        double centroidTime = 0.0;
+        if (designed) {
+            startTime = k == 0 ? 0.0 : perigeeTime + designed->control.ignitionOffset / timeUnit;
+            if (k > 0 && !(startTime > previousTime))
+                return stop(Status::NoSolution, "burn " + std::to_string(k + 1) + " would start before burn " +
+                                                    std::to_string(k) + " ends (J2 moved the perigee passage)");
+            // Burn time from 0 at ignition (runBurn's clock).
+            pitch = {designed->control.pitch, 0.0, designed->control.pitchTimeScale / timeUnit};
+            rhs.pitch = &pitch;
+            rhs.steering.centroidTime = 0.0;
+            run = runBurn(rhs, integration, coastTo(startTime), duration, last, targetEnergy);
+            if (!run.ok)
+                return stop(run.overBudget ? Status::NotConverged : Status::NoSolution,
+                            "burn " + std::to_string(k + 1) + ": " + run.reason);
+            centroidTime = startTime + thrustCentroidOffset(run.duration, startAcceleration, exhaust);
+        } else {
+            flight::Placement placement;
+            placement.centroidTime = perigeeTime;
+            placement.duration = duration;
+            placement.radial = radial;
+            placement.horizontal = horizontal;
+            auto fly = [&](const flight::Placement& p) {
+                rhs.steering = ThrustSteering{options.steering, p.horizontal, p.radial, p.centroidTime - p.startTime, primer};
+                return runBurn(rhs, integration, coastTo(p.startTime), p.duration, last, targetEnergy);
+            };
+            // The centroid stays on the perigee passage of the coast before.
+            auto stays = [](const flight::Placement&) { return 0.0; };
+            const flight::Outcome placed =
+                flight::placeBurn(k, last, previousTime, startAcceleration, exhaust, placement, fly, stays);
+            if (!placed.ok())
+                return stop(placed.status, placed.reason);
+            centroidTime = placement.centroidTime;
+            startTime = placement.startTime;
+            run = std::move(placement.run);
+        }
+        const double endTime = startTime + run.duration;
+
+        const Vector3d rEnd = positionOf(run.end);
+        const Vector3d vEnd = velocityOf(run.end);
+        const kepler::Osculating after = conicOf(rEnd, vEnd);
+        DepartureBurn b;
+        b.index = k + 1;
+        b.startTime = startTime * timeUnit;
+        b.centroidTime = centroidTime * timeUnit;
+        b.perigeePassage = perigeeTime * timeUnit;
+        b.burnTime = run.duration * timeUnit;
+        b.impulse = exhaust * std::log(startMass / run.end[6]) * speedUnit;
+        b.apseDirection = after.eccentricity.normalized();
+        b.apseRightAscension = rightAscensionOf(b.apseDirection);
+        b.apseDeclination = declinationOf(b.apseDirection);
+        b.raan = raanOf(after.angularMomentum);
+        b.inclination = std::acos(std::clamp(after.angularMomentum.normalized().z(), -1.0, 1.0));
+        if (k > 0) {
+            // The coast's J2 energy: from the end of burn k to the start of burn k + 1.
+            const PoweredState coastEnd = coastTo(startTime);
+            b.coastEnergyError = std::abs(field.energy(positionOf(coastEnd), velocityOf(coastEnd)) - energyBefore) /
+                                 std::abs(energyBefore);
+        }
+        flight.burns.push_back(b);
+        previous = run.end;
+        previousTime = endTime;
+    }
+
+    const Vector3d rFinal = positionOf(previous);
+    const Vector3d vFinal = velocityOf(previous);
+    flight.finalState = {rFinal * lengthUnit, vFinal * speedUnit};
+    // C3 of the state returned, in SI: what a caller computes from finalState.
+    const ZonalField siField{problem.gravitationalParameter, options.j2, options.j2ReferenceRadius};
+    flight.c3 = 2.0 * siField.energy(flight.finalState.position, flight.finalState.velocity);
+    flight.finalVinf = std::sqrt(std::max(0.0, flight.c3));
+    flight.totalTime = previousTime * timeUnit;
+    flight.propellantFraction = 1.0 - previous[6];
+    flight.integratedLoss = problem.exhaustVelocity() * -std::log(previous[6]) - requiredImpulse(problem, plan.vinf);
+    // The energy event is a root in the burn's own time; whether it met the target is measured
+    // here, on the state returned: far below the parking orbit's energy scale, the rounding of
+    // v^2/2 - mu/r alone (~1e-16 mu/R) can exceed the tolerance.
+    const double c3Target = plan.vinf * plan.vinf;
+    const double c3Miss = std::abs(flight.c3 / c3Target - 1.0);
+    if (!(c3Miss <= limits::departureC3Tolerance)) {
+        std::ostringstream os;
+        os << "the last burn ended at C3 = " << flight.c3 << " m^2/s^2, " << c3Miss << " relative from the target "
+           << c3Target << " (more than " << limits::departureC3Tolerance
+           << "): the energy event could not be resolved in double precision (a target energy of "
+           << targetEnergy << " mu/R reached with a thrust of " << a0 << " times the parking orbit's gravity)";
+        return stop(Status::NotConverged, os.str());
+    }
+    if (!(conicOf(rFinal, vFinal).eccentricity.norm() > 1.0))
+        return stop(Status::NoSolution, "the final orbit is not a hyperbola");
+
+    OrbitState far{rFinal, vFinal};
+    if (j2) {
+        // Out to asymptoteRadius on the integrated coast: stop at the first step past it.
+        auto stepper = odeint::make_controlled(tol, tol, odeint::runge_kutta_dopri5<CoastState>());
+        CoastState x = coastOf(previous);
+        double t = 0.0;
+        double dt = 0.01;
+        while (positionOf(x).norm() < options.asymptoteRadius) {
+            if (evaluations > options.maxFunctionEvaluations)
+                return stop(Status::NotConverged, "the departure coast used the evaluation budget before reaching " +
+                                                      std::to_string(options.asymptoteRadius) + " parking radii");
+            if (stepper.try_step(detail::counted(coastRhs, evaluations), x, t, dt) == odeint::fail)
+                continue;
+        }
+        far = {positionOf(x), velocityOf(x)};
+    }
+    if (!(conicOf(far.position, far.velocity).eccentricity.norm() > 1.0) || !far.position.allFinite() || !far.velocity.allFinite())
+        return stop(Status::NoSolution, "the departure coast is not a hyperbola at the read-out radius");
+    flight.asymptote = asymptoteDirection(1.0, far);
+    flight.rightAscension = rightAscensionOf(flight.asymptote);
+    flight.declination = declinationOf(flight.asymptote);
+    flight.functionEvaluations = evaluations;
+    flight.status = Status::Ok;
+    return flight;
+}
+} // namespace
+
+namespace {
+
+double angleBetween(const Vector3d& a, const Vector3d& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
+
+Vector3d unitFromRaDec(double ra, double dec)
+{
+    return {std::cos(dec) * std::cos(ra), std::cos(dec) * std::sin(ra), std::sin(dec)};
+}
+
+} // namespace
+
+DepartureAim aimDeparture(const EscapeProblem& problem, int burns, const AsymptoteTarget& target, double inclination,
+                          const DepartureOptions& options)
+{
+    problem.validate();
+    checkOptions(options, problem);
+    const double maxVinf = limits::maxVinfOverEscapeSpeed * problem.escapeSpeed();
+    requireAbove("C3", target.c3, 0.0, maxVinf * maxVinf, "m^2/s^2");
+    requireInRange("RLA", target.rightAscension, -1.0e4, 1.0e4, "rad");
+    requireInRange("DLA", target.declination, -pi / 2.0, pi / 2.0, "rad");
+    requireInRange("inclination", inclination, 0.0, pi, "rad");
+    requireInRange("burns", burns, 1, limits::maxBurns);
+
+    DepartureAim aim;
+    const double dla = target.declination;
+    const double rla = target.rightAscension;
+    aim.leastInclination = std::abs(dla);
+    const bool equatorial = std::sin(inclination) < 1e-12;
+    const double reach = std::min(inclination, pi - inclination);
+    if (std::abs(dla) > reach + 1e-12 || (equatorial && dla != 0.0)) {
+        aim.status = Status::OutOfRange;
+        aim.reason = "DLA = " + degrees(dla) + " is out of reach of a parking orbit inclined " + degrees(inclination) +
+                     ": the plane only reaches declinations within +-" + degrees(reach) + "; it needs an inclination of " +
+                     degrees(std::abs(dla)) + " to " + degrees(pi - std::abs(dla));
+        return aim;
+    }
+
+    const double vinf = std::sqrt(target.c3);
+    aim.scheduleKind = options.schedule;
+    Reason scheduleNote; // a caveat of an ok schedule, reported with an ok aim
+    if (options.schedule == DepartureSchedule::Singleton) {
+        ScheduleResult sr = solveForVinf(problem, vinf, burns, 0.0);
+        aim.scheduleStatus = sr.status;
+        if (!sr.schedule) {
+            aim.status = sr.status;
+            aim.reason = sr.reason;
+            return aim;
+        }
+        if (sr.status == Status::Infeasible) {
+            // His schedule assumes short burns (Tb within Tb_max = sqrt(R^3/mu)); flown past
+            // that, its losses and timing are no longer his.
+            aim.status = Status::Infeasible;
+            aim.reason = "Singleton's schedule breaks his short-burn limit (" + sr.reason +
+                         "): fly the design engine's burns instead (" + Reason(Setting::DesignSchedule) + ")";
+            return aim;
+        }
+        aim.schedule = *sr.schedule;
+        if (sr.status != Status::Ok)
+            scheduleNote = sr.reason;
+    } else {
+        DesignResult design;
+        try {
+            design = designDeparture(problem, target.c3, burns, options.design);
+        } catch (const Error&) {
+            throw;
+        } catch (const std::exception& error) {
+            design.status = Status::NotConverged;
+            design.reason = std::string("it could not continue: ") + error.what();
+        }
+        aim.scheduleStatus = design.status;
+        if (!design.ok()) {
+            aim.status = design.status;
+            aim.reason = "the design engine has no " + std::to_string(burns) + "-burn design: " + design.reason;
+            return aim;
+        }
+        aim.design = std::move(design);
+    }
+    DepartureOptions pointMass = options;
+    pointMass.j2 = 0.0;
+    const bool j2 = options.j2 != 0.0;
+    auto fly = [&](const ParkingOrientation& orientation, const DepartureOptions& o) {
+        return aim.schedule ? flyDeparture(problem, *aim.schedule, orientation, o)
+                            : flyDesignedDeparture(problem, *aim.design, orientation, o);
+    };
+
+    // The point-mass sweep from ignition to asymptote, the same for every plane.
+    const DepartureFlight reference = fly({inclination, 0.0, 0.0}, pointMass);
+    if (!reference.ok()) {
+        aim.status = reference.status;
+        aim.reason = "the point-mass flight failed: " + reference.reason;
+        return aim;
+    }
+    {
+        const OrbitState p = parkingState(problem, {inclination, 0.0, 0.0});
+        const Vector3d h = p.position.cross(p.velocity).normalized();
+        const Vector3d r0 = p.position.normalized();
+        aim.inPlaneSweep = wrapTwoPi(std::atan2(r0.cross(reference.asymptote).dot(h), r0.dot(reference.asymptote)));
+    }
+    const double sweep = aim.inPlaneSweep;
+    const Vector3d targetDirection = unitFromRaDec(rla, dla);
+
+    std::vector<DepartureBranch> branches;
+    if (equatorial)
+        branches = {DepartureBranch::Equatorial};
+    else
+        branches = {DepartureBranch::Ascending, DepartureBranch::Descending};
+    const double retrograde = std::cos(inclination) < 0.0 ? -1.0 : 1.0;
+
+    for (DepartureBranch branch : branches) {
+        AimedDeparture s;
+        s.branch = branch;
+        // Point mass, spherical trigonometry (see the header).
+        double uInf = 0.0;
+        if (equatorial) {
+            // RAAN 0; the asymptote's RA is +-(u_inf), + prograde, - retrograde.
+            uInf = retrograde * rla;
+            s.noJ2 = {inclination, 0.0, wrapTwoPi(uInf - sweep)};
+        } else {
+            const double sinU = std::clamp(std::sin(dla) / std::sin(inclination), -1.0, 1.0);
+            uInf = branch == DepartureBranch::Ascending ? std::asin(sinU) : pi - std::asin(sinU);
+            const double raan = rla - std::atan2(std::cos(inclination) * std::sin(uInf), std::cos(uInf));
+            s.noJ2 = {inclination, wrapTwoPi(raan), wrapTwoPi(uInf - sweep)};
+        }
+        s.orientation = s.noJ2;
+        s.asymptoteIfJ2Ignored = targetDirection;
+        if (j2) {
+            // DLA depends on the ignition point only; solve it at RAAN 0, then RAAN = RLA - RA.
+            long flights = 0;
+            Reason failure;
+            Status failureStatus = Status::NoSolution;
+            auto flyAt = [&](double u) {
+                ++flights;
+                return fly({inclination, 0.0, u}, options);
+            };
+            double u = s.noJ2.ignitionArgumentOfLatitude;
+            if (!equatorial) {
+                const double direction = branch == DepartureBranch::Ascending ? 1.0 : -1.0; // sign of dDec/du
+                auto gap = [&](double uu) {
+                    const DepartureFlight f = flyAt(uu);
+                    if (!f.ok()) {
+                        failure = f.reason;
+                        failureStatus = f.status;
+                        return std::numeric_limits<double>::quiet_NaN();
+                    }
+                    return direction * (f.declination - dla);
+                };
+                // Bracket outward from the point-mass answer, no further than the branch's own
+                // half (u_inf within +-90 deg of its crest), in steps doubling from 0.01 rad.
+                const double crest = pi / 2.0; // the branch: u_inf within 90 deg of its centre (0 or 180 deg)
+                const double centre = (branch == DepartureBranch::Ascending ? 0.0 : pi) - sweep;
+                const double offset = wrapPi(u - centre);
+                double lo = offset, hi = offset;
+                double gLo = gap(centre + lo);
+                double gHi = gLo;
+                double step = 0.01;
+                bool bracketed = gLo == 0.0;
+                while (!bracketed && std::isfinite(gLo) && std::isfinite(gHi)) {
+                    if (gLo > 0.0) {
+                        if (lo <= -crest)
+                            break;
+                        hi = lo;
+                        gHi = gLo;
+                        lo = std::max(-crest, lo - step);
+                        gLo = gap(centre + lo);
+                    } else {
+                        if (hi >= crest)
+                            break;
+                        lo = hi;
+                        gLo = gHi;
+                        hi = std::min(crest, hi + step);
+                        gHi = gap(centre + hi);
+                    }
+                    step *= 2.0;
+                    bracketed = (gLo <= 0.0 && gHi >= 0.0) && std::isfinite(gLo) && std::isfinite(gHi) && lo != hi;
+                }
+                if (!(std::isfinite(gLo) && std::isfinite(gHi))) {
+                    s.status = failureStatus;
+                    s.reason = "a flight in the ignition-point search failed: " + failure;
+                    aim.solutions.push_back(s);
+                    continue;
+                }
+                if (gLo == 0.0) {
+                    u = centre + lo;
+                } else if (!bracketed) {
+                    s.status = Status::NoSolution;
+                    s.reason = std::string("with J2 the ") + departureBranchName(branch) +
+                               " branch does not reach DLA = " + degrees(dla) + " from an orbit inclined " +
+                               degrees(inclination) + " (J2 moves the reachable band); raise the inclination";
+                    aim.solutions.push_back(s);
+                    continue;
+                } else {
+                    std::uintmax_t iterations = 60;
+                    std::pair<double, double> root{lo, hi};
+                    try {
+                        root = boost::math::tools::toms748_solve([&](double x) { return gap(centre + x); }, lo, hi, gLo, gHi,
+                                                                 boost::math::tools::eps_tolerance<double>(44), iterations);
+                    } catch (const std::exception& error) {
+                        // A declination that rounding or a loose tolerance made inconsistent.
+                        failure = error.what();
+                        failureStatus = Status::NotConverged;
+                    }
+                    if (!failure.empty()) {
+                        s.status = failureStatus;
+                        s.reason = "a flight in the ignition-point search failed: " + failure;
+                        aim.solutions.push_back(s);
+                        continue;
+                    }
+                    u = centre + 0.5 * (root.first + root.second);
+                }
+            }
+            const DepartureFlight atZero = flyAt(u);
+            if (!atZero.ok()) {
+                s.status = atZero.status;
+                s.reason = atZero.reason;
+                aim.solutions.push_back(s);
+                continue;
+            }
+            if (equatorial) {
+                // RA = RA(0) +- u (prograde/retrograde): u = +-(RLA - RA(0)) + u.
+                s.orientation = {inclination, 0.0, wrapTwoPi(u + retrograde * wrapPi(rla - atZero.rightAscension))};
+            } else {
+                s.orientation = {inclination, wrapTwoPi(rla - atZero.rightAscension), wrapTwoPi(u)};
+            }
+            const DepartureFlight ignored = fly(s.noJ2, options);
+            if (ignored.ok()) {
+                s.missIfJ2Ignored = angleBetween(ignored.asymptote, targetDirection);
+                s.asymptoteIfJ2Ignored = ignored.asymptote;
+            } else
+                s.missIfJ2Ignored = std::numeric_limits<double>::quiet_NaN();
+        }
+        s.raanBias = equatorial ? 0.0 : wrapPi(s.orientation.raan - s.noJ2.raan);
+        s.ignitionBias = wrapPi(s.orientation.ignitionArgumentOfLatitude - s.noJ2.ignitionArgumentOfLatitude);
+        s.flight = fly(s.orientation, options);
+        s.status = s.flight.status;
+        s.reason = s.flight.reason;
+        if (s.flight.ok()) {
+            // Measured on the flight returned, as the fuzz harness does.
+            const double miss = angleBetween(s.flight.asymptote, targetDirection);
+            const double c3Miss = std::abs(s.flight.c3 / target.c3 - 1.0);
+            if (!(miss <= limits::departureAimTolerance)) {
+                s.status = Status::NotConverged;
+                s.reason = "the aimed flight's asymptote is " + degrees(miss, 7) + " from the target (more than " +
+                           degrees(limits::departureAimTolerance, 7) + "); a tighter integrator tolerance may help";
+            } else if (!(c3Miss <= limits::departureC3Tolerance)) {
+                std::ostringstream os;
+                os << "the aimed flight ends at C3 " << c3Miss << " relative from the target (more than "
+                   << limits::departureC3Tolerance << ")";
+                s.status = Status::NotConverged;
+                s.reason = os.str();
+            }
+        }
+        aim.solutions.push_back(s);
+    }
+    aim.status = Status::NoSolution;
+    for (const AimedDeparture& s : aim.solutions)
+        if (s.ok())
+            aim.status = Status::Ok;
+    if (aim.status != Status::Ok)
+        aim.reason = aim.solutions.empty() ? "no solution" : aim.solutions.front().reason;
+    else if (!scheduleNote.empty())
+        aim.reason = scheduleNote; // e.g. Infeasible: the schedule breaks the short-burn limit
+    return aim;
+}
+
+namespace {
+LoiterRates loiterRatesChecked(const EscapeProblem& problem, double inclination, const LoiterState& epoch,
+                               const DepartureOptions& options);
+} // namespace
+
+LoiterRates loiterRates(const EscapeProblem& problem, double inclination, const LoiterState& epoch,
+                        const DepartureOptions& options)
+{
+    try {
+        return loiterRatesChecked(problem, inclination, epoch, options);
+    } catch (const Error&) {
+        throw;
+    } catch (const std::exception& error) {
+        // As the "no two passages" case below: the rates of this orbit cannot be measured.
+        throw Error(std::string("loiterRates: the loitering coast could not be integrated: ") + error.what());
+    }
+}
+
+namespace {
+LoiterRates loiterRatesChecked(const EscapeProblem& problem, double inclination, const LoiterState& epoch,
+                               const DepartureOptions& options)
+{
+    requireInRange("RAAN at epoch", epoch.raan, -1.0e4, 1.0e4, "rad");
+    requireInRange("argument of latitude at epoch", epoch.argumentOfLatitude, -1.0e4, 1.0e4, "rad");
+    problem.validate();
+    checkOptions(options, problem);
+    requireInRange("inclination", inclination, 0.0, pi, "rad");
+    const bool equatorial = std::sin(inclination) < 1e-12;
+    LoiterRates rates;
+    rates.nodalPeriod = problem.circularPeriod();
+    rates.firstNodeRaan = equatorial ? 0.0 : wrapTwoPi(epoch.raan);
+    if (options.j2 == 0.0) {
+        rates.firstNodeTime = wrapTwoPi(-epoch.argumentOfLatitude) / twoPi * rates.nodalPeriod;
+        return rates;
+    }
+    // Scaled: R, sqrt(R^3/mu).
+    const ZonalField field{1.0, options.j2, options.j2ReferenceRadius / problem.parkingRadius};
+    long evaluations = 0;
+    const ZonalCoast rhs{field};
+    const OrbitState s0 = parkingState(problem, {inclination, equatorial ? 0.0 : epoch.raan, epoch.argumentOfLatitude});
+    const Vector3d r0 = s0.position / problem.parkingRadius;
+    const Vector3d v0 = s0.velocity / problem.circularSpeed();
+    const CoastState x0{r0.x(), r0.y(), r0.z(), v0.x(), v0.y(), v0.z()};
+    // Ascending node: z crossing - to +; in the equator, crossing y = 0 with x > 0 along the motion.
+    const double sense = std::cos(inclination) > 0.0 ? 1.0 : -1.0;
+    auto crossing = [equatorial, sense](const CoastState& x) { return equatorial ? sense * x[1] : x[2]; };
+    auto stepper = odeint::make_dense_output(options.relativeTolerance, options.relativeTolerance,
+                                             odeint::runge_kutta_dopri5<CoastState>());
+    stepper.initialize(x0, 0.0, 0.01);
+    const auto system = detail::counted(rhs, evaluations);
+    auto stopped = [&] { return !(evaluations < options.maxFunctionEvaluations && stepper.current_time() < 6.0 * twoPi); };
+    auto nothing = [](double, double, auto&) {};
+    CoastState probe{};
+    std::vector<std::pair<double, double>> passages; // time (scaled), RAAN
+    while (true) {
+        const auto crossed = detail::integrateUntilEvent<CoastState, detail::Crossing::FromBelow>(
+            stepper, system, std::numeric_limits<double>::infinity(), crossing, nothing, stopped);
+        if (crossed.stop != detail::Stop::Event)
+            break;
+        if (equatorial && !(stepper.current_state()[0] > 0.0))
+            continue;
+        const double t = crossed.time;
+        stepper.calc_state(t, probe);
+        passages.emplace_back(t, equatorial ? 0.0 : raanOf(positionOf(probe).cross(velocityOf(probe))));
+        if (passages.size() == 2) {
+            const double unit = problem.maxBurnTime();
+            rates.firstNodeTime = passages[0].first * unit;
+            rates.firstNodeRaan = passages[0].second;
+            rates.nodalPeriod = (passages[1].first - passages[0].first) * unit;
+            rates.nodeRate = equatorial ? 0.0 : wrapPi(passages[1].second - passages[0].second) / rates.nodalPeriod;
+            return rates;
+        }
+    }
+    throw Error("loiterRates: no two nodal passages within the evaluation budget (maxFunctionEvaluations)");
+}
+} // namespace
+
+std::vector<DepartureWindow> departureWindows(const EscapeProblem& problem, const DepartureAim& aim, double inclination,
+                                              const LoiterState& epoch, double windowLength, const DepartureOptions& options,
+                                              int maxWindows)
+{
+    requireAbove("window length", windowLength, 0.0, 1.0e9, "s");
+    requireInRange("RAAN at epoch", epoch.raan, -1.0e4, 1.0e4, "rad");
+    requireInRange("argument of latitude at epoch", epoch.argumentOfLatitude, -1.0e4, 1.0e4, "rad");
+    requireInRange("maxWindows", maxWindows, 1, 100000);
+    const LoiterRates rates = loiterRates(problem, inclination, epoch, options);
+    const double period = rates.nodalPeriod;
+    std::vector<DepartureWindow> windows;
+    for (const AimedDeparture& s : aim.solutions) {
+        if (!s.ok())
+            continue;
+        // Passages of the ignition point: t_0 + k T_N, the earliest at or after the epoch.
+        double first = rates.firstNodeTime + wrapTwoPi(s.orientation.ignitionArgumentOfLatitude) / twoPi * period;
+        if (first - period >= 0.0)
+            first -= period;
+        const double raanAt0 = rates.firstNodeRaan - rates.nodeRate * rates.firstNodeTime; // secular node at the epoch
+        auto add = [&](double t) {
+            DepartureWindow w;
+            w.branch = s.branch;
+            w.startTime = t;
+            w.loiterRevolutions = t / period;
+            w.raan = s.branch == DepartureBranch::Equatorial ? 0.0 : wrapTwoPi(raanAt0 + rates.nodeRate * t);
+            w.raanError = s.branch == DepartureBranch::Equatorial ? 0.0 : wrapPi(w.raan - s.orientation.raan);
+            windows.push_back(w);
+        };
+        int count = 0;
+        const bool everyPassage = s.branch == DepartureBranch::Equatorial ||
+                                  (rates.nodeRate == 0.0 && std::abs(wrapPi(raanAt0 - s.orientation.raan)) < 1e-9);
+        if (everyPassage) {
+            for (double t = first; t <= windowLength && count < maxWindows; t += period, ++count)
+                add(t);
+            continue;
+        }
+        if (rates.nodeRate == 0.0)
+            continue;
+        // Node times t* = (RAAN_sol - RAAN_e + 2 pi m) / rate, m chosen so t* >= 0.
+        const double cycle = twoPi / std::abs(rates.nodeRate);
+        const double gap = rates.nodeRate < 0.0 ? wrapTwoPi(raanAt0 - s.orientation.raan)
+                                                : wrapTwoPi(s.orientation.raan - raanAt0);
+        for (double tStar = gap / std::abs(rates.nodeRate); tStar <= windowLength && count < maxWindows; tStar += cycle) {
+            const double k = std::max(0.0, std::round((tStar - first) / period));
+            const double t = first + k * period;
+            if (t <= windowLength) {
+                add(t);
+                ++count;
+            }
+        }
+    }
+    std::stable_sort(windows.begin(), windows.end(),
+                     [](const DepartureWindow& a, const DepartureWindow& b) { return a.startTime < b.startTime; });
+    return windows;
+}
+
+} // namespace perigee

@@ -1,0 +1,154 @@
+#pragma once
+
+#include "perigee/base/limits.h"
+#include "perigee/base/outcome.h"
+#include "perigee/base/problem.h"
+#include "perigee/base/reason.h"
+#include "perigee/singleton/verify.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+// Finite-burn design: the least-propellant N-burn departure of the integrated planar two-body
+// problem with constant thrust, for any burn length (no short-burn limit). Direct shooting:
+// each burn's pitch from the local horizontal is a polynomial in time, and the burn
+// durations and centroid offsets are free; NLopt's SLSQP minimises the loss subject to the
+// constraints below. Everything is SI: m, m/s, s, rad; C3 in m^2/s^2.
+namespace perigee {
+
+struct DesignOptions {
+    // Lowest osculating perigee allowed at any instant, as an altitude above the body's radius
+    // (EscapeProblem::bodyRadius; altitudes of the result are measured from it too) [m],
+    // 0 .. R - bodyRadius. Default: min(100 km, half the parking altitude).
+    std::optional<double> perigeeFloorAltitude;
+    // Required time from burn 1's ignition to the end of the last burn [s] (an equality);
+    // none: time-open. Range (0, 1e9] s.
+    std::optional<double> totalTime;
+    // Degree of each burn's pitch polynomial, 0 .. limits::maxSteeringOrder.
+    int steeringOrder = 3;
+    // Fixed Runge-Kutta-Fehlberg 7(8) steps per unit of scaled time sqrt(R^3/mu) (one radian
+    // of the parking orbit). Fixed steps make the shooting map smooth in the variables, so
+    // finite-difference gradients are clean. Range limits::minStepsPerUnit .. maxStepsPerUnit.
+    int stepsPerUnit = 8;
+    // SLSQP stopping tolerance on the relative change of the loss, 1e-14 .. 1e-2.
+    double optimizerTolerance = 1e-9;
+    int maxIterations = 400;                 // SLSQP objective evaluations, 1 .. 100000
+    // Right-hand-side evaluations for the whole design (gradients included),
+    // limits::minDesignEvaluations .. maxDesignEvaluations.
+    // A burn spanning many revolutions (tiny F/W) ends as NotConverged, not a hang.
+    long maxFunctionEvaluations = 50'000'000;
+    int samplesPerBurn = 21;                 // steering samples per burn, 2 .. 10000
+    // Where burn 1 starts on the parking circle, rad from the x axis, |phase| <= 2 pi. The
+    // problem is rotationally symmetric, so no answer may depend on it.
+    double parkingPhase = 0.0;
+    bool computeBaselines = true;            // tangent baseline and Singleton's primer verify
+};
+
+// One burn's control: how the shooting problem parametrises it.
+struct BurnControl {
+    // s: ignition minus the perigee passage of the coast before the burn (burns 2..N; the
+    // centroid offset reported in DesignedBurn follows from it and the burn time).
+    double ignitionOffset = 0.0;
+    // s: duration (burns 1..N-1; the last burn ends on the target-energy event).
+    double burnTime = 0.0;
+    // pitch(t) = sum_j pitch[j] s^j [rad, toward the outward radial], s = 2 t/pitchTimeScale - 1,
+    // t the time since ignition.
+    std::vector<double> pitch;
+    double pitchTimeScale = 1.0; // s
+};
+
+struct SteeringSample {
+    double time = 0.0;  // s since the burn's ignition
+    double pitch = 0.0; // rad above the local horizontal
+};
+
+struct DesignedBurn {
+    int index = 0;                         // k, 1-based
+    double ignitionTime = 0.0;             // s since burn 1's ignition
+    std::optional<double> centroidOffset;  // s from the preceding perigee passage; none for burn 1
+    double burnTime = 0.0;                 // s
+    double deliveredDv = 0.0;              // c ln(m_start/m_end), m/s
+    // m/s: delivered minus the drop of the impulsive cost-to-go across the burn (the split
+    // verifySchedule uses); the burns' losses sum to the total.
+    double gravityLoss = 0.0;
+    double perigeeRadius = 0.0;            // m, osculating after the burn
+    double perigeeAltitude = 0.0;          // m above EscapeProblem::bodyRadius
+    std::optional<double> apogeeRadius;    // m; none when the orbit after the burn is open
+    std::optional<double> apogeeAltitude;
+    double minPerigeeAltitude = 0.0;       // m: the lowest osculating perigee during the burn
+    BurnControl control;
+    std::vector<SteeringSample> steering;
+};
+
+struct DesignResult {
+    Status status = Status::NoSolution;
+    Reason reason;
+    int burnCount = 0;
+    double c3 = 0.0;                       // m^2/s^2, the target
+    double totalImpulse = 0.0;             // Delta-V_I = sqrt(VE^2 + C3) - V0, m/s
+    double gravityLoss = 0.0;              // c ln(m0/mf) - Delta-V_I, m/s
+    double propellantFraction = 0.0;       // 1 - mf/m0
+    double totalTime = 0.0;                // s, burn 1 ignition to the end of burn N
+    double perigeeFloorAltitude = 0.0;     // m, the floor that was applied
+    std::vector<DesignedBurn> burns;
+    int iterations = 0;                    // SLSQP objective-and-gradient evaluations
+    long evaluations = 0;                  // trajectory integrations (gradients included)
+    long functionEvaluations = 0;          // right-hand-side evaluations
+    // Scaled first-order optimality residual: max_j |dL/dx_j| over the variables with the
+    // active constraints' least-squares multipliers, relative to the loss (dimensionless).
+    double kktResidual = 0.0;
+    // The warm start used: "tangent" (the baseline), "tangent-bound" (tangent burns kept bound,
+    // where the baseline escapes early) or "singleton" (his schedule, primer law).
+    std::string start;
+    // Baselines (m/s): tangent steering, burns 1..N-1 of T/N each (T the one-burn rocket-equation
+    // time for Delta-V_I), burn N to the target, every centroid at its perigee passage; none
+    // where that escapes before burn N or runs out of propellant.
+    std::optional<double> tangentLoss;
+    bool tangentRespectsFloor = false;
+    // Singleton's time-open schedule (solveForTarget): Robbins' loss, and its primer-law
+    // integration (verifySchedule); none unless the schedule exists and every burn is short.
+    std::optional<double> robbinsLoss;
+    std::optional<double> verifyLoss;
+    bool ok() const { return status == Status::Ok; }
+};
+
+// The least-loss N-burn departure from the parking circle to the energy C3 [m^2/s^2]
+// (v^2/2 - mu/r = C3/2). Throws perigee::Error on a bad problem, C3 outside
+// (minTargetC3, maxTargetC3] = (-mu/R, 200 mu/R] (validateTarget), burns outside 1 .. limits::maxBurns or options out of range. Expected
+// failures (unreachable, infeasible, not converged, over budget) are a Status and reason.
+DesignResult designDeparture(const EscapeProblem& problem, double c3, int burns, const DesignOptions& options = {});
+
+// The designed flight for plotting (the workbench's orbit view): every integration step of each
+// burn (thrusting) and the Kepler coasts between the burns, `coastSamples` points each, then
+// the orbit after the last burn (one period when bound, else out to 3 R or 1.05 times the
+// largest apogee). SI, time from burn 1's ignition, the parking circle starting at
+// options.parkingPhase. Empty when `design` has no burns. Throws perigee::Error as
+// designDeparture does.
+std::vector<TrajectorySample> designedTrajectory(const EscapeProblem& problem, const DesignResult& design,
+                                                 const DesignOptions& options = {}, int coastSamples = 90);
+
+// The integrated trajectory of given controls (one per burn; the last burn's burnTime is
+// ignored): what the optimiser sees. Constraint values are <= 0 when met.
+struct DesignEvaluation {
+    bool ok = false;            // false: the trajectory could not be completed (reason says why)
+    Reason reason;
+    double gravityLoss = 0.0;   // m/s
+    double finalC3 = 0.0;       // m^2/s^2 at the end of the last burn
+    double totalTime = 0.0;     // s
+    std::vector<double> burnTimes;          // s, as integrated
+    // burns 1..N-1: E_end - min(E_target, 0), m^2/s^2; met when <= -0.001 mu/R (bound, with the
+    // apogee below ~2000 R, so that no coast lasts decades)
+    std::vector<double> endEnergyMargins;
+    std::vector<double> floorMargins;       // every burn: floor - lowest osculating perigee, m (<= 0 met)
+    std::vector<double> coastTimes;         // burns 2..N: ignition minus the previous burn's end, s (>= 0 met)
+    long functionEvaluations = 0;
+};
+
+DesignEvaluation evaluateDesign(const EscapeProblem& problem, double c3, const std::vector<BurnControl>& controls,
+                                const DesignOptions& options = {});
+
+// The target energy as C3 from a hyperbolic excess speed, m^2/s^2 (C3 = V_inf^2).
+inline double c3FromVinf(double vinf) { return vinf * vinf; }
+
+} // namespace perigee

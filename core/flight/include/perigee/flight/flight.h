@@ -1,0 +1,219 @@
+#pragma once
+// Internal to perigee::core: the building blocks of an integrated flight, shared by
+// verifySchedule (propagation.cpp, point mass) and the departure flights (departure.cpp, J2):
+// integrate a burn to its cut-off, recording its centroid and samples on the way
+// (integrateBurn); place a burn so that its thrust centroid sits at the perigee (placeBurn,
+// measuring the frame at the centroid); and the impulsive cost-to-go that measures a burn.
+// Scaled units (mu = 1), the burn in its own time from 0 at ignition.
+
+#include "perigee/flight/integrate.h"
+
+#include "perigee/base/outcome.h"
+#include "perigee/base/reason.h"
+#include "perigee/flight/dynamics.h"
+#include "perigee/flight/trajectory.h"
+
+#include <Eigen/Geometry>
+#include <boost/numeric/odeint/stepper/generation.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace perigee::flight {
+
+namespace odeint = boost::numeric::odeint;
+
+inline Eigen::Vector3d positionOf(const PoweredState& x) { return {x[0], x[1], x[2]}; }
+inline Eigen::Vector3d velocityOf(const PoweredState& x) { return {x[3], x[4], x[5]}; }
+inline PoweredState powered(const Eigen::Vector3d& r, const Eigen::Vector3d& v, double mass)
+{
+    return {r.x(), r.y(), r.z(), v.x(), v.y(), v.z(), mass};
+}
+
+// A step that could not be taken: the flight ends with this status and reason.
+struct Outcome {
+    Status status = Status::Ok;
+    Reason reason;
+    bool ok() const { return status == Status::Ok; }
+};
+
+// The integrator's tolerances and the flight's budget and running count of right-hand-side
+// evaluations (every burn and integrated coast of one flight draws on the one budget).
+struct Integration {
+    double absoluteTolerance = 0.0;
+    double relativeTolerance = 0.0;
+    long maxEvaluations = 0;
+    long evaluations = 0;
+};
+
+// One burn in its own time tau = t - ignition: late in a long flight the absolute time's
+// rounding would otherwise limit where the cut-off can be put.
+struct BurnSpec {
+    PoweredState start{};
+    double duration = 0.0;         // fixed duration, or the first guess when toTargetEnergy
+    bool toTargetEnergy = false;
+    double targetEnergy = 0.0;
+    double centroidTime = 0.0;     // tau of the thrust centroid, whose state is recorded
+    double sampleSpacing = 0.0;    // > 0: record dense-output samples this far apart
+    double sampleTimeOffset = 0.0; // added to the samples' tau (the ignition's flight time)
+};
+
+struct BurnRun {
+    bool ok = false;
+    bool overBudget = false; // stopped at Integration::maxEvaluations; the caller words it
+    double stoppedAt = 0.0;  // tau where the budget ran out
+    Reason reason;
+    double duration = 0.0;   // from ignition to cut-off, resolved to its own precision
+    PoweredState end{};
+    PoweredState centroid{};
+    std::vector<std::pair<double, PoweredState>> samples;
+};
+
+// Integrates `rhs` (PoweredTwoBody or PoweredZonal, steering times in tau) with Dormand-Prince
+// 5(4) for the fixed duration, or until energy(x) reaches spec.targetEnergy (TOMS 748 on the
+// dense output) before the propellant runs out.
+template <class Rhs, class Energy>
+BurnRun integrateBurn(const Rhs& rhs, Integration& integration, const BurnSpec& spec, Energy&& energy)
+{
+    BurnRun out;
+    auto stepper = odeint::make_dense_output(integration.absoluteTolerance, integration.relativeTolerance,
+                                             odeint::runge_kutta_dopri5<PoweredState>());
+    // The mass reaches zero at m_s c/a0; stop well before (the burn cannot finish).
+    const double burnout = spec.start[6] * rhs.exhaustVelocity / rhs.initialAcceleration;
+    const double limit = spec.toTargetEnergy ? std::min(4.0 * spec.duration, 0.999 * burnout) : spec.duration;
+    stepper.initialize(spec.start, 0.0, std::min(0.05, spec.duration / 8.0));
+    const double tc = spec.centroidTime;
+    bool haveCentroid = false;
+    int sampleIndex = 0;
+    PoweredState probe{};
+    auto observe = [&](double tOld, double upTo, auto& dense) {
+        if (!haveCentroid && tc <= upTo) {
+            dense.calc_state(std::max(tc, tOld), out.centroid);
+            haveCentroid = true;
+        }
+        if (spec.sampleSpacing > 0.0)
+            // Uniform samples i h short of the end (which is recorded exactly below).
+            for (double ts = sampleIndex * spec.sampleSpacing; ts < upTo - 1e-9 * spec.sampleSpacing;
+                 ts = (++sampleIndex) * spec.sampleSpacing) {
+                dense.calc_state(std::max(ts, tOld), probe);
+                out.samples.emplace_back(spec.sampleTimeOffset + ts, probe);
+            }
+    };
+    auto overBudget = [&] { return integration.evaluations > integration.maxEvaluations; };
+    auto energyGap = [&](const PoweredState& x) { return energy(x) - spec.targetEnergy; };
+    const auto system = detail::counted(rhs, integration.evaluations);
+    const auto run = spec.toTargetEnergy
+                         ? detail::integrateUntilEvent<PoweredState>(stepper, system, limit, energyGap, observe, overBudget)
+                         : detail::integrateUntilEvent<PoweredState>(stepper, system, limit, detail::NoEvent{}, observe,
+                                                                     overBudget);
+    if (run.stop == detail::Stop::Aborted) {
+        out.overBudget = true;
+        out.stoppedAt = run.time;
+        return out;
+    }
+    if (spec.toTargetEnergy && run.stop == detail::Stop::Limit) {
+        out.reason = "the target energy was not reached before the propellant ran out";
+        return out;
+    }
+    stepper.calc_state(run.time, out.end);
+    out.duration = run.time;
+    if (spec.sampleSpacing > 0.0)
+        out.samples.emplace_back(spec.sampleTimeOffset + run.time, out.end);
+    if (!haveCentroid) {
+        out.reason = "the burn ended before its planned centroid";
+        return out;
+    }
+    out.ok = true;
+    return out;
+}
+
+// The impulsive cost-to-go of an orbit: the perigee impulse that takes it to the target
+// energy, sqrt(2(E_t + mu/r_p)) - sqrt(2(E + mu/r_p)). Coasts keep it; it is Delta-V_I on
+// the parking circle and 0 at the target, so the burns' drops of it sum to Delta-V_I.
+inline double costToGo(double targetEnergy, double energy, double perigee)
+{
+    return std::sqrt(2.0 * (targetEnergy + 1.0 / perigee)) - std::sqrt(std::max(0.0, 2.0 * (energy + 1.0 / perigee)));
+}
+
+// The burn time that delivers `impulse` from a start acceleration (the rocket equation).
+inline double burnTimeFor(double impulse, double exhaustVelocity, double startAcceleration)
+{
+    return exhaustVelocity / startAcceleration * -std::expm1(-impulse / exhaustVelocity);
+}
+
+// Rotates the pair (radial, horizontal) forward by angle about their common normal.
+inline void rotateFrame(Eigen::Vector3d& radial, Eigen::Vector3d& horizontal, double angle)
+{
+    const Eigen::Vector3d r = std::cos(angle) * radial + std::sin(angle) * horizontal;
+    const Eigen::Vector3d h = std::cos(angle) * horizontal - std::sin(angle) * radial;
+    radial = r;
+    horizontal = h;
+}
+
+// A burn's placement: where its thrust centroid goes and the frame the steering is referred
+// to, updated by placeBurn to the last integration's.
+struct Placement {
+    double centroidTime = 0.0; // flight time
+    double startTime = 0.0;    // flight time of the ignition
+    double duration = 0.0;
+    Eigen::Vector3d radial;     // unit outward radial at the centroid
+    Eigen::Vector3d horizontal; // unit local horizontal at the centroid
+    int placements = 0;         // integrations so far
+    BurnRun run;                // the last integration
+};
+
+// Places burn k (0-based; burn 1 starts at t = 0) with its centroid at p.centroidTime:
+// fly(p) integrates it as placed, and the frame measured at its centroid becomes the next
+// reference, until that frame turns by less than the tolerance, shift(p) (the centroid's move
+// in time, 0 when it stays) is as small and the last burn's duration settles.
+template <class Fly, class Shift>
+Outcome placeBurn(int k, bool last, double previousTime, double startAcceleration, double exhaustVelocity, Placement& p,
+                  Fly&& fly, Shift&& shift)
+{
+    // Placement iterates until the reference direction turns by less than this (rad) and the
+    // centroid moves by less than this (scaled time); a miss of 1e-5 changes the loss by
+    // ~(1/2)(1e-5)^2 dV < 1e-7 m/s (A-20 is quadratic in both).
+    const double placementTolerance = 1e-5;
+    const int maxPlacements = 12;
+    while (p.placements < maxPlacements) {
+        ++p.placements;
+        const double offset = thrustCentroidOffset(p.duration, startAcceleration, exhaustVelocity);
+        p.startTime = k == 0 ? 0.0 : p.centroidTime - offset;
+        if (k == 0)
+            p.centroidTime = offset;
+        if (k > 0 && !(p.startTime > previousTime))
+            return {Status::NoSolution,
+                    "burn " + std::to_string(k + 1) + " would start before burn " + std::to_string(k) + " ends"};
+        p.run = fly(p);
+        const BurnRun& run = p.run;
+        if (!run.ok)
+            return {run.overBudget ? Status::NotConverged : Status::NoSolution,
+                    "burn " + std::to_string(k + 1) + ": " + run.reason};
+
+        const Eigen::Vector3d rc = positionOf(run.centroid);
+        const Eigen::Vector3d vc = velocityOf(run.centroid);
+        const Eigen::Vector3d measuredRadial = rc.normalized();
+        const Eigen::Vector3d measuredHorizontal = rc.cross(vc).normalized().cross(measuredRadial);
+        const double turn = std::atan2(p.horizontal.cross(measuredHorizontal).norm(), p.horizontal.dot(measuredHorizontal));
+        const double moved = shift(p);
+        const double newDuration = run.duration;
+        const bool durationSettled = !last || std::abs(newDuration - p.duration) < placementTolerance;
+        p.radial = measuredRadial;
+        p.horizontal = measuredHorizontal;
+        if (moved != 0.0) {
+            rotateFrame(p.radial, p.horizontal, rc.cross(vc).norm() / rc.squaredNorm() * moved);
+            p.centroidTime += moved;
+        }
+        p.duration = newDuration;
+        if (std::abs(moved) < placementTolerance && turn < placementTolerance && durationSettled)
+            return {};
+    }
+    return {Status::NotConverged, "burn " + std::to_string(k + 1) + ": the centroid did not settle at perigee in " +
+                                      std::to_string(maxPlacements) + " placements"};
+}
+
+} // namespace perigee::flight

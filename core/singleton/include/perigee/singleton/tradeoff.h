@@ -1,0 +1,74 @@
+#pragma once
+
+#include "perigee/base/limits.h"
+#include "perigee/base/reason.h"
+#include "perigee/singleton/solver.h"
+
+#include <vector>
+
+// Transfer time against gravity loss for a required V_inf: Singleton (1971) figures 4.7,
+// 4.9, 4.10 and section 4.3. All SI.
+namespace perigee {
+
+struct TradeoffPoint {
+    double lambda = 0.0;           // m
+    double firstImpulse = 0.0;     // m/s
+    double transferTime = 0.0;     // s
+    double gravityLoss = 0.0;      // m/s
+    double longestBurnTime = 0.0;  // s
+    bool shortBurnOk = false;
+    bool onEnvelope = false;       // on the lower envelope across N (least loss for its T_s)
+};
+
+struct TradeoffCurve {
+    int burns = 0;
+    Status status = Status::NoSolution;
+    Reason reason;
+    std::vector<TradeoffPoint> points; // ordered by increasing transfer time
+};
+
+struct TradeoffFamily {
+    double vinf = 0.0;             // m/s (0 for a bound target)
+    double c3 = 0.0;               // m^2/s^2
+    std::vector<TradeoffCurve> curves;
+};
+
+// One curve per N in [minBurns, maxBurns], `pointsPerCurve` points each, traced continuously
+// through any fold of the lambda parametrisation; points outside the short-burn limit are
+// kept and flagged. Marks the lower envelope.
+// Each curve is parametrised by d_1 (T_s grows with it; lambda follows by 1-D root finding),
+// uniformly from where the longest burn reaches 1.2 Tb_max (or d_1 = d_1,open/20) to where
+// T_s reaches twice the time-open T_s. The envelope is taken over short-burn points only: a
+// point is on it when no other curve's short-burn part has less loss at the same T_s
+// (linear interpolation along that curve). Where the curve folds back in d_1 (seen only for
+// extreme mass ratios, e.g. Isp 19 s, N = 32: three lambdas at one d_1), the points jump from
+// the near branch to the far one, so the fold's own segment is missing but T_s still increases.
+// Throws perigee::Error for invalid input.
+TradeoffFamily traceTradeoff(const EscapeProblem& problem, double vinf, int minBurns, int maxBurns, int pointsPerCurve);
+// Any target energy; a bound target's curves end where T_s stops growing below (N-1) P_target.
+TradeoffFamily traceTradeoff(const EscapeProblem& problem, const Target& target, int minBurns, int maxBurns, int pointsPerCurve);
+
+struct BestCandidate {
+    int burns = 0;
+    Status status = Status::NoSolution;
+    Reason reason;                 // why this N has no (valid) schedule
+    double gravityLoss = 0.0;      // m/s, when Ok
+    double lambda = 0.0;           // m, when Ok
+};
+
+struct BestResult {
+    Status status = Status::NoSolution;
+    Reason reason;
+    int burns = 0;                 // the best N, when Ok
+    ScheduleResult best;
+    std::vector<BestCandidate> candidates;
+    bool ok() const { return status == Status::Ok; }
+};
+
+// Least-loss schedule over N in [minBurns, maxBurns] meeting vinf [m/s] and transferTime [s]
+// with every burn short: the answer Singleton section 4.3 reads off the curves by eye.
+BestResult bestForTransferTime(const EscapeProblem& problem, double vinf, double transferTime, int minBurns = 1, int maxBurns = limits::defaultMaxBurns);
+BestResult bestForTransferTime(const EscapeProblem& problem, const Target& target, double transferTime, int minBurns = 1,
+                               int maxBurns = limits::defaultMaxBurns);
+
+} // namespace perigee

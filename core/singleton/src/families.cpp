@@ -1,0 +1,198 @@
+#include "perigee/singleton/families.h"
+
+#include "perigee/base/constants.h"
+#include "perigee/base/error.h"
+#include "perigee/base/limits.h"
+#include "perigee/singleton/approximate.h"
+#include "perigee/singleton/model.h"
+#include "perigee/singleton/solver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace perigee {
+
+std::vector<double> thesisFamilyVinfs()
+{
+    using constants::foot;
+    return {0.0, 5000.0 * foot, 10000.0 * foot, 15000.0 * foot};
+}
+
+namespace {
+
+// Burns the time-open recursion (3.2-19) needs from firstImpulse to escape; 0 if it does not
+// escape within maxBurns.
+int burnsFrom(const EscapeProblem& problem, double firstImpulse, int maxBurns)
+{
+    const RecursionResult r = runRecursion(problem, firstImpulse, 0.0, maxBurns);
+    return r.stop == RecursionStop::Escaped ? static_cast<int>(r.impulses.size()) : 0;
+}
+
+// N(firstImpulse) is non-increasing (every later impulse grows with the first). Between a
+// (more burns) and b (fewer) collect the first impulses where N steps down, by bisection.
+void findSteps(const EscapeProblem& problem, double a, int na, double b, int nb, int maxBurns, std::vector<double>& steps, int depth)
+{
+    if (na == nb || depth > 200)
+        return;
+    if ((na == 0 || na == nb + 1) && nb != 0) {
+        for (int i = 0; i < 80 && (b - a) > 1e-10 * std::max(1.0, b); ++i) {
+            const double m = 0.5 * (a + b);
+            (burnsFrom(problem, m, maxBurns) == nb ? b : a) = m;
+        }
+        steps.push_back(b);
+        return;
+    }
+    const double m = 0.5 * (a + b);
+    const int nm = burnsFrom(problem, m, maxBurns);
+    findSteps(problem, a, na, m, nm, maxBurns, steps, depth + 1);
+    findSteps(problem, m, nm, b, nb, maxBurns, steps, depth + 1);
+}
+
+FamilyScanPoint scanPoint(const EscapeProblem& problem, double firstImpulse, int maxBurns, int& burns)
+{
+    const RecursionResult r = runRecursion(problem, firstImpulse, 0.0, maxBurns);
+    FamilyScanPoint p;
+    p.firstImpulse = firstImpulse;
+    burns = r.stop == RecursionStop::Escaped ? static_cast<int>(r.impulses.size()) : 0;
+    if (burns == 0)
+        return p;
+    const Schedule s = evaluateSchedule(problem, r.impulses, 0.0);
+    p.vinf = r.vinf;
+    p.transferTime = s.transferTime;
+    p.gravityLoss = s.gravityLoss;
+    p.shortBurnOk = s.shortBurnOk;
+    return p;
+}
+
+BurnCountPoint fromSchedule(const Schedule& s, Status status)
+{
+    BurnCountPoint p;
+    p.burns = s.burnCount();
+    p.status = status;
+    p.gravityLoss = s.gravityLoss;
+    p.transferTime = s.transferTime;
+    p.shortBurnOk = s.shortBurnOk;
+    return p;
+}
+
+} // namespace
+
+FamiliesData computeFamiliesData(const EscapeProblem& problem, const FamiliesRequest& request, const std::function<bool()>& cancelled)
+{
+    problem.validate();
+    requireInRange("maximum number of burns", request.maxBurns, 1, limits::maxBurns);
+    requireInRange("scan points", request.scanPoints, 10, 20000);
+    if (request.firstImpulseMax != 0.0)
+        requireInRange("largest first impulse", request.firstImpulseMax, 1e-3, 10.0 * problem.escapeSpeed(), "m/s");
+    for (double vinf : request.vinfs)
+        requireInRange("V_inf", vinf, 0.0, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), "m/s");
+    auto stop = [&]() { return cancelled && cancelled(); };
+
+    FamiliesData data;
+    data.maxBurnTime = problem.maxBurnTime();
+    const double gap = problem.escapeSpeed() - problem.circularSpeed();
+    double hi = request.firstImpulseMax;
+    if (hi == 0.0) {
+        const ApproximateLimits limits0 = approximateLimits(problem, 0.0);
+        hi = std::isfinite(limits0.maxImpulsePerBurn) ? std::min(limits0.maxImpulsePerBurn, 1.05 * gap) : 1.05 * gap;
+    }
+    const int maxBurns = request.maxBurns;
+    // Lowest first impulse that escapes within maxBurns: N is non-increasing, bisect.
+    double lo = hi;
+    if (burnsFrom(problem, hi, maxBurns) != 0) {
+        double a = hi * 1e-6, b = hi;
+        if (burnsFrom(problem, a, maxBurns) != 0)
+            b = a;
+        else
+            for (int i = 0; i < 100; ++i) {
+                const double m = 0.5 * (a + b);
+                (burnsFrom(problem, m, maxBurns) != 0 ? b : a) = m;
+            }
+        lo = b;
+    }
+
+    // Family boundaries in [lo, hi], then each family sampled with a spacing that is fine at its
+    // V_inf = 0 end, where V_inf grows like the square root of the distance (Fig. 4.1's
+    // vertical tangents): first impulse = start + width s^2, s uniform.
+    std::vector<double> edges{lo};
+    {
+        const int coarse = 64;
+        double prev = lo;
+        int nPrev = burnsFrom(problem, lo, maxBurns);
+        for (int i = 1; i <= coarse; ++i) {
+            const double d = lo + (hi - lo) * i / coarse;
+            const int n = burnsFrom(problem, d, maxBurns);
+            findSteps(problem, prev, nPrev, d, n, maxBurns, edges, 0);
+            prev = d;
+            nPrev = n;
+        }
+        edges.push_back(hi);
+        std::sort(edges.begin(), edges.end());
+        // findSteps resolves a step to 1e-10 relative; two edges closer than that are one step.
+        edges.erase(std::unique(edges.begin(), edges.end(),
+                                [](double a, double b) { return std::abs(b - a) <= 1e-9 * std::max(1.0, std::abs(b)); }),
+                    edges.end());
+    }
+    std::map<int, FamilyScanCurve> curves;
+    for (std::size_t e = 0; e + 1 < edges.size(); ++e) {
+        if (stop()) {
+            data.cancelled = true;
+            break;
+        }
+        const double start = edges[e], end = edges[e + 1];
+        const int count = std::max(24, static_cast<int>(std::lround(request.scanPoints * (end - start) / (hi - lo))));
+        for (int i = 0; i <= count; ++i) {
+            const double s = static_cast<double>(i) / count;
+            double d = start + (end - start) * s * s;
+            if (i == count && e + 2 < edges.size())
+                d = std::nextafter(end, start); // stay inside this family at its upper end
+            int burns = 0;
+            const FamilyScanPoint p = scanPoint(problem, d, maxBurns, burns);
+            if (burns == 0)
+                continue;
+            FamilyScanCurve& curve = curves[burns];
+            curve.burns = burns;
+            curve.points.push_back(p);
+        }
+    }
+    for (auto& [burns, curve] : curves) {
+        std::sort(curve.points.begin(), curve.points.end(), [](const auto& a, const auto& b) { return a.firstImpulse < b.firstImpulse; });
+        // Samples closer than the edges' resolution are one point.
+        curve.points.erase(std::unique(curve.points.begin(), curve.points.end(),
+                                        [](const auto& a, const auto& b) {
+                                            return std::abs(b.firstImpulse - a.firstImpulse) <= 1e-9 * std::max(1.0, std::abs(b.firstImpulse));
+                                        }),
+                           curve.points.end());
+        data.scan.push_back(std::move(curve));
+    }
+
+    for (double vinf : request.vinfs) {
+        if (stop()) {
+            data.cancelled = true;
+            break;
+        }
+        BurnCountSeries series;
+        series.vinf = vinf;
+        for (int n = 1; n <= maxBurns && !stop(); ++n) {
+            const ScheduleResult r = solveForVinf(problem, vinf, n, 0.0);
+            if (r.schedule && (r.status == Status::Ok || r.status == Status::Infeasible))
+                series.optimal.push_back(fromSchedule(*r.schedule, r.status));
+        }
+        const ApproximateLimits lim = approximateLimits(problem, vinf);
+        const int top = std::min(maxBurns, lim.maxBurns.value_or(maxBurns));
+        for (int n = 1; n <= top; ++n) {
+            // Beyond the escape limit (3.1-12) the approximate schedule has no coasting orbits.
+            if (lim.maxBurns && n > *lim.maxBurns)
+                break;
+            const Schedule s = approximateSchedule(problem, vinf, n);
+            if (!s.escapeConstraintOk)
+                continue;
+            series.approximate.push_back(fromSchedule(s, s.shortBurnOk ? Status::Ok : Status::Infeasible));
+        }
+        data.byBurns.push_back(std::move(series));
+    }
+    return data;
+}
+
+} // namespace perigee

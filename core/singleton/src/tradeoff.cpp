@@ -1,0 +1,221 @@
+#include "perigee/singleton/tradeoff.h"
+
+#include "perigee/base/error.h"
+#include "perigee/singleton/solver.h"
+#include "curve.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+
+namespace perigee {
+
+namespace {
+
+std::string hours(double seconds)
+{
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%.3f h", seconds / constants::hour);
+    return buf;
+}
+
+// Loss of a curve at transfer time t by linear interpolation between its short-burn points
+// (ordered by T_s); empty outside the span they cover or across a gap of long burns.
+std::optional<double> lossAt(const TradeoffCurve& curve, double t)
+{
+    const auto& p = curve.points;
+    // Points are ordered by T_s: the segment holding t by binary search.
+    const auto after = std::lower_bound(p.begin(), p.end(), t, [](const TradeoffPoint& q, double v) { return q.transferTime < v; });
+    if (after == p.end())
+        return std::nullopt;
+    if (after->transferTime == t)
+        return after->shortBurnOk ? std::optional<double>(after->gravityLoss) : std::nullopt;
+    if (after == p.begin())
+        return std::nullopt;
+    const auto& a = *(after - 1);
+    const auto& b = *after;
+    if (!a.shortBurnOk || !b.shortBurnOk)
+        return std::nullopt;
+    const double w = (t - a.transferTime) / (b.transferTime - a.transferTime);
+    return a.gravityLoss + w * (b.gravityLoss - a.gravityLoss);
+}
+
+TradeoffCurve traceCurve(const EscapeProblem& problem, const Target& goal, int burns, int pointsPerCurve)
+{
+    TradeoffCurve curve;
+    curve.burns = burns;
+    if (burns == 1) {
+        curve.status = Status::NoSolution;
+        curve.reason = "a 1-burn departure has no coast: T_s = 0 for every schedule";
+        return curve;
+    }
+    detail::CurveTracer t(problem, goal, burns);
+    const detail::Kernel& k = t.k;
+    const double tbMax = problem.maxBurnTime();
+
+    // The curve's anchor: the time-open schedule (lambda = 0), the least loss of the curve.
+    const ScheduleResult open = solveForTarget(problem, goal, burns, 0.0);
+    if (!open.schedule) {
+        curve.status = Status::OutOfRange;
+        curve.reason = open.reason;
+        return curve;
+    }
+    const double d1Open = open.schedule->burns.front().impulse;
+    const double timeOpen = open.schedule->transferTime;
+
+    // Lower end (short T_s, lambda > 0): where the longest burn reaches 1.2 Tb_max, so the
+    // short-burn limit's crossing is drawn, or a twentieth of the time-open d_1.
+    const double lowLimit = 1.2 * tbMax;
+    auto longest = [&](double d1) {
+        const detail::CurvePoint p = t.at(d1);
+        return p.valid ? p.summary.longestBurnTime : std::numeric_limits<double>::infinity();
+    };
+    double lo = 0.05 * d1Open;
+    if (longest(d1Open) >= lowLimit) {
+        lo = 0.8 * d1Open;
+    } else {
+        if (longest(lo) > lowLimit)
+            lo = detail::bisectEdge([&](double d1) { return longest(d1) <= lowLimit; }, d1Open, lo, 24);
+    }
+    // Upper end (long T_s, lambda < 0 through the fold): T_s = 2 x the time-open T_s. T_s grows
+    // with d_1 to infinity at the curve's end, the time-open right edge (x_{N-1} -> VE - V0 as
+    // lambda -> 0-); just inside it the curve is still smooth, which brackets the root cleanly.
+    const double timeHigh = 2.0 * timeOpen;
+    auto g = [&](double d1) {
+        const detail::CurvePoint p = t.at(d1);
+        return p.valid ? std::log(p.summary.transferTime / timeHigh) : 50.0;
+    };
+    int evaluations = 0;
+    const double end = detail::timeOpenRightEdge(k, burns, evaluations) * (1.0 - 1e-9);
+    const double gOpen = g(d1Open);
+    double hiEnd = end;
+    double gEnd = g(hiEnd);
+    if (!(gEnd < 50.0)) {
+        hiEnd = k.gap;
+        gEnd = 50.0;
+    }
+    double hi = d1Open;
+    if (gOpen < 0.0 && gEnd > 0.0) {
+        hi = detail::refineRoot(g, d1Open, hiEnd, gOpen, gEnd, evaluations, 30);
+        if (!t.at(hi).valid) // a root on the discontinuity past the curve's end: step back inside
+            hi = detail::bisectEdge([&](double d1) { return t.at(d1).valid; }, d1Open, hi, 50);
+    }
+
+    curve.points.reserve(static_cast<std::size_t>(pointsPerCurve));
+    for (int i = 0; i < pointsPerCurve; ++i) {
+        const double d1 = lo + (hi - lo) * i / (pointsPerCurve - 1);
+        const detail::CurvePoint p = t.at(d1);
+        // Past 2 x the time-open T_s only where d_1 does not parametrise the curve: with an
+        // extreme mass ratio the curve can fold back in d_1 (an S: three lambdas at one d_1),
+        // and the warm trace, unable to turn, goes on along the far branch. Its points are
+        // true schedules, and T_s still grows along them, but the curve ends at 2 x T_open.
+        if (!p.valid || p.summary.transferTime > 1.001 * timeHigh)
+            continue;
+        TradeoffPoint pt;
+        pt.lambda = p.lambda;
+        pt.firstImpulse = d1;
+        pt.transferTime = p.summary.transferTime;
+        pt.gravityLoss = p.summary.gravityLoss;
+        pt.longestBurnTime = p.summary.longestBurnTime;
+        pt.shortBurnOk = p.summary.longestBurnTime < tbMax;
+        curve.points.push_back(pt);
+    }
+    if (curve.points.empty()) {
+        curve.status = Status::NoSolution;
+        curve.reason = "no point of the " + std::to_string(burns) + "-burn curve could be solved";
+        return curve;
+    }
+    curve.status = Status::Ok;
+    if (std::none_of(curve.points.begin(), curve.points.end(), [](const auto& p) { return p.shortBurnOk; })) {
+        curve.status = Status::Infeasible;
+        curve.reason = "every schedule of the " + std::to_string(burns) + "-burn curve has a burn over Tb_max";
+    }
+    return curve;
+}
+
+} // namespace
+
+TradeoffFamily traceTradeoff(const EscapeProblem& problem, double vinf, int minBurns, int maxBurns, int pointsPerCurve)
+{
+    return traceTradeoff(problem, vinfTarget(problem, vinf), minBurns, maxBurns, pointsPerCurve);
+}
+
+TradeoffFamily traceTradeoff(const EscapeProblem& problem, const Target& goal, int minBurns, int maxBurns, int pointsPerCurve)
+{
+    problem.validate();
+    validateTarget(problem, goal);
+    requireInRange("minimum number of burns", minBurns, 1, limits::maxBurns);
+    requireInRange("maximum number of burns", maxBurns, minBurns, limits::maxBurns);
+    requireInRange("points per curve", pointsPerCurve, 2, 100000);
+    TradeoffFamily family;
+    family.vinf = goal.vinf().value_or(0.0);
+    family.c3 = goal.c3();
+    for (int n = minBurns; n <= maxBurns; ++n)
+        family.curves.push_back(traceCurve(problem, goal, n, pointsPerCurve));
+    // Lower envelope: a short-burn point is on it when no other curve has less loss at its T_s.
+    for (auto& curve : family.curves)
+        for (auto& p : curve.points) {
+            if (!p.shortBurnOk)
+                continue;
+            bool lowest = true;
+            for (const auto& other : family.curves) {
+                if (&other == &curve)
+                    continue;
+                const auto loss = lossAt(other, p.transferTime);
+                if (loss && *loss < p.gravityLoss) {
+                    lowest = false;
+                    break;
+                }
+            }
+            p.onEnvelope = lowest;
+        }
+    return family;
+}
+
+BestResult bestForTransferTime(const EscapeProblem& problem, double vinf, double transferTime, int minBurns, int maxBurns)
+{
+    return bestForTransferTime(problem, vinfTarget(problem, vinf), transferTime, minBurns, maxBurns);
+}
+
+BestResult bestForTransferTime(const EscapeProblem& problem, const Target& goal, double transferTime, int minBurns, int maxBurns)
+{
+    problem.validate();
+    validateTarget(problem, goal);
+    requireAbove("transfer time", transferTime, 0.0, limits::maxTransferTime, "s");
+    requireInRange("minimum number of burns", minBurns, 1, limits::maxBurns);
+    requireInRange("maximum number of burns", maxBurns, minBurns, limits::maxBurns);
+    BestResult out;
+    int best = -1;
+    bool anyInfeasible = false;
+    for (int n = minBurns; n <= maxBurns; ++n) {
+        ScheduleResult r = solveForTransferTime(problem, goal, n, transferTime);
+        BestCandidate c;
+        c.burns = n;
+        c.status = r.status;
+        c.reason = r.reason;
+        if (r.schedule) {
+            c.gravityLoss = r.schedule->gravityLoss;
+            c.lambda = r.schedule->lambda;
+        }
+        anyInfeasible = anyInfeasible || r.status == Status::Infeasible;
+        if (r.ok() && (best < 0 || c.gravityLoss < out.candidates[static_cast<std::size_t>(best)].gravityLoss)) {
+            best = static_cast<int>(out.candidates.size());
+            out.best = std::move(r);
+        }
+        out.candidates.push_back(std::move(c));
+    }
+    if (best >= 0) {
+        out.status = Status::Ok;
+        out.burns = out.candidates[static_cast<std::size_t>(best)].burns;
+        return out;
+    }
+    out.status = anyInfeasible ? Status::Infeasible : Status::OutOfRange;
+    out.reason = "no N from " + std::to_string(minBurns) + " to " + std::to_string(maxBurns) +
+                 " reaches the target with T_s = " + hours(transferTime) +
+                 (anyInfeasible ? " and every burn short" : std::string()) + "; see each candidate's reason";
+    return out;
+}
+
+} // namespace perigee

@@ -1,0 +1,383 @@
+#include "perigee/singleton/verify.h"
+
+#include "perigee/base/constants.h"
+#include "perigee/base/error.h"
+
+#include "perigee/astro/kepler.h"
+#include "perigee/flight/flight.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <sstream>
+#include <tuple>
+#include <utility>
+
+namespace perigee {
+
+using Eigen::Vector3d;
+
+
+
+
+
+namespace {
+
+using flight::positionOf;
+using flight::velocityOf;
+
+// Signed angle from a to b about the axis n (unit).
+double signedAngle(const Vector3d& a, const Vector3d& b, const Vector3d& n) { return std::atan2(a.cross(b).dot(n), a.dot(b)); }
+
+void checkOptions(const PropagationOptions& options)
+{
+    requireInRange("relativeTolerance", options.relativeTolerance, limits::minRelativeTolerance, limits::maxRelativeTolerance);
+    if (options.absoluteTolerance > 0.0 || !std::isfinite(options.absoluteTolerance))
+        requireInRange("absoluteTolerance", options.absoluteTolerance, limits::minRelativeTolerance, limits::maxRelativeTolerance);
+    requireInRange("samplesPerCoast", options.samplesPerCoast, 0, 100000);
+    requireInRange("samplesPerBurn", options.samplesPerBurn, 0, 100000);
+    requireInRange("timingOffset", options.timingOffset, -1.0e5, 1.0e5, "s");
+    requireInRange("departureTime", options.departureTime, 0.0, 1.0e9, "s");
+    requireInRange("maxFunctionEvaluations", static_cast<double>(options.maxFunctionEvaluations),
+                   static_cast<double>(limits::minFunctionEvaluations), static_cast<double>(limits::maxFunctionEvaluations));
+}
+
+// Robbins' loss of one burn under a steering law, and the thrust turn rate it implies.
+// Singleton with optimal timing (t_ck = t_k) and alpha the angle from the primer:
+//   dV_F - dV_I = (1/2) alpha_c^2 dV + (1/2) (alpha-dot^2 - |lambda|'') M2k,
+//   -|lambda|'' = -lambda.G.lambda - |lambda-dot|^2 = mu/R^3 - |lambda-dot|^2   (A-25, 2.1-6)
+// with alpha_c = 0 for all three laws (each points along the perigee horizontal at the
+// centroid). Primer: alpha-dot = 0, giving (3.1-2). Inertial: the thrust does not turn,
+// alpha-dot = -|lambda-dot|, so the loss is (1/2)(mu/R^3) M2k. Tangent: the velocity turns
+// at g/V = mu/(R^2 V_c) at perigee (V_c the speed at the centroid), so
+// alpha-dot = mu/(R^2 V_c) - |lambda-dot|. The position discontinuity (2.1-4) generalises to
+// d = -u-dot M2k: its magnitude is the thrust's turn rate times M2k.
+struct BurnPrediction {
+    double loss = 0.0;
+    double turnRate = 0.0;
+};
+
+BurnPrediction predictBurn(const EscapeProblem& problem, const Burn& burn, const Target& target, SteeringLaw law)
+{
+    const double mu = problem.gravitationalParameter;
+    const double radius = problem.parkingRadius;
+    const double lamdot = primerRate(problem, target);
+    const double gradient = mu / (radius * radius * radius);
+    BurnPrediction p;
+    switch (law) {
+    case SteeringLaw::Primer: p.turnRate = lamdot; break;
+    case SteeringLaw::Inertial: p.turnRate = 0.0; break;
+    case SteeringLaw::Tangent: {
+        const double c = problem.exhaustVelocity();
+        const double a0 = problem.initialAcceleration();
+        const double ms = burn.startMassFraction;
+        const double offset = thrustCentroidOffset(burn.burnTime, a0 / ms, c);
+        const double mc = ms - a0 / c * offset;
+        const double speedAtCentroid = problem.circularSpeed() + burn.impulseBefore + c * std::log(ms / mc);
+        p.turnRate = mu / (radius * radius * speedAtCentroid);
+        break;
+    }
+    }
+    const double alphaDot = p.turnRate - lamdot;
+    p.loss = 0.5 * (alphaDot * alphaDot + gradient - lamdot * lamdot) * burn.secondMoment;
+    return p;
+}
+
+VerificationResult fail(VerificationResult result, Status status, Reason reason, long evaluations)
+{
+    result.functionEvaluations = evaluations;
+    result.status = status;
+    result.reason = std::move(reason);
+    return result;
+}
+
+// One integrated burn, in scaled variables (mu = 1).
+struct BurnPlan {
+    double startTime = 0.0;
+    PoweredState start{};
+    double duration = 0.0;         // fixed duration, or the first guess when toTargetEnergy
+    bool toTargetEnergy = false;
+    double targetEnergy = 0.0;
+    ThrustSteering steering;
+    double sampleSpacing = 0.0;    // > 0: record dense-output samples this far apart
+};
+
+// A schedule flown in scaled units, mu = 1 (Singleton 2.2-2: lengths in R, time in
+// 1/omega_s = sqrt(R^3/mu), speeds in V0 = R omega_s), from its named steps: place a burn
+// (integrating it until its centroid settles at perigee), measure it, sample the coast before
+// it and the burn, and after the last burn sample the departure hyperbola.
+class ScheduleFlight {
+public:
+    ScheduleFlight(const EscapeProblem& problem, const Schedule& schedule, const Target& target,
+                   const PropagationOptions& options, const TrajectoryObserver& observer)
+        : m_problem(problem), m_schedule(schedule), m_options(options), m_observer(observer), m_target(target)
+    {
+        m_result.steering = options.steering;
+        m_result.totalImpulse = requiredImpulse(problem, m_target);
+        m_lengthUnit = problem.parkingRadius;
+        m_timeUnit = std::sqrt(m_lengthUnit * m_lengthUnit * m_lengthUnit / problem.gravitationalParameter);
+        m_speedUnit = m_lengthUnit / m_timeUnit;
+        m_exhaust = problem.exhaustVelocity() / m_speedUnit;
+        m_initialAcceleration = problem.initialAcceleration() * m_timeUnit / m_speedUnit;
+        m_integration.relativeTolerance = options.relativeTolerance;
+        m_integration.maxEvaluations = options.maxFunctionEvaluations;
+        m_integration.absoluteTolerance = options.absoluteTolerance > 0.0 ? options.absoluteTolerance : options.relativeTolerance;
+        m_primer = primerRate(problem, m_target) * m_timeUnit;
+        // C3/2 in scaled units; for an escape written from V_inf as before, to the last bit.
+        m_targetEnergy = m_target.isBound() ? 0.5 * schedule.c3 / (m_speedUnit * m_speedUnit)
+                                            : 0.5 * std::pow(schedule.vinf / m_speedUnit, 2);
+    }
+
+    VerificationResult fly()
+    {
+        const int count = m_schedule.burnCount();
+        for (int k = 0; k < count; ++k) {
+            const flight::Outcome outcome = flyBurn(k, count);
+            if (!outcome.ok())
+                return fail(m_result, outcome.status, outcome.reason, m_integration.evaluations);
+        }
+        sampleDeparture();
+        const double finalEnergy = kepler::specificEnergy(1.0, positionOf(m_previous), velocityOf(m_previous));
+        m_result.finalVinf = std::sqrt(std::max(0.0, 2.0 * finalEnergy)) * m_speedUnit;
+        m_result.finalC3 = 2.0 * finalEnergy * m_speedUnit * m_speedUnit;
+        m_result.propellantFraction = 1.0 - m_previous[6];
+        m_result.totalTime = m_previousTime * m_timeUnit;
+        for (const BurnVerification& b : m_result.burns) {
+            m_result.integratedLoss += b.integratedLoss;
+            m_result.predictedLoss += b.predictedLoss;
+        }
+        m_result.functionEvaluations = m_integration.evaluations;
+        m_result.status = Status::Ok;
+        return std::move(m_result);
+    }
+
+private:
+    // Burn k + 1 from the coast after burn k: placed, measured and sampled.
+    flight::Outcome flyBurn(int k, int count)
+    {
+        const Burn& scheduled = m_schedule.burns[static_cast<std::size_t>(k)];
+        const bool last = k == count - 1;
+        const double startMass = m_previous[6];
+        const double startAcceleration = m_initialAcceleration / startMass;
+        const Vector3d rPrev = positionOf(m_previous);
+        const Vector3d vPrev = velocityOf(m_previous);
+        const kepler::Osculating before = kepler::osculate(1.0, rPrev, vPrev);
+        if (k > 0 && !(before.energy < 0.0))
+            return {Status::NoSolution, "the orbit escaped after burn " + std::to_string(k) + " of " + std::to_string(count)};
+        if (k > 0 && !(before.energy < m_targetEnergy))
+            return {Status::NoSolution, "the orbit reached the target energy after burn " + std::to_string(k) + " of " +
+                                            std::to_string(count)};
+        flight::Placement placement;
+        placement.duration = scheduled.burnTime / m_timeUnit;
+        if (last && k > 0) {
+            // First guess for the last burn: the impulse still owed plus Robbins' loss for it.
+            const double owed = flight::costToGo(m_targetEnergy, before.energy, before.perigeeRadius) +
+                                predictBurn(m_problem, scheduled, m_target, m_options.steering).loss / m_speedUnit;
+            placement.duration = flight::burnTimeFor(owed, m_exhaust, startAcceleration);
+        }
+        if (!(placement.duration * startAcceleration / m_exhaust < 1.0))
+                return {Status::NoSolution, "burn " + std::to_string(k + 1) + " would spend the whole mass"};
+        const Vector3d normal = before.angularMomentum.normalized();
+        if (k == 0) {
+            // From the circle every instant is a perigee: burn 1 starts at t = 0.
+            placement.centroidTime = thrustCentroidOffset(placement.duration, startAcceleration, m_exhaust);
+            placement.radial = std::cos(placement.centroidTime) * rPrev + std::sin(placement.centroidTime) * vPrev;
+        } else {
+            placement.centroidTime =
+                m_previousTime + kepler::timeToNextPerigee(1.0, rPrev, vPrev) + m_options.timingOffset / m_timeUnit;
+            placement.radial = keplerPropagate(1.0, {rPrev, vPrev}, placement.centroidTime - m_previousTime).position;
+        }
+        placement.radial.normalize();
+        placement.horizontal = normal.cross(placement.radial);
+
+        BurnPlan plan;
+        plan.toTargetEnergy = last;
+        plan.targetEnergy = m_targetEnergy;
+        plan.sampleSpacing = m_observer && m_options.samplesPerBurn > 0 ? placement.duration / m_options.samplesPerBurn : 0.0;
+        auto fly = [&](const flight::Placement& p) {
+            plan.startTime = p.startTime;
+            const OrbitState start = k == 0 ? OrbitState{rPrev, vPrev}
+                                            : keplerPropagate(1.0, {rPrev, vPrev}, plan.startTime - m_previousTime);
+            plan.start = flight::powered(start.position, start.velocity, startMass);
+            plan.duration = p.duration;
+            plan.steering = ThrustSteering{m_options.steering, p.horizontal, p.radial, p.centroidTime, m_primer};
+            return integrateBurn(plan);
+        };
+        double previousCentroid = 0.0;
+        double previousRadialSpeed = 0.0;
+        auto shift = [&](const flight::Placement& p) {
+            if (k == 0 || m_options.timing != PerigeeTiming::OsculatingAtCentroid)
+                return 0.0;
+            // Root of the osculating radial speed r.v at the centroid as a function of the
+            // placement: secant, started with the coast's d(r.v)/dt = v^2 - mu/r = 2E + mu/r.
+            const Vector3d rc = positionOf(p.run.centroid);
+            const Vector3d vc = velocityOf(p.run.centroid);
+            const double radialSpeed = rc.dot(vc);
+            double slope = 2.0 * before.energy + 1.0 / rc.norm();
+            if (p.placements > 1 && p.centroidTime != previousCentroid && radialSpeed != previousRadialSpeed)
+                slope = (radialSpeed - previousRadialSpeed) / (p.centroidTime - previousCentroid);
+            previousCentroid = p.centroidTime;
+            previousRadialSpeed = radialSpeed;
+            return -radialSpeed / slope;
+        };
+        const flight::Outcome placed =
+            flight::placeBurn(k, last, m_previousTime, startAcceleration, m_exhaust, placement, fly, shift);
+        if (!placed.ok())
+            return placed;
+
+        m_result.burns.push_back(measureBurn(k, scheduled, before, startMass, normal, plan, placement));
+        if (m_observer) {
+            if (k > 0)
+                sampleCoast({rPrev, vPrev}, plan.startTime, startMass);
+            for (const auto& [t, x] : placement.run.samples)
+                emit(t, x, true);
+        }
+        m_previous = placement.run.end;
+        m_previousTime = plan.startTime + placement.run.duration;
+        return {};
+    }
+
+    // The burn is integrated in its own time tau = t - startTime, so that its end is resolved to
+    // the precision of its duration, however late in the flight it starts.
+    flight::BurnRun integrateBurn(const BurnPlan& plan)
+    {
+        ThrustSteering steering = plan.steering;
+        steering.centroidTime -= plan.startTime;
+        const PoweredTwoBody rhs{1.0, m_initialAcceleration, m_exhaust, steering};
+        flight::BurnSpec spec;
+        spec.start = plan.start;
+        spec.duration = plan.duration;
+        spec.toTargetEnergy = plan.toTargetEnergy;
+        spec.targetEnergy = plan.targetEnergy;
+        spec.centroidTime = steering.centroidTime;
+        spec.sampleSpacing = plan.sampleSpacing;
+        spec.sampleTimeOffset = plan.startTime;
+        flight::BurnRun out = flight::integrateBurn(rhs, m_integration, spec, [](const PoweredState& x) {
+            return kepler::specificEnergy(1.0, positionOf(x), velocityOf(x));
+        });
+        if (out.overBudget)
+            out.reason = "the integration used its budget of " + std::to_string(m_integration.maxEvaluations) +
+                         " right-hand-side evaluations (" + Reason(Setting::MaxEvaluations) + ") at " +
+                         std::to_string(static_cast<long long>(out.stoppedAt / (2.0 * constants::pi))) +
+                         " parking-orbit revolutions into the burn";
+        return out;
+    }
+
+    // The integrated burn against the impulsive one and Robbins' prediction.
+    BurnVerification measureBurn(int k, const Burn& scheduled, const kepler::Osculating& before, double startMass, const Vector3d& normal,
+                                 const BurnPlan& plan, const flight::Placement& placement) const
+    {
+        const flight::BurnRun& run = placement.run;
+        const Vector3d rEnd = positionOf(run.end);
+        const Vector3d vEnd = velocityOf(run.end);
+        const kepler::Osculating after = kepler::osculate(1.0, rEnd, vEnd);
+        const kepler::Osculating atCentroid = kepler::osculate(1.0, positionOf(run.centroid), velocityOf(run.centroid));
+        const Vector3d centroidRadial = positionOf(run.centroid).normalized();
+
+        BurnVerification bv;
+        bv.index = k + 1;
+        bv.startTime = plan.startTime * m_timeUnit;
+        bv.centroidTime = plan.steering.centroidTime * m_timeUnit;
+        bv.burnTime = run.duration * m_timeUnit;
+        bv.impulse = m_exhaust * std::log(startMass / run.end[6]) * m_speedUnit;
+        const double perigeeBefore = k == 0 ? 1.0 : before.perigeeRadius;
+        bv.impulsiveEquivalent = (flight::costToGo(m_targetEnergy, before.energy, perigeeBefore) -
+                                  flight::costToGo(m_targetEnergy, after.energy, after.perigeeRadius)) *
+                                 m_speedUnit;
+        bv.integratedLoss = bv.impulse - bv.impulsiveEquivalent;
+        const BurnPrediction prediction = predictBurn(m_problem, scheduled, m_target, m_options.steering);
+        bv.predictedLoss = prediction.loss;
+        bv.predictedDisplacement = prediction.turnRate * scheduled.secondMoment;
+        bv.perigeeDisplacement = (after.perigeeRadius - perigeeBefore) * m_lengthUnit;
+        const Vector3d apseBefore = k == 0 ? centroidRadial : before.eccentricity.normalized();
+        bv.perigeeDrift = signedAngle(apseBefore, after.eccentricity.normalized(), normal);
+        bv.centroidAnomaly = signedAngle(atCentroid.eccentricity.normalized(), centroidRadial, normal);
+        bv.timingIterations = placement.placements;
+        return bv;
+    }
+
+    // The Kepler coast from `from` (at the previous burn's end) to `until`, to the observer.
+    void sampleCoast(const OrbitState& from, double until, double mass) const
+    {
+        if (!m_options.sampleCoasts || m_options.samplesPerCoast <= 0)
+            return;
+        // Uniform in eccentric anomaly (dense near perigee, where the orbit curves most);
+        // the time of each sample follows from Kepler's equation without solving it.
+        const kepler::EllipseGeometry g = kepler::ellipseOf(1.0, from);
+        const double sweep = kepler::anomalyChange(g, until - m_previousTime);
+        for (int i = 0; i < m_options.samplesPerCoast; ++i) {
+            const double dE = sweep * i / m_options.samplesPerCoast;
+            const double dt = kepler::anomalyTime(g, dE);
+            const OrbitState s = kepler::ellipseAt(1.0, from, g, dE, dt);
+            emit(m_previousTime + dt, flight::powered(s.position, s.velocity, mass), false);
+        }
+    }
+
+    // The departure hyperbola after the last burn, for options.departureTime, to the observer.
+    void sampleDeparture() const
+    {
+        const Vector3d rFinal = positionOf(m_previous);
+        const Vector3d vFinal = velocityOf(m_previous);
+        if (!m_observer || !m_options.sampleCoasts || m_options.samplesPerCoast <= 0 || !(m_options.departureTime > 0.0) ||
+            !(kepler::osculate(1.0, rFinal, vFinal).eccentricity.norm() > 1.0))
+            return;
+        const double span = m_options.departureTime / m_timeUnit;
+        for (int i = 1; i <= m_options.samplesPerCoast; ++i) {
+            const double dt = span * i / m_options.samplesPerCoast;
+            const OrbitState s = kepler::hyperbolaPropagate(1.0, rFinal, vFinal, dt);
+            emit(m_previousTime + dt, flight::powered(s.position, s.velocity, m_previous[6]), false);
+        }
+    }
+
+    void emit(double t, const PoweredState& x, bool thrusting) const
+    {
+        TrajectorySample s;
+        s.time = t * m_timeUnit;
+        s.position = positionOf(x) * m_lengthUnit;
+        s.velocity = velocityOf(x) * m_speedUnit;
+        s.massFraction = x[6];
+        s.thrusting = thrusting;
+        m_observer(s);
+    }
+
+    const EscapeProblem& m_problem;
+    const Schedule& m_schedule;
+    const PropagationOptions& m_options;
+    const TrajectoryObserver& m_observer;
+    const Target m_target;
+    VerificationResult m_result;
+    double m_lengthUnit = 0.0;
+    double m_timeUnit = 0.0;
+    double m_speedUnit = 0.0;
+    double m_exhaust = 0.0;             // scaled c
+    double m_initialAcceleration = 0.0; // scaled a0
+    double m_primer = 0.0;              // scaled |lambda-dot|
+    double m_targetEnergy = 0.0;
+    flight::Integration m_integration;
+    PoweredState m_previous{1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0}; // the parking circle at t = 0
+    double m_previousTime = 0.0;
+};
+
+} // namespace
+
+VerificationResult verifySchedule(const EscapeProblem& problem, const Schedule& schedule,
+                                  const PropagationOptions& options, const TrajectoryObserver& observer)
+{
+    problem.validate();
+    checkOptions(options);
+    if (schedule.burns.empty())
+        throw Error("schedule has no burns: it must have 1 .. " + std::to_string(limits::maxBurns));
+    const Target target = Target::fromC3(schedule.c3);
+    requireAbove("schedule.c3", schedule.c3, minTargetC3(problem), maxTargetC3(problem), "m^2/s^2");
+    for (const Burn& b : schedule.burns) {
+        requireAbove("schedule burn time", b.burnTime, 0.0, 1.0e9, "s");
+        requireAbove("schedule burn start mass fraction", b.startMassFraction, 0.0, 1.0);
+    }
+    return ScheduleFlight(problem, schedule, target, options, observer).fly();
+}
+
+} // namespace perigee
