@@ -76,9 +76,10 @@ private slots:
         QTest::addColumn<int>("mode");
         const int vinf = static_cast<int>(io::TargetKind::Vinf), c3 = static_cast<int>(io::TargetKind::C3),
                   apogee = static_cast<int>(io::TargetKind::Apogee);
-        const QString mars = QStringLiteral(":/perigee/presets/mars-departure.perigee");
-        const QString lunar = QStringLiteral(":/perigee/presets/lunar-transfer.perigee");
-        const QString thesis = QStringLiteral(":/perigee/presets/appendix-b.perigee");
+        const QString presets = QStringLiteral(PERIGEE_TEST_DATA "/../../resources/presets/");
+        const QString mars = presets + QStringLiteral("mars-departure.perigee");
+        const QString lunar = presets + QStringLiteral("lunar-transfer.perigee");
+        const QString thesis = presets + QStringLiteral("appendix-b.perigee");
         for (int mode : {static_cast<int>(ScheduleMode::TimeOpen), static_cast<int>(ScheduleMode::FixedLambda),
                          static_cast<int>(ScheduleMode::FixedTransferTime)}) {
             const QByteArray m = QByteArray::number(mode);
@@ -99,7 +100,8 @@ private slots:
         QFETCH(double, target);
         QFETCH(int, mode);
         auto w = guitest::makeWindow();
-        QVERIFY(w->openPreset(preset, QStringLiteral("case")).isEmpty());
+        const QString opened = w->openPreset(preset, QStringLiteral("case"));
+        QVERIFY2(opened.isEmpty(), qPrintable(opened));
         io::WorkbenchSettings s = w->model()->settings();
         s.units = UnitSystem::SI;
         s.targetKind = static_cast<io::TargetKind>(kind);
