@@ -1,4 +1,4 @@
-// libFuzzer harness: aimDeparture and departureWindows (issue 13) on arbitrary doubles — the
+// libFuzzer harness: aimDeparture and departureWindows on arbitrary doubles — the
 // problem, C3, RLA, DLA, inclination, N, the schedule (Singleton's, or the design engine's on a
 // small budget: op bit 2), steering, J2 and its radius, the tolerance, the read-out radius and
 // the evaluation budget. Each call ends in a perigee::Error, a Status with a reason, or

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Writes the seed corpus of fuzz_depart (corpus/depart/) in the byte encoding of fuzz_input.h:
-the issue-13 Mars-like departure (Earth, 407 km, 28.5 deg, F/W 0.2, Isp 450 s, N = 3,
+the Mars-like departure of docs/departure.md (Earth, 407 km, 28.5 deg, F/W 0.2, Isp 450 s, N = 3,
 C3 = 14.0625 km^2/s^2, RLA 40, DLA 20) with and without J2, an equatorial and a retrograde
 case, an unreachable DLA, and a case with windows."""
 import math

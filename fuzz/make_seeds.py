@@ -147,7 +147,7 @@ def cli():
 
 def design():
     # op, problem, [body radius], C3/(mu/R), N: the thesis case (V_inf 5000 ft/s = C3 0.0381
-    # mu/R, N = 5), the 407 km one long burn (C3 = 0), the lunar transfer (C3 < 0),
+    # mu/R, N = 5), the 407 km one-long-burn case (C3 = 0), the lunar transfer (C3 < 0),
     # a total time, and a floor at the parking altitude.
     earth407 = (3.986004418e14, 6.785137e6, 0.139, 900.0)
     thesis_c3 = (5000 * FT) ** 2 / (APPB[0] / APPB[1])

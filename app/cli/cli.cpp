@@ -160,7 +160,7 @@ struct Command {
     QList<QCommandLineOption> options;
 };
 
-// depart (issue 13): an aimed departure from an inclined parking orbit, J2 bias solved.
+// depart: an aimed departure from an inclined parking orbit, J2 bias solved.
 Command departCommand()
 {
     return {QStringLiteral("depart"), QStringLiteral("aim the departure at an asymptote (C3, RLA, DLA), J2 bias solved"),

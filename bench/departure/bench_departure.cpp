@@ -1,7 +1,7 @@
 // QBENCHMARK medians of aimDeparture: Earth, 407 km circular parking orbit inclined 28.5 deg,
 // F/W 0.2, Isp 450 s, N = 3, C3 = 14.0625 km^2/s^2 (V_inf 3.75 km/s), RLA 40 deg, DLA 20 deg.
 // One call solves both branches; with J2 it also solves the point-mass answer and flies it
-// with J2 for the miss. Target (issue 13): <= 100 ms with J2. aimDesigned: the same with
+// with J2 for the miss. Target: <= 100 ms with J2. aimDesigned: the same with
 // --schedule design (one designDeparture, then every flight flies its burns), and the
 // design-schedule flight alone.
 #include "perigee/constants.h"

@@ -1,6 +1,6 @@
-// QBENCHMARK medians of designDeparture (issue 12 targets: N = 5 <= 50 ms, N = 1 <= 5 ms, the
+// QBENCHMARK medians of designDeparture (targets: N = 5 <= 50 ms, N = 1 <= 5 ms, the
 // N = 1..10 sweep <= 1 s), on Singleton's Appendix B case (V_inf = 5000 ft/s) and on the
-// issue's 407 km Earth case (F/W 0.139, Isp 900 s, V_inf = 0, one burn of ~2090 s). Each case
+// 407 km Earth case of docs/design.md (F/W 0.139, Isp 900 s, V_inf = 0, one burn of ~2090 s). Each case
 // also prints its right-hand-side evaluations and SLSQP iterations.
 #include "perigee/constants.h"
 #include "perigee/design.h"

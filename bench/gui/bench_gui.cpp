@@ -74,7 +74,7 @@ private slots:
         }
     }
 
-    // Issue 12: the loss-against-N view's sweep, N = 1 to 10 on the thesis case (V_inf 5000
+    // The loss-against-N view's sweep, N = 1 to 10 on the thesis case (V_inf 5000
     // ft/s), from start() to the last point delivered to the GUI thread: the designs run on the
     // worker thread. Target: <= 1 s.
     void designSweepOneToTen()

@@ -1,4 +1,4 @@
-// QBENCHMARK: the N-dimensional solves of item 8 (Singleton (3.2-13)/C.5 and the true optimum),
+// QBENCHMARK: the N-dimensional solves (Singleton (3.2-13)/C.5 and the true optimum),
 // from a recursion schedule already in hand, and the whole solveOptimum (recursion included).
 
 #include "perigee/constants.h"

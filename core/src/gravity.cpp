@@ -51,7 +51,7 @@ const Oblateness* findOblateness(const std::string& bodyKey)
     // level) but should be checked against the PDS coefficient files before citing further.
     static const std::vector<Oblateness> table = {
         // EGM96 (Lemoine et al. 1998, NASA/TP-1998-206861): C20bar = -4.84165371736e-4,
-        // Re = 6378.1363 km; the 1.08262668e-3 at the WGS-84 6378.137 km (JGM-3 value).
+        // Re = 6378.1363 km; here 1.08262668e-3 at the WGS-84 6378.137 km (JGM-3 value).
         {"earth", 1.08262668e-3, 6378.137e3, "JGM-3 / EGM96 (Lemoine et al. 1998)"},
         {"thesis-earth", 1.08262668e-3, 6378.137e3, "JGM-3 / EGM96 (Lemoine et al. 1998)"},
         // GRAIL GL0660B (Konopliv et al. 2013, JGR Planets 118:1415), Re = 1738.0 km;

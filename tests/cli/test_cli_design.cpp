@@ -1,6 +1,6 @@
 // perigee-cli design: the finite-burn optimum per N. Numbers come from outside the design:
-// the issue's verify figure for the thesis case (100.34 ft/s, Singleton Appendix B, N = 5),
-// vis-viva for C3 and Delta-V_I, the rocket equation for the propellant, and the issue's own
+// verify's figure for the thesis case (100.34 ft/s, Singleton Appendix B, N = 5),
+// vis-viva for C3 and Delta-V_I, the rocket equation for the propellant, and verify's own
 // refusal of N = 1 on the 407 km case (1956 s > Tb_max), which design must answer.
 #include "cli_harness.h"
 
@@ -59,7 +59,7 @@ private slots:
 
     void longBurnsAgainstN()
     {
-        // The issue's case that verify refuses at N = 1: every N from 1 to 3 is designed, the
+        // The 407 km case that verify refuses at N = 1: every N from 1 to 3 is designed, the
         // loss falls with N, and Singleton's baselines are null where his burns are too long.
         const Run r = run(QStringList{"--body", "earth", "--altitude", "407", "--fw", "0.139", "--isp", "900", "--format", "json",
                                       "design", "--vinf", "0", "--burns", "1-3"});
@@ -82,7 +82,7 @@ private slots:
 
     void boundTargetByC3()
     {
-        // Lunar transfer (issue 10's preset): C3 = -1.671 km^2/s^2 is bound, so V_inf is null
+        // Lunar transfer (the preset): C3 = -1.671 km^2/s^2 is bound, so V_inf is null
         // and the last burn leaves an ellipse whose apogee follows from vis-viva:
         // a = -mu/C3, r_a = 2a - r_p.
         const Run r = run(QStringList{"--body", "earth", "--altitude", "407", "--fw", "0.11", "--isp", "900", "--format", "json",

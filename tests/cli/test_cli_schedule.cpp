@@ -94,7 +94,7 @@ private slots:
         QCOMPARE(checked, 5);
     }
 
-    // The known inconsistency (shared/reference README): the CLI reports (2.1-4) as written,
+    // The known inconsistency (tests/data/README.md): the CLI reports (2.1-4) as written,
     // 8.91 mi for burn 1 of the time-open schedule, not Table 4.2's 9.38 mi (about 5 % more).
     void radialDisplacementFollowsEquation()
     {
@@ -157,7 +157,7 @@ private slots:
     }
 
     // The GUI's schedule export calls perigee::io::scheduleJsonText / scheduleCsvText: the same
-    // bytes as the CLI prints for the same problem (issue 4, "identical to the CLI's output").
+    // bytes as the CLI prints for the same problem.
     void exportIdentity()
     {
         const perigee::CentralBody* body = perigee::findBody("thesis-earth");

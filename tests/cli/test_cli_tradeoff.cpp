@@ -85,7 +85,7 @@ private slots:
     }
 
     // Figure 4.8: the 5-burn curve passes through (lambda, T_s) = (-5000 ft, 27.02 h),
-    // (0, 22.98 h) and (20000 ft, 18.79 h). Lambda folds near -6000 ft (issue 2), so -5000 ft
+    // (0, 22.98 h) and (20000 ft, 18.79 h). Lambda folds near -6000 ft (docs/solvers.md), so -5000 ft
     // is met twice; the figure's schedule is the one of least loss. Tolerance: the printed
     // 0.01 h plus the 0.007 h the thesis truncates 22.987 h by.
     void figure48OnCurve()

@@ -28,7 +28,7 @@ private slots:
         const QJsonObject primer = steering.value("primer").toObject();
         for (const char* key : {"integrated_loss", "final_vinf", "propellant_fraction", "burns", "function_evaluations"})
             QVERIFY2(primer.contains(QLatin1String(key)), key);
-        // Issue 3: for this case the primer-steered loss and Robbins agree to a few percent.
+        // For this case the primer-steered loss and Robbins agree to a few percent.
         const double integrated = primer.value("integrated_loss").toDouble();
         QVERIFY2(std::abs(integrated - v.value("predicted_loss").toDouble()) < 0.05 * v.value("predicted_loss").toDouble(),
                  qPrintable(QString::number(integrated)));

@@ -19,7 +19,7 @@ using namespace perigee;
 namespace {
 const double ft = constants::foot;
 
-// Singleton (3.2-19)/(3.2-20), written out from the reference README independently of the
+// Singleton (3.2-19)/(3.2-20), written out from tests/data/README.md independently of the
 // model: d_{k+1}^2 = (1/3)(r^2 + 2r) d_k^2 + (lambda/3)(F/m_k)^2 dT/dx, r = exp(d_k/c).
 double nextImpulseSquared(const EscapeProblem& p, double lambda, double d, double x)
 {
@@ -151,11 +151,11 @@ void TestSolverProperties::convergesAsVinfTendsToZero()
             }
 }
 
-// Issue: at V_inf = 5000 ft/s, N = 5 the family folds near lambda = -6000 ft. Before the
+// At V_inf = 5000 ft/s, N = 5 the family folds near lambda = -6000 ft. Before the
 // fold two schedules share (V_inf, N, lambda); past it none exists.
 // lambdaDomain (traced along the curve in d_1) against familyRange (a scan of the first-impulse
 // axis at fixed lambda): just inside each end an N-burn schedule reaches V_inf, just past the
-// fold none does; the fold of N = 5 is the -6077 ft of foldGivesTwoCandidates' issue; and the
+// fold none does; the fold of N = 5 is the -6077 ft of foldGivesTwoCandidates; and the
 // fold's d_1 gives the fold's lambda back through lambdaForFirstImpulse.
 void TestSolverProperties::lambdaDomainEndsAreTheFamilyEdges()
 {

@@ -61,7 +61,7 @@ void TestTradeoff::pointsAreSchedulesOfTheirCurve()
     }
 }
 
-// N = 5, V_inf = 5000 ft/s: the fold near lambda = -6000 ft (issue 2) lies on the curve. Along
+// N = 5, V_inf = 5000 ft/s: the fold near lambda = -6000 ft (docs/solvers.md) lies on the curve. Along
 // d_1, lambda falls past -6000 ft and rises again: a lambda-parametrised trace would stop there.
 void TestTradeoff::tracesThroughTheFold()
 {

@@ -80,7 +80,7 @@ inline double lastDigitUnit(const QString& printed)
 
 } // namespace thesis
 
-// The thesis prints its numbers rounded or truncated (reference README): the value the
+// The thesis prints its numbers rounded or truncated (tests/data/README.md): the value the
 // equations give lies within one unit of the last printed digit of the printed value.
 #define PERIGEE_COMPARE_PRINTED(computed, printedText)                                                            \
     do {                                                                                                          \

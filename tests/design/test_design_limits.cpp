@@ -75,13 +75,13 @@ private slots:
 
     void boundTarget()
     {
-        // Lunar transfer (issue 10): C3 = -1.671 km^2/s^2 from 407 km, F/W 0.11, Isp 900 s.
+        // Lunar transfer (the preset): C3 = -1.671 km^2/s^2 from 407 km, F/W 0.11, Isp 900 s.
         const EscapeProblem p = earth407(0.11);
         const double c3 = -1.671e6;
         DesignOptions o;
         const DesignResult r = designDeparture(p, c3, 4, o);
         QCOMPARE(r.status, Status::Ok);
-        QVERIFY(std::abs(r.totalImpulse - 3097.43) < 0.01); // issue 10's hand-derived figure
+        QVERIFY(std::abs(r.totalImpulse - 3097.43) < 0.01); // vis-viva: sqrt(2 mu/R + C3) - sqrt(mu/R)
         // Singleton's schedule holds here (every burn short): the design is at most its
         // primer-law integration and, as in the thesis case, within 1 % of it.
         QVERIFY(r.robbinsLoss && r.verifyLoss);

@@ -99,7 +99,7 @@ private slots:
     {
         QTest::addColumn<int>("kind");
         QTest::addColumn<double>("c3");
-        // Issue 10's presets: a lunar transfer ellipse (C3 = -1.671 km^2/s^2) and a Mars departure (14.06).
+        // The presets: a lunar transfer ellipse (C3 = -1.671 km^2/s^2) and a Mars departure (14.06).
         QTest::newRow("apogee") << int(perigee::io::TargetKind::Apogee) << -1.671e6;
         QTest::newRow("c3 bound") << int(perigee::io::TargetKind::C3) << -1.671e6;
         QTest::newRow("c3 escape") << int(perigee::io::TargetKind::C3) << 14.06e6;

@@ -82,7 +82,7 @@ private slots:
         for (int mode : {static_cast<int>(ScheduleMode::TimeOpen), static_cast<int>(ScheduleMode::FixedLambda),
                          static_cast<int>(ScheduleMode::FixedTransferTime)}) {
             const QByteArray m = QByteArray::number(mode);
-            // The cases: the Mars preset's C3 and a bound C3 of -26.698 km^2/s^2.
+            // Cases: the Mars preset's C3 and a bound C3 of -26.698 km^2/s^2.
             QTest::newRow("mars preset c3 " + m) << mars << c3 << 14.06e6 << mode;
             QTest::newRow("mars c3 awkward " + m) << mars << c3 << 14.0601234567e6 << mode;
             QTest::newRow("bound c3 " + m) << lunar << c3 << -26.698e6 << mode;

@@ -355,7 +355,7 @@ private slots:
                 bestN = n;
             }
         }
-        QCOMPARE(bestN, 7); // the CLI's `best` answer for T_s = 24 h at 5000 ft/s (issue 11)
+        QCOMPARE(bestN, 7); // the CLI's `best` answer for T_s = 24 h at 5000 ft/s
         const QString headline = w->headlineLabel()->text();
         QVERIFY2(headline.contains(QStringLiteral("best N for T_s = 24 h: N = 7")), qPrintable(headline));
         QVERIFY2(headline.contains(QString::number(bestLoss / kFoot, 'f', 2)), qPrintable(headline));
@@ -430,7 +430,7 @@ private slots:
         QTest::addColumn<QString>("file");
         QTest::addColumn<int>("burns");
         QTest::addColumn<bool>("bound");
-        // Issue 10 item 5: Appendix B; a lunar transfer (407 km, F/W 0.11, Isp 900 s,
+        // The three presets: Appendix B; a lunar transfer (407 km, F/W 0.11, Isp 900 s,
         // C3 = -1.671 km^2/s^2, N = 4); a Mars departure (F/W 0.2, Isp 900 s, C3 = 14.06, N = 3).
         QTest::newRow("Appendix B") << QStringLiteral("appendix-b") << 5 << false;
         QTest::newRow("lunar transfer") << QStringLiteral("lunar-transfer") << 4 << true;
@@ -477,7 +477,7 @@ private slots:
         moon.gravitationalParameter = body->gravitationalParameter;
         moon.bodyRadius = body->radius;
         moon.parkingAltitude = body->defaultAltitude;
-        moon.burns = 9; // and 5000 ft/s: issue 11's red banner
+        moon.burns = 9; // and 5000 ft/s: infeasible, the red banner
         w->applySettings(moon, -1, QStringLiteral("moon"));
         QVERIFY(!w->model()->results().scheduleOk);
         QVERIFY(!w->model()->lastValid()); // the Earth schedule is not the Moon's last valid one
@@ -844,7 +844,7 @@ private slots:
         QSettings().clear();
     }
 
-    // Issue 11 item 4: in fixed-lambda mode the lambda slider spans the lambda at which N = 5
+    // In fixed-lambda mode the lambda slider spans the lambda at which N = 5
     // reaches V_inf = 5000 ft/s. Its left end is the fold, checked against core's familyRange
     // (reached just inside, not just outside) and against docs/solvers.md's -6077 ft (found
     // there by an independent scan: two schedules for -6077 ft < lambda < 0, none below); the
@@ -945,7 +945,7 @@ private slots:
         QCOMPARE(w->model()->settings().burns, 37 <= burns->sliderMaximum() ? 37 : 36);
     }
 
-    // Issue 11 item 7: at the minimum window size no legend covers a plotted point, in any
+    // At the minimum window size no legend covers a plotted point, in any
     // figure (a geometric check of each legend's rectangle against every point drawn inside an
     // axis rect), with every N on the tradeoff plot.
     void legendsCoverNoDataPointAtTheMinimumSize()

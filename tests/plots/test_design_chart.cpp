@@ -1,4 +1,4 @@
-// The loss-against-N view (issue 12): wiring only. The numbers of the designs themselves are
+// The loss-against-N view: wiring only. The numbers of the designs themselves are
 // checked against the thesis, derivations and optimality in tests/design; here each plotted
 // value must be what core's designDeparture returns for the same problem and N, the shaded
 // short-burn region what core's short-burn check of Singleton's schedule says, a change of case

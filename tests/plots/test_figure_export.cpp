@@ -60,7 +60,7 @@ private slots:
 
     void pngWritesThePixelSizeAskedFor()
     {
-        // 1200 x 800 px at 150 dpi is 1200 x 800 px (issue 11: it used to write 1875 x 1250),
+        // 1200 x 800 px at 150 dpi is 1200 x 800 px (not 1875 x 1250, the size scaled by 150/96),
         // with 150 dpi = 150 / 0.0254 dots per metre in the file.
         const QString path = m_dir.filePath(QStringLiteral("schedule-150.png"));
         QCOMPARE(exportFigure(m_chart->plot(), path, FigureFormat::Png, 1200, 800, 150.0), QString());

@@ -32,7 +32,7 @@ void radiusRange(QCPCurve* curve, double& rMin, double& rMax)
 class TestOrbitView : public QObject {
     Q_OBJECT
 private slots:
-    // Issue 11 item 13: a zoom is kept while the schedule changes; Home (or a double-click)
+    // A zoom is kept while the schedule changes; Home (or a double-click)
     // frames every orbit again, exactly as a fresh view frames the same schedule.
     void zoomKeptAcrossChangesAndHomeResets()
     {

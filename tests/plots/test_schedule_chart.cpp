@@ -48,7 +48,7 @@ private slots:
             QCPItemRect* rect = chart.burnRect(r, k - 1);
             QVERIFY(rect);
             const double width = rect->bottomRight->coords().x() - rect->topLeft->coords().x();
-            // Printed to 1 fps, sometimes truncated (README: 2360 printed for 2360.8).
+            // Printed to 1 fps, sometimes truncated (tests/data/README.md: 2360 printed for 2360.8).
             QVERIFY2(std::abs(width - row.at(QStringLiteral("dV_Ik_fps")).toDouble()) < 1.0,
                      qPrintable(QStringLiteral("lambda %1 burn %2: %3").arg(lambda).arg(k).arg(width)));
             // The coast label of coast k: "a<k> = <a> mi / T<k> = <T> h".

@@ -15,7 +15,7 @@ using Eigen::Vector3d;
 Q_DECLARE_METATYPE(perigee::CoppsInput)
 
 namespace {
-// Eq. (24) exactly as printed, with the roots of (9) from README: for generic data only.
+// Eq. (24) exactly as printed, with the roots of (9) from tests/data/README.md: for generic data only.
 double printedEquation24(const CoppsInput& in)
 {
     const Vector3d& vg = in.velocityToBeGained;
@@ -177,7 +177,7 @@ private slots:
         QTest::newRow("V_g = 0") << CoppsInput{{0, 0, 0}, {0, 0, 0}, 100.0, 1.0} << "V_g";
         QTest::newRow("b NaN") << CoppsInput{{1, 0, 0}, {0, NAN, 0}, 100.0, 1.0} << "b vector";
         // Finite but outside the ranges where eq. (24)'s intermediates stay finite (found by
-        // the fuzzers: fuzz/open/verify/copps-*).
+        // the fuzzers: fuzz/regressions/verify/copps-*).
         QTest::newRow("tau = DBL_MIN") << CoppsInput{{0, 0, 4375}, {0, 0, 0}, 2.2250738585072014e-308, 1.0} << "tau";
         QTest::newRow("|b| = 4e169") << CoppsInput{{0, 0, 900}, {0, 3.96e169, 0}, 10.0, 1e-4} << "|b|";
         QTest::newRow("a_T denormal") << CoppsInput{{0, 0, 5000}, {0, 0, 0}, 100.0, 6.8e-312} << "a_T";

@@ -179,7 +179,7 @@ void MainWindow::buildUi()
         if (!pick.message.isEmpty())
             statusBar()->showMessage(pick.message, 6000);
     });
-    // Issue 12: the finite-burn design for every N, fed with every valid result's problem.
+    // The Loss against N tab: the finite-burn design for every N, fed with every valid result's problem.
     m_designChart = new DesignChart;
     m_tabs->addTab(m_designChart, tr("Loss against &N"));
     connect(m_designChart, &DesignChart::designsChanged, this, &MainWindow::updateDesignOffer);
@@ -189,7 +189,7 @@ void MainWindow::buildUi()
     m_tabs->addTab(m_verificationChart, tr("&Verification"));
     m_coppsPanel = new CoppsPanel;
     m_tabs->addTab(m_coppsPanel, tr("&Copps estimator"));
-    // Issue 13: the departure panel takes the vehicle of every valid result.
+    // The Departure tab: the departure panel takes the vehicle of every valid result.
     auto* departurePanel = new DeparturePanel;
     m_tabs->addTab(departurePanel, tr("&Departure"));
     auto feedDeparture = [this, departurePanel] {

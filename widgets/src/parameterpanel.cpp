@@ -691,7 +691,7 @@ void ParameterPanel::refreshTarget()
     const EscapeProblem p = s.problem();
     auto unit = [u](Quantity q) { return QString::fromLatin1(unitName(u, q)); };
     // The slider spans what the offered N reach (at least to the current value): the target
-    // slider of issue 11 item 4.
+    // slider's span (docs/workbench.md).
     // The largest C3 any offered N reaches with every burn short (any burns when none does).
     double reachC3 = -HUGE_VAL, shortC3 = -HUGE_VAL;
     for (const auto& fr : m_model->results().ranges)

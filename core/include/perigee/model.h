@@ -84,7 +84,7 @@ struct Schedule {
 // [m] recorded as given. The excess speed is the one the total reaches.
 Schedule evaluateSchedule(const EscapeProblem& problem, std::span<const double> impulses, double lambda = 0.0);
 
-// One step of the optimal recursion, Singleton (3.2-19) with the sign of README/4.2-2:
+// One step of the optimal recursion, Singleton (3.2-19) with the sign of tests/data/README.md:
 //   d_{k+1}^2 = (1/3)(r^2 + 2r) d_k^2 + (lambda/3) (F/m_k)^2 dT_k/dx_k,   r = exp(d_k/c)
 // given d_k = previousImpulse and x_k = totalImpulse. Returns the radicand (m^2/s^2); it can
 // be negative for lambda < 0, in which case no schedule continues from here.

@@ -12,7 +12,7 @@
 // Appendix C.5, with Eigen. All SI (m/s, m, s).
 //
 // Sign convention of the multiplier: lambda [m] is the one of the recursion (3.2-19) as
-// implemented in model.h (README: "+lambda/3 (F/m_k)^2 dT_k/dx_k"), i.e. the augmented cost
+// implemented in model.h (tests/data/README.md: "+lambda/3"), i.e. the augmented cost
 // is  J = C_inf [ sum_k dV_k f_k Tb_k^2 + lambda (T_s - T_sd) ]. Lambda > 0 shortens T_s.
 namespace perigee {
 

@@ -30,7 +30,7 @@ struct EscapeProblem {
 };
 
 
-// A central body preset. Constants cite their sources in bodies.cpp.
+// A central body preset. Constants cite their sources in problem.cpp.
 struct CentralBody {
     std::string key;                     // "earth", "moon", ... (CLI --body)
     std::string name;                    // "Earth"

@@ -37,7 +37,7 @@ std::optional<ReportFormat> reportFormatFromString(const QString& text);
 
 // ---- schedule -----------------------------------------------------------------------------
 
-// The schedule contract (issue 2): top-level keys units, unit_system, vinf, n_burns, lambda,
+// The schedule contract (docs/cli.md): top-level keys units, unit_system, vinf, n_burns, lambda,
 // dv1, total_impulse, gravity_loss, transfer_time_h, short_burn_ok, max_burn_time_s,
 // longest_burn_time_s, escape_constraint_ok, problem; `burns` (k, dv, burn_time_s,
 // start_mass_fraction, correction_factor, radial_displacement, gravity_loss, short_burn_ok)

@@ -29,7 +29,7 @@ struct DepartureSettings {
     DepartureSchedule schedule = DepartureSchedule::Singleton;      // which burns are flown
 };
 
-// Issue 13, item 6: aim the departure at an asymptote (C3, RLA, DLA) from the workbench's
+// Aims the departure at an asymptote (C3, RLA, DLA) from the workbench's
 // vehicle and parking orbit, J2 on or off, flying Singleton's schedule or the design engine's
 // burns (a selector). A sky map (RA against Dec) shows the parking
 // plane's great circle for each branch, the target asymptote, the achieved ones, where the

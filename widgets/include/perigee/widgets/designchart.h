@@ -19,7 +19,7 @@ namespace perigee::widgets {
 
 class OrbitView;
 
-// Loss against N (issue 12): the finite-burn optimum on the integrated trajectory
+// Loss against N: the finite-burn optimum on the integrated trajectory
 // (designDeparture) for every N of a range, from one long burn up, beside Singleton/Robbins'
 // loss and the primer-law integration of his schedule (where every burn is short) and the
 // tangent baseline; the N whose Singleton schedule has a burn over Tb_max are shaded. The
