@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <Eigen/Geometry>
+
 #include <cmath>
 
 namespace perigee {

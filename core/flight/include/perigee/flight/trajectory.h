@@ -17,7 +17,7 @@ enum class PerigeeTiming {
     CoastPerigee,
     // Where the osculating orbit during the burn has its perigee: r.v = 0 at the centroid.
     // Iterated on the placement; costs ~2.5 % more loss in the thesis case and lets the
-    // apse line drift backwards (see README, section truth).
+    // apse line drift backwards (see docs/truth.md).
     OsculatingAtCentroid,
 };
 
