@@ -18,6 +18,8 @@ add_library(perigee_io
   src/departure_report.cpp
   src/families_report.cpp
   src/reason_text.cpp
+  src/j2_model.cpp
+  include/perigee/io/j2_model.h
 )
 add_library(perigee::io ALIAS perigee_io)
 target_include_directories(perigee_io PUBLIC

@@ -3,6 +3,7 @@
 #include "perigee/constants.h"
 #include "perigee/error.h"
 #include "perigee/gravity.h"
+#include "perigee/io/j2_model.h"
 #include "perigee/widgets/plotstyle.h"
 #include "reasontext.h"
 
@@ -255,16 +256,16 @@ void DeparturePanel::launch()
     const quint64 generation = ++m_generation;
     const EscapeProblem problem = m_problem;
     const DepartureSettings s = m_settings;
-    const Oblateness* model = findOblateness(m_bodyKey);
-    m_watcher->setFuture(QtConcurrent::run([generation, problem, s, model]() {
+    const io::J2Model j2 = io::resolveJ2(m_bodyKey, {s.j2 ? io::J2Choice::Kind::BodyModel : io::J2Choice::Kind::Off});
+    m_watcher->setFuture(QtConcurrent::run([generation, problem, s, j2]() {
         Job job;
         job.generation = generation;
         DepartureOptions options;
         options.schedule = s.schedule;
-        if (s.j2 && model) {
-            options.j2 = model->j2;
-            options.j2ReferenceRadius = model->referenceRadius;
-            job.j2Text = QObject::tr("J2 = %1 (%2)").arg(model->j2, 0, 'g', 9).arg(QString::fromStdString(model->source));
+        options.j2 = j2.j2;
+        options.j2ReferenceRadius = j2.referenceRadius;
+        if (j2.source == io::J2Source::BodyModel) {
+            job.j2Text = QObject::tr("J2 = %1 (%2)").arg(j2.j2, 0, 'g', 9).arg(QString::fromStdString(j2.bodyModel->source));
         } else {
             job.j2Text = s.j2 ? QObject::tr("this body has no J2 model: point mass") : QObject::tr("J2 off: point mass");
         }
