@@ -9,6 +9,9 @@
 #include "perigee/io/j2_model.h"
 #include "perigee/limits.h"
 
+#include <optional>
+#include <string>
+
 namespace perigee::cli {
 
 namespace {
@@ -38,15 +41,16 @@ void parseJ2(const Context& context, io::DepartureRequest& request)
     const std::string bodyKey = context.has("body") ? context.text("body").toStdString() : std::string("thesis-earth");
     const QString who = bodyInUse ? QStringLiteral("body '%1'").arg(QString::fromStdString(bodyKey)) : QStringLiteral("a custom --mu");
     const QString j2Value = context.has("j2") ? context.text("j2") : QStringLiteral("on");
-    io::J2Choice choice;
+    io::J2Choice choice = io::J2Choice::bodyModel();
     if (j2Value == QLatin1String("off")) {
-        choice.kind = io::J2Choice::Kind::Off;
+        choice = io::J2Choice::off();
     } else if (j2Value != QLatin1String("on")) {
-        choice.kind = io::J2Choice::Kind::Value;
-        choice.value = parsePlain(context, "j2", QStringLiteral("J2 (on, off or a number)"), -limits::maxAbsJ2, limits::maxAbsJ2);
+        const double j2 = parsePlain(context, "j2", QStringLiteral("J2 (on, off or a number)"), -limits::maxAbsJ2, limits::maxAbsJ2);
+        std::optional<double> radius;
         if (context.has("j2-radius"))
-            choice.referenceRadius = parseQuantity(context, "j2-radius", QStringLiteral("the J2 reference radius"),
-                                                   Quantity::Distance, limits::minJ2ReferenceRadius, limits::maxJ2ReferenceRadius);
+            radius = parseQuantity(context, "j2-radius", QStringLiteral("the J2 reference radius"), Quantity::Distance,
+                                   limits::minJ2ReferenceRadius, limits::maxJ2ReferenceRadius);
+        choice = io::J2Choice::custom(j2, radius);
     }
     const io::J2Model model = io::resolveJ2(bodyInUse ? bodyKey : std::string(), choice);
     switch (model.source) {

@@ -256,7 +256,7 @@ void DeparturePanel::launch()
     const quint64 generation = ++m_generation;
     const EscapeProblem problem = m_problem;
     const DepartureSettings s = m_settings;
-    const io::J2Model j2 = io::resolveJ2(m_bodyKey, {s.j2 ? io::J2Choice::Kind::BodyModel : io::J2Choice::Kind::Off});
+    const io::J2Model j2 = io::resolveJ2(m_bodyKey, s.j2 ? io::J2Choice::bodyModel() : io::J2Choice::off());
     m_watcher->setFuture(QtConcurrent::run([generation, problem, s, j2]() {
         Job job;
         job.generation = generation;

@@ -13,6 +13,10 @@ struct J2Choice {
     Kind kind = Kind::BodyModel;
     double value = 0.0;                    // Value only
     std::optional<double> referenceRadius; // Value only, m; unset: the body model's
+
+    static J2Choice bodyModel() { return {Kind::BodyModel, 0.0, std::nullopt}; }
+    static J2Choice off() { return {Kind::Off, 0.0, std::nullopt}; }
+    static J2Choice custom(double j2, std::optional<double> radius) { return {Kind::Value, j2, radius}; }
 };
 
 // Where the J2 that is flown comes from.
