@@ -67,7 +67,7 @@ inline QString sig(double value, int digits)
 
 inline QString yesNo(bool value) { return value ? QStringLiteral("yes") : QStringLiteral("no"); }
 
-// A setting as the CLI spells it (its option; app/cli/cli.cpp declares them).
+// A setting as the CLI spells it (its option; each command in app/cli/commands declares its own).
 inline std::string cliSettingName(Setting setting)
 {
     switch (setting) {
