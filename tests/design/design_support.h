@@ -2,6 +2,7 @@
 
 #include "perigee/base/constants.h"
 #include "perigee/design/design.h"
+#include "perigee/flight/dynamics.h"
 #include "perigee/singleton/verify.h"
 
 #include <boost/numeric/odeint.hpp>

@@ -9,6 +9,7 @@
 #include "perigee/base/error.h"
 #include "perigee/copps/copps.h"
 #include "perigee/departure/departure.h"
+#include "perigee/flight/dynamics.h"
 #include "perigee/singleton/optimum.h"
 #include "perigee/singleton/solver.h"
 #include "perigee/singleton/tradeoff.h"

@@ -1,6 +1,7 @@
 // The burn integrator: Boost.Odeint's Dormand-Prince 5(4) on the powered two-body right-hand
 // side converges at order 5 with a fixed step (Dormand & Prince 1980), and the adaptive
 // dense-output integration used by verifySchedule converges as its tolerance shrinks.
+#include "perigee/flight/dynamics.h"
 #include "perigee/singleton/verify.h"
 #include "thesisschedule.h"
 

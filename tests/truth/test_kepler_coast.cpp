@@ -1,6 +1,7 @@
 // Kepler coasts: keplerPropagate against the analytic two-body solution, and the coasts of a
 // verified trajectory (observer samples) against conservation of energy and angular momentum.
 #include "perigee/base/error.h"
+#include "perigee/flight/dynamics.h"
 #include "perigee/singleton/verify.h"
 #include "thesisschedule.h"
 

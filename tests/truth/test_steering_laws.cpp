@@ -10,6 +10,7 @@
 //             centroid, alpha-dot = mu/(R^2 V_c) - |lambda-dot|.
 // The position discontinuity (2.1-4), d = -u-dot M2k, gives perigee raises |lambda-dot| M2k
 // (primer), mu/(R^2 V_c) M2k (tangent) and 0 (inertial).
+#include "perigee/flight/dynamics.h"
 #include "perigee/singleton/verify.h"
 #include "thesisschedule.h"
 

@@ -1,6 +1,7 @@
 // The thrust-acceleration centroid of a constant-thrust burn (Singleton A-16): the closed form
 // of thrustCentroidOffset against Gauss-Kronrod quadrature of a(t) = F/(m_s - mdot t).
 #include "perigee/base/error.h"
+#include "perigee/flight/dynamics.h"
 #include "perigee/singleton/verify.h"
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
