@@ -6,6 +6,8 @@
 
 #include "cli.h"
 
+#include "perigee/problem.h"
+
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -18,6 +20,7 @@
 #include <QTest>
 #include <QTextStream>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <vector>
@@ -27,6 +30,16 @@ namespace clitest {
 // Exact unit factors: International Yard and Pound Agreement (1959).
 inline constexpr double kFoot = 0.3048;
 inline constexpr double kMile = 1609.344;
+
+// The problem perigee-cli solves when no problem option is given: Singleton's Appendix B case
+// as its thesis-earth body at the default altitude (the same doubles the CLI builds).
+inline perigee::EscapeProblem defaultProblem()
+{
+    const perigee::CentralBody* body = perigee::findBody("thesis-earth");
+    if (!body)
+        qFatal("no thesis-earth body");
+    return {body->gravitationalParameter, body->radius + body->defaultAltitude, 0.1, 800.0};
+}
 
 struct Run {
     int code = -1;
@@ -209,6 +222,9 @@ inline void flatten(const QJsonObject& object, const QString& prefix, std::set<Q
 
 
 } // namespace clitest
+
+// The same number as printed: the JSON carries 12 significant digits (5e-12 relative).
+#define CLI_VERIFY_SAME(value, expected) CLI_VERIFY_NEAR(value, expected, 1e-11 * std::max(1e-300, std::abs(double(expected))))
 
 #define CLI_VERIFY_NEAR(value, expected, tolerance)                                                              \
     do {                                                                                                          \

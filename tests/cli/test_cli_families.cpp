@@ -1,9 +1,10 @@
-// perigee-cli families: the data behind Figures 3.1-4.4 carries the thesis's numbers. Figure
-// 4.8: the time-open 5-burn schedule to 5000 fps starts with 1960 fps and takes T_s = 22.98 h;
-// Table 3.1: the approximate solution at 5000 fps is within the short-burn limit from N = 4 on,
-// and none exists at 15000 fps; the same data in SI is the thesis data times the exact foot.
+// perigee-cli families: the data behind Figures 3.1-4.4 in the JSON is core's for the same
+// request, the CSV holds the same points, and the same data in SI is the thesis-unit data times
+// the exact foot.
 
 #include "cli_harness.h"
+
+#include "perigee/families.h"
 
 using namespace clitest;
 
@@ -19,60 +20,56 @@ private:
         return parseCsv(r.out);
     }
 
-    // The row of `figure` for N at V_inf (fps or m/s as printed), or -1.
-    static int seriesRow(const Csv& csv, const QString& figure, int n, const QString& vinfColumn, double vinf)
+    static void comparePoint(const QJsonObject& json, const perigee::BurnCountPoint& point)
     {
-        for (std::size_t i = 0; i < csv.rows.size(); ++i)
-            if (csv.at(i, QStringLiteral("figure")) == figure && csv.at(i, QStringLiteral("n")).toInt() == n &&
-                std::abs(csv.number(i, vinfColumn) - vinf) < 1e-6 * std::max(1.0, vinf))
-                return static_cast<int>(i);
-        return -1;
+        QCOMPARE(json.value("n").toInt(), point.burns);
+        QCOMPARE(json.value("status").toString(), QString::fromLatin1(perigee::statusName(point.status)));
+        CLI_VERIFY_SAME(json.value("transfer_time_h").toDouble(), point.transferTime / 3600.0);
+        CLI_VERIFY_SAME(json.value("gravity_loss").toDouble(), point.gravityLoss / kFoot);
+        QCOMPARE(json.value("short_burn_ok").toBool(), point.shortBurnOk);
     }
 
 private slots:
-    void optimalSeriesIsFigure48()
+    // The JSON is core's computeFamiliesData for the default problem (Appendix B) and the thesis's series
+    // (tests/core checks those data against Figure 4.8 and Table 3.1), in thesis units.
+    void jsonIsCoresFamiliesData()
     {
-        const Csv csv = familiesCsv(QStringLiteral("--units thesis"));
-        const int row = seriesRow(csv, QStringLiteral("optimal"), 5, QStringLiteral("vinf_ft_s"), 5000.0);
-        QVERIFY(row >= 0);
-        CLI_VERIFY_NEAR(csv.number(row, QStringLiteral("transfer_time_h")), 22.98, 0.01); // printed 22.98
-        QCOMPARE(csv.at(row, QStringLiteral("status")), QStringLiteral("ok"));
-        QCOMPARE(csv.at(row, QStringLiteral("short_burn_ok")), QStringLiteral("true"));
-    }
-
-    // The 5-burn scan family passes 5000 fps at the first impulse of Figure 4.8, 1960 fps.
-    void scanCrosses5000AtFigure48sFirstImpulse()
-    {
-        const Csv csv = familiesCsv(QStringLiteral("--units thesis"));
-        double previousVinf = -1.0, previousDv1 = 0.0;
-        bool crossed = false;
-        for (std::size_t i = 0; i < csv.rows.size() && !crossed; ++i) {
-            if (csv.at(i, QStringLiteral("figure")) != QLatin1String("scan") || csv.at(i, QStringLiteral("n")).toInt() != 5)
-                continue;
-            const double vinf = csv.number(i, QStringLiteral("vinf_ft_s"));
-            const double dv1 = csv.number(i, QStringLiteral("dv1_ft_s"));
-            if (previousVinf >= 0.0 && previousVinf <= 5000.0 && vinf >= 5000.0) {
-                const double s = (5000.0 - previousVinf) / (vinf - previousVinf);
-                CLI_VERIFY_NEAR(previousDv1 + s * (dv1 - previousDv1), 1960.0, 1.5); // printed to 1 fps
-                crossed = true;
+        const QJsonObject j = json(run(QStringLiteral("--units thesis --format json families")));
+        perigee::FamiliesRequest request;
+        request.vinfs = perigee::thesisFamilyVinfs();
+        const perigee::FamiliesData data = perigee::computeFamiliesData(defaultProblem(), request);
+        CLI_VERIFY_SAME(j.value("max_burn_time_s").toDouble(), data.maxBurnTime);
+        const QJsonArray scan = j.value("scan").toArray();
+        QCOMPARE(scan.size(), qsizetype(data.scan.size()));
+        for (std::size_t c = 0; c < data.scan.size(); ++c) {
+            const QJsonObject curve = scan.at(static_cast<qsizetype>(c)).toObject();
+            QCOMPARE(curve.value("n").toInt(), data.scan[c].burns);
+            const QJsonArray points = curve.value("points").toArray();
+            QCOMPARE(points.size(), qsizetype(data.scan[c].points.size()));
+            for (std::size_t i = 0; i < data.scan[c].points.size(); ++i) {
+                const QJsonObject point = points.at(static_cast<qsizetype>(i)).toObject();
+                const perigee::FamilyScanPoint& expected = data.scan[c].points[i];
+                CLI_VERIFY_SAME(point.value("dv1").toDouble(), expected.firstImpulse / kFoot);
+                CLI_VERIFY_SAME(point.value("vinf").toDouble(), expected.vinf / kFoot);
+                CLI_VERIFY_SAME(point.value("transfer_time_h").toDouble(), expected.transferTime / 3600.0);
+                CLI_VERIFY_SAME(point.value("gravity_loss").toDouble(), expected.gravityLoss / kFoot);
+                QCOMPARE(point.value("short_burn_ok").toBool(), expected.shortBurnOk);
             }
-            previousVinf = vinf;
-            previousDv1 = dv1;
         }
-        QVERIFY(crossed);
-    }
-
-    void approximateSeriesIsTable31()
-    {
-        const Csv csv = familiesCsv(QStringLiteral("--units thesis"));
-        for (int n = 1; n <= 10; ++n) {
-            const int row = seriesRow(csv, QStringLiteral("approximate"), n, QStringLiteral("vinf_ft_s"), 5000.0);
-            QVERIFY(row >= 0);
-            QCOMPARE(csv.at(row, QStringLiteral("short_burn_ok")), n >= 4 ? QStringLiteral("true") : QStringLiteral("false"));
-        }
-        for (int n = 1; n <= 10; ++n) {
-            const int row = seriesRow(csv, QStringLiteral("approximate"), n, QStringLiteral("vinf_ft_s"), 15000.0);
-            QVERIFY(row < 0 || csv.at(row, QStringLiteral("short_burn_ok")) == QLatin1String("false"));
+        const QJsonArray byBurns = j.value("by_burns").toArray();
+        QCOMPARE(byBurns.size(), qsizetype(data.byBurns.size()));
+        for (std::size_t k = 0; k < data.byBurns.size(); ++k) {
+            const perigee::BurnCountSeries& expected = data.byBurns[k];
+            const QJsonObject series = byBurns.at(static_cast<qsizetype>(k)).toObject();
+            CLI_VERIFY_SAME(series.value("vinf").toDouble(), expected.vinf / kFoot);
+            const QJsonArray optimal = series.value("optimal").toArray();
+            const QJsonArray approximate = series.value("approximate").toArray();
+            QCOMPARE(optimal.size(), qsizetype(expected.optimal.size()));
+            QCOMPARE(approximate.size(), qsizetype(expected.approximate.size()));
+            for (std::size_t i = 0; i < expected.optimal.size(); ++i)
+                comparePoint(optimal.at(static_cast<qsizetype>(i)).toObject(), expected.optimal[i]);
+            for (std::size_t i = 0; i < expected.approximate.size(); ++i)
+                comparePoint(approximate.at(static_cast<qsizetype>(i)).toObject(), expected.approximate[i]);
         }
     }
 
@@ -108,7 +105,6 @@ private slots:
             points += static_cast<std::size_t>(series.toObject().value("optimal").toArray().size() +
                                                series.toObject().value("approximate").toArray().size());
         QCOMPARE(points, csv.rows.size());
-        CLI_VERIFY_NEAR(j.value("max_burn_time_s").toDouble(), 837.6, 0.1); // Appendix B's Tb_max
     }
 
     void badInputNamesTheOptionAndItsRange()

@@ -1,7 +1,13 @@
-// perigee-cli limits: Appendix B and section 3.1 constants, Table 3.1, Table 4.1's families,
-// and the family ranges' own structure, in each format.
+// perigee-cli limits: the section 3.1 limits and the family ranges in the JSON are core's for
+// the same problem (tests/core checks those against Appendix B and Table 3.1), the ranges' own
+// structure, and each format.
 
 #include "cli_harness.h"
+
+#include "perigee/approximate.h"
+#include "perigee/solver.h"
+
+#include <optional>
 
 using namespace clitest;
 
@@ -25,74 +31,71 @@ private:
         return {};
     }
 
-private slots:
-    // Appendix B / section 3.1 as printed (tests/data/appendix-b.csv); the tolerance is one
-    // unit of each printed last digit (2.561e4 is printed to 10 fps, 2.57e4 to 100 fps).
-    void constants()
+    // The JSON number of an optional core value: null when empty.
+    static void compareOptional(const QJsonValue& value, const std::optional<double>& expected, double unit)
     {
-        const QJsonObject l = limits(5000);
-        CLI_VERIFY_NEAR(l.value("circular_speed").toDouble(), 25610.0, 10.0);
-        CLI_VERIFY_NEAR(l.value("escape_speed").toDouble(), 36220.0, 10.0);
-        CLI_VERIFY_NEAR(l.value("exhaust_velocity").toDouble(), 25700.0, 100.0);
-        CLI_VERIFY_NEAR(l.value("circular_period_s").toDouble(), 5262.0, 1.0);
-        CLI_VERIFY_NEAR(l.value("tb_max_s").toDouble(), 837.6, 0.1);
-        CLI_VERIFY_NEAR(l.value("dv_imax").toDouble(), 2846.0, 1.0);
-        CLI_VERIFY_NEAR(l.value("vinf_max_approx").toDouble(), 14640.0, 10.0);
-        CLI_VERIFY_NEAR(l.value("total_impulse").toDouble(), 10953.0, 1.0);
-        const QJsonObject problem = l.value("problem").toObject();
-        CLI_VERIFY_NEAR(problem.value("mu").toDouble(), 1.4076e16, 1e5);
-        CLI_VERIFY_NEAR(problem.value("parking_radius").toDouble(), 4063.2, 1e-6);
+        QCOMPARE(value.isNull(), !expected.has_value());
+        if (expected)
+            CLI_VERIFY_SAME(value.toDouble(), *expected / unit);
     }
 
-    void table31_data()
+private slots:
+    void approximateLimitsAreCores_data()
     {
         QTest::addColumn<double>("vinf");
-        QTest::addColumn<QString>("lower");
-        QTest::addColumn<QString>("upper");
-        const Csv table = readDataCsv(QStringLiteral("table-3.1.csv"));
-        QVERIFY(table.rows.size() >= 4);
-        for (std::size_t row = 0; row < table.rows.size(); ++row)
-            QTest::newRow(qPrintable(table.at(row, "v_inf_fps") + QStringLiteral(" fps")))
-                << table.number(row, "v_inf_fps") << table.at(row, "lower_N") << table.at(row, "upper_N");
+        for (double vinf : {0.0, 5000.0, 10000.0, 15000.0})
+            QTest::newRow(qPrintable(QStringLiteral("%1 ft/s").arg(vinf))) << vinf;
     }
 
-    // Table 3.1: the approximate solution's N limits; "inf" is null, "-" is no feasible N.
-    void table31()
+    // The section 3.1 numbers in the JSON are core's approximateLimits for the default problem (Appendix B)
+    // (tests/core checks them against Appendix B and Table 3.1), in thesis units.
+    void approximateLimitsAreCores()
     {
         QFETCH(double, vinf);
-        QFETCH(QString, lower);
-        QFETCH(QString, upper);
         const QJsonObject l = limits(vinf);
-        QVERIFY(l.contains("approx_min_burns"));
-        QVERIFY(l.contains("approx_max_burns"));
-        if (lower.isEmpty() && upper.isEmpty()) {
-            QVERIFY(!l.value("approx_feasible").toBool());
-            return;
-        }
-        QVERIFY(l.value("approx_feasible").toBool());
-        QCOMPARE(l.value("approx_min_burns").toInt(), lower.toInt());
-        if (upper == QLatin1String("inf"))
-            QVERIFY(l.value("approx_max_burns").isNull());
-        else
-            QCOMPARE(l.value("approx_max_burns").toInt(), upper.toInt());
+        const perigee::EscapeProblem p = defaultProblem();
+        const perigee::ApproximateLimits a = perigee::approximateLimits(p, vinf * kFoot);
+        CLI_VERIFY_SAME(l.value("circular_speed").toDouble(), p.circularSpeed() / kFoot);
+        CLI_VERIFY_SAME(l.value("escape_speed").toDouble(), p.escapeSpeed() / kFoot);
+        CLI_VERIFY_SAME(l.value("exhaust_velocity").toDouble(), p.exhaustVelocity() / kFoot);
+        CLI_VERIFY_SAME(l.value("circular_period_s").toDouble(), p.circularPeriod());
+        CLI_VERIFY_SAME(l.value("tb_max_s").toDouble(), a.maxBurnTime);
+        CLI_VERIFY_SAME(l.value("dv_imax").toDouble(), a.maxImpulsePerBurn / kFoot);
+        CLI_VERIFY_SAME(l.value("vinf_max_approx").toDouble(), a.maxVinf / kFoot);
+        CLI_VERIFY_SAME(l.value("total_impulse").toDouble(), a.totalImpulse / kFoot);
+        QCOMPARE(l.value("approx_feasible").toBool(), a.feasible);
+        compareOptional(l.value("approx_min_burns"), a.minBurns ? std::optional<double>(*a.minBurns) : std::nullopt, 1.0);
+        compareOptional(l.value("approx_max_burns"), a.maxBurns ? std::optional<double>(*a.maxBurns) : std::nullopt, 1.0);
+        const QJsonObject problem = l.value("problem").toObject();
+        CLI_VERIFY_SAME(problem.value("mu").toDouble(), p.gravitationalParameter / (kFoot * kFoot * kFoot));
+        CLI_VERIFY_SAME(problem.value("parking_radius").toDouble(), p.parkingRadius / kMile);
     }
 
-    // Table 4.1 lists time-open schedules of N = 4..9 burns at 5000 fps and 4..8 at 10000 fps
-    // whose first (longest) burn is shorter than Tb_max: those families reach V_inf and meet the
-    // short-burn limit there.
-    void table41Families()
+    void familiesAreCores_data() { approximateLimitsAreCores_data(); }
+
+    // Every family in the JSON is core's familyRange(N) at lambda = 0, with the target's
+    // reach and short-burn verdicts.
+    void familiesAreCores()
     {
-        const Csv table = readDataCsv(QStringLiteral("table-4.1.csv"));
-        QVERIFY(table.rows.size() >= 10);
-        for (std::size_t row = 0; row < table.rows.size(); ++row) {
-            const double vinf = table.number(row, "v_inf_fps");
-            const int n = static_cast<int>(table.number(row, "N"));
-            QVERIFY(table.number(row, "Tb1_s") < 837.6);
-            const QJsonObject f = family(limits(vinf), n);
-            QVERIFY2(f.value("exists").toBool(), qPrintable(QStringLiteral("N = %1").arg(n)));
-            QVERIFY2(f.value("reaches_vinf").toBool(), qPrintable(QStringLiteral("N = %1 at %2").arg(n).arg(vinf)));
-            QVERIFY2(f.value("short_burn_ok").toBool(), qPrintable(QStringLiteral("N = %1 at %2").arg(n).arg(vinf)));
-            QVERIFY(f.value("vinf_min").toDouble() <= vinf && vinf <= f.value("vinf_max").toDouble());
+        QFETCH(double, vinf);
+        const QJsonArray families = limits(vinf).value("families").toArray();
+        QVERIFY(!families.isEmpty());
+        const perigee::EscapeProblem p = defaultProblem();
+        const perigee::Target target = perigee::Target::fromVinf(vinf * kFoot);
+        for (const auto& value : families) {
+            const QJsonObject f = value.toObject();
+            const int n = f.value("n").toInt();
+            const perigee::FamilyRange r = perigee::familyRange(p, n, 0.0);
+            QCOMPARE(f.value("exists").toBool(), r.exists);
+            auto escaping = [&](double v) { return r.exists ? std::optional<double>(v) : std::nullopt; };
+            compareOptional(f.value("dv1_min"), escaping(r.firstImpulseMin), kFoot);
+            compareOptional(f.value("dv1_max"), escaping(r.firstImpulseMax), kFoot);
+            compareOptional(f.value("vinf_min"), escaping(r.minVinf), kFoot);
+            compareOptional(f.value("vinf_max"), escaping(r.maxVinf), kFoot);
+            compareOptional(f.value("short_burn_vinf_min"), r.minVinfShortBurn, kFoot);
+            compareOptional(f.value("short_burn_vinf_max"), r.maxVinfShortBurn, kFoot);
+            QCOMPARE(f.value("reaches_vinf").toBool(), perigee::reachesTarget(r, target));
+            QCOMPARE(f.value("short_burn_ok").toBool(), perigee::shortBurnAt(r, target));
         }
     }
 
@@ -129,8 +132,8 @@ private slots:
             QVERIFY2(csv.column(QLatin1String(column)) >= 0, column);
         const auto values = csv.values();
         CLI_VERIFY_NEAR(values.at("tb_max_s").toDouble(), l.value("tb_max_s").toDouble(), 1e-9);
-        QCOMPARE(values.at("approx_min_burns"), QStringLiteral("4"));
-        QCOMPARE(values.at("approx_max_burns"), QStringLiteral("31"));
+        QCOMPARE(values.at("approx_min_burns"), QString::number(l.value("approx_min_burns").toInt()));
+        QCOMPARE(values.at("approx_max_burns"), QString::number(l.value("approx_max_burns").toInt()));
         for (std::size_t i = 0; i < csv.rows.size(); ++i) {
             const QJsonObject f = l.value("families").toArray().at(static_cast<qsizetype>(i)).toObject();
             CLI_VERIFY_NEAR(csv.number(i, "vinf_max_ft_s"), f.value("vinf_max").toDouble(), 1e-9 * 1e5);
@@ -143,8 +146,11 @@ private slots:
 
         const Run table = run(QStringLiteral("--units thesis limits --vinf 5000"));
         QCOMPARE(table.code, 0);
-        for (const char* text : {"Tb_max = 837.6 s", "N from 4 to 31", "V_inf max (ft/s)", "dV1 min (ft/s)"})
-            QVERIFY2(table.out.contains(QLatin1String(text)), text);
+        const QString tbMax = QStringLiteral("Tb_max = %1 s").arg(l.value("tb_max_s").toDouble(), 0, 'f', 1);
+        const QString burns =
+            QStringLiteral("N from %1 to %2").arg(l.value("approx_min_burns").toInt()).arg(l.value("approx_max_burns").toInt());
+        for (const QString& text : {tbMax, burns, QStringLiteral("V_inf max (ft/s)"), QStringLiteral("dV1 min (ft/s)")})
+            QVERIFY2(table.out.contains(text), qPrintable(text));
         const Run unbounded = run(QStringLiteral("--units thesis limits --vinf 0"));
         QVERIFY(unbounded.out.contains(QLatin1String("N from 4 to unbounded")));
     }

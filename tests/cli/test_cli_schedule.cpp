@@ -1,7 +1,8 @@
-// perigee-cli schedule: the contract's keys in each format, and the numbers of Singleton's
-// Figure 4.8 and Table 4.2 (tests/data) through the command line.
+// perigee-cli schedule: the contract's keys in each format, core's schedule for the same
+// request in the JSON, and (2.1-4) worked out on the printed impulses.
 
 #include "cli_harness.h"
+#include "thesis_csv.h"
 
 #include "perigee/io/report.h"
 
@@ -20,7 +21,7 @@ private:
     }
 
 private slots:
-    void figure48_data()
+    void jsonIsCoresSchedule_data()
     {
         QTest::addColumn<double>("lambda");
         QTest::newRow("lambda -5000 ft") << -5000.0;
@@ -28,80 +29,87 @@ private slots:
         QTest::newRow("lambda 20000 ft") << 20000.0;
     }
 
-    // Figure 4.8: every dV_Ik (fps), Tb_k (s), coast semimajor axis (mi) and period (h), and
-    // T_s (h), for V_inf = 5000 fps, N = 5. Tolerance: one unit of the last printed figure (the
-    // thesis truncates some values, e.g. 22.987 h printed 22.98, 2360.8 fps printed 2360).
-    void figure48()
+    // The JSON is core's schedule for the same request (the default problem, Appendix B; V_inf 5000 ft/s,
+    // N = 5), every number in thesis units; tests/core checks that schedule against Figure 4.8
+    // and Table 4.2.
+    void jsonIsCoresSchedule()
     {
         QFETCH(double, lambda);
         const QJsonObject s = thesisSchedule(lambda);
-        QCOMPARE(s.value("n_burns").toInt(), 5);
-        CLI_VERIFY_NEAR(s.value("vinf").toDouble(), 5000.0, 1e-6);
-        CLI_VERIFY_NEAR(s.value("lambda").toDouble(), lambda, 1e-6);
-        CLI_VERIFY_NEAR(s.value("total_impulse").toDouble(), 10953.0, 1.0);
+        const perigee::ScheduleResult core = perigee::solveForVinf(defaultProblem(), 5000 * kFoot, 5, lambda * kFoot);
+        QVERIFY2(core.ok() && core.schedule, core.reason.text().c_str());
+        const perigee::Schedule& c = *core.schedule;
+        QCOMPARE(s.value("n_burns").toInt(), c.burnCount());
+        CLI_VERIFY_SAME(s.value("vinf").toDouble(), c.vinf / kFoot);
+        CLI_VERIFY_SAME(s.value("lambda").toDouble(), c.lambda / kFoot);
+        CLI_VERIFY_SAME(s.value("dv1").toDouble(), c.burns.front().impulse / kFoot);
+        CLI_VERIFY_SAME(s.value("total_impulse").toDouble(), c.totalImpulse / kFoot);
+        CLI_VERIFY_SAME(s.value("gravity_loss").toDouble(), c.gravityLoss / kFoot);
+        CLI_VERIFY_SAME(s.value("transfer_time_h").toDouble(), c.transferTime / 3600.0);
+        CLI_VERIFY_SAME(s.value("max_burn_time_s").toDouble(), c.maxBurnTime);
+        QCOMPARE(s.value("short_burn_ok").toBool(), c.shortBurnOk);
         const QJsonArray burns = s.value("burns").toArray();
         const QJsonArray coasts = s.value("coasts").toArray();
-        QCOMPARE(burns.size(), 5);
-        QCOMPARE(coasts.size(), 4);
-        CLI_VERIFY_NEAR(s.value("dv1").toDouble(), burns.at(0).toObject().value("dv").toDouble(), 1e-9);
-
-        const Csv figure = readDataCsv(QStringLiteral("figure-4.8.csv"));
-        int checked = 0;
-        for (std::size_t row = 0; row < figure.rows.size(); ++row) {
-            if (figure.number(row, "lambda") != lambda)
-                continue;
-            const int k = static_cast<int>(figure.number(row, "k"));
-            const QJsonObject burn = burns.at(k - 1).toObject();
-            const QJsonObject coast = coasts.at(k - 1).toObject();
-            QCOMPARE(burn.value("k").toInt(), k);
-            QCOMPARE(coast.value("k").toInt(), k);
-            CLI_VERIFY_NEAR(burn.value("dv").toDouble(), figure.number(row, "dV_Ik_fps"), 1.0);
-            CLI_VERIFY_NEAR(burn.value("burn_time_s").toDouble(), figure.number(row, "Tb_s"), 1.0);
-            // Semimajor axes are printed to four or five figures: 20980 is 20983.9 to four.
-            const double sma = figure.number(row, "coast_a_mi");
-            const double smaStep = sma >= 10000.0 && std::fmod(sma, 10.0) == 0.0 ? 10.0 : 1.0;
-            CLI_VERIFY_NEAR(coast.value("sma").toDouble(), sma, smaStep);
-            CLI_VERIFY_NEAR(coast.value("period_h").toDouble(), figure.number(row, "coast_T_h"), 0.01);
-            CLI_VERIFY_NEAR(s.value("transfer_time_h").toDouble(), figure.number(row, "T_s_h"), 0.01);
-            ++checked;
+        QCOMPARE(burns.size(), qsizetype(c.burns.size()));
+        QCOMPARE(coasts.size(), qsizetype(c.coasts.size()));
+        for (std::size_t i = 0; i < c.burns.size(); ++i) {
+            const QJsonObject burn = burns.at(static_cast<qsizetype>(i)).toObject();
+            const perigee::Burn& b = c.burns[i];
+            QCOMPARE(burn.value("k").toInt(), b.index);
+            CLI_VERIFY_SAME(burn.value("dv").toDouble(), b.impulse / kFoot);
+            CLI_VERIFY_SAME(burn.value("burn_time_s").toDouble(), b.burnTime);
+            CLI_VERIFY_SAME(burn.value("start_mass_fraction").toDouble(), b.startMassFraction);
+            CLI_VERIFY_SAME(burn.value("correction_factor").toDouble(), b.correctionFactor);
+            CLI_VERIFY_SAME(burn.value("radial_displacement").toDouble(), b.radialDisplacement / kMile);
         }
-        QCOMPARE(checked, 4);
-        // Appendix B: Tb_max = 837.6 s; every burn of Figure 4.8 is shorter (its longest is 610 s).
-        CLI_VERIFY_NEAR(s.value("max_burn_time_s").toDouble(), 837.6, 0.05);
-        QVERIFY(s.value("short_burn_ok").toBool());
+        for (std::size_t i = 0; i < c.coasts.size(); ++i) {
+            const QJsonObject coast = coasts.at(static_cast<qsizetype>(i)).toObject();
+            QCOMPARE(coast.value("k").toInt(), c.coasts[i].index);
+            CLI_VERIFY_SAME(coast.value("sma").toDouble(), c.coasts[i].semiMajorAxis / kMile);
+            CLI_VERIFY_SAME(coast.value("period_h").toDouble(), c.coasts[i].period / 3600.0);
+        }
     }
 
-    void table42_data() { figure48_data(); }
-
-    // Table 4.2: burn times (1 s) and correction factors f_k (+-1 in the fifth decimal, plus
-    // half a unit of rounding) of all five burns.
-    void table42()
-    {
-        QFETCH(double, lambda);
-        const QJsonArray burns = thesisSchedule(lambda).value("burns").toArray();
-        QCOMPARE(burns.size(), 5);
-        const Csv table = readDataCsv(QStringLiteral("table-4.2.csv"));
-        int checked = 0;
-        for (std::size_t row = 0; row < table.rows.size(); ++row) {
-            if (table.number(row, "lambda") != lambda)
-                continue;
-            const int k = static_cast<int>(table.number(row, "k"));
-            const QJsonObject burn = burns.at(k - 1).toObject();
-            CLI_VERIFY_NEAR(burn.value("burn_time_s").toDouble(), table.number(row, "Tb_s"), 1.0);
-            CLI_VERIFY_NEAR(burn.value("correction_factor").toDouble(), table.number(row, "f_k"), 1.5e-5);
-            ++checked;
-        }
-        QCOMPARE(checked, 5);
-    }
-
-    // The known inconsistency (shared/reference README): the CLI reports (2.1-4) as written,
-    // 8.91 mi for burn 1 of the time-open schedule, not Table 4.2's 9.38 mi (about 5 % more).
+    // (2.1-4) as written, d_k = |lambda-dot| dV_Ik Tb_k^2 f_k / 12, worked here for every burn of
+    // the time-open schedule from its impulses and Appendix B (README): mu = 1.4076e16 ft^3/s^2,
+    // R = 4063.2 mi, Isp = 800 s, F/W = 0.1, g0 the standard 9.80665 m/s^2 (32.174 ft/s^2 as the
+    // thesis rounds it). Tb_k by (3.1-6), f_k by (2.1-3),
+    // |lambda-dot| by (2.3-8). Table 4.2 prints for burn 1 the value with the next burn's impulse
+    // instead (the known inconsistency, shared/reference README): (2.1-4) gives about 5 % less.
     void radialDisplacementFollowsEquation()
     {
+        const double mu = 1.4076e16;
+        const double radius = 4063.2 * 5280.0;
+        const double g0 = 9.80665 / kFoot;
+        const double c = 800.0 * g0;
+        const double acceleration = 0.1 * g0;
+        const double ve = std::sqrt(2.0 * mu / radius);
+        const double lambdaDot = mu / (radius * radius * std::sqrt(5000.0 * 5000.0 + ve * ve));
         const QJsonArray burns = thesisSchedule(0.0).value("burns").toArray();
+        QCOMPARE(burns.size(), 5);
+        auto displacement = [&](double impulse, double burnTime, double moment) {
+            const double u = impulse / c;
+            const double f = 6.0 / u * (1.0 / std::tanh(u / 2.0) - 2.0 / u);
+            return lambdaDot * moment * burnTime * burnTime * f / 12.0 / 5280.0; // mi
+        };
+        double before = 0.0;
+        std::vector<double> burnTimes;
+        for (const auto& value : burns) {
+            const double impulse = value.toObject().value("dv").toDouble();
+            const double burnTime = c / acceleration * std::exp(-before / c) * -std::expm1(-impulse / c);
+            burnTimes.push_back(burnTime);
+            CLI_VERIFY_NEAR(value.toObject().value("radial_displacement").toDouble(), displacement(impulse, burnTime, impulse),
+                            1e-9 * 10.0);
+            before += impulse;
+        }
+        const double dv1 = burns.at(0).toObject().value("dv").toDouble();
+        const double dv2 = burns.at(1).toObject().value("dv").toDouble();
+        const auto printed = thesis::readTable("table-4.2.csv").rowsWhere(QStringLiteral("lambda"), 0.0);
+        QVERIFY(!printed.empty());
+        const QString printedD1 = printed.front().at(QStringLiteral("radial_displacement_mi"));
+        PERIGEE_COMPARE_PRINTED(displacement(dv1, burnTimes[0], dv2), printedD1);
         const double d1 = burns.at(0).toObject().value("radial_displacement").toDouble();
-        CLI_VERIFY_NEAR(d1, 8.91, 0.01);
-        QVERIFY(std::abs(d1 - 9.38) > 0.4);
+        QVERIFY2(d1 < 0.96 * thesis::number(printedD1), qPrintable(QString::number(d1)));
     }
 
     void jsonKeys()
@@ -152,7 +160,7 @@ private slots:
         }
         const auto values = csv.values();
         QCOMPARE(values.at("n_burns"), QStringLiteral("5"));
-        CLI_VERIFY_NEAR(values.at("transfer_time_h").toDouble(), 27.02, 0.01);
+        CLI_VERIFY_NEAR(values.at("transfer_time_h").toDouble(), s.value("transfer_time_h").toDouble(), 1e-9);
         CLI_VERIFY_NEAR(values.at("gravity_loss").toDouble(), s.value("gravity_loss").toDouble(), 1e-9);
     }
 
@@ -160,9 +168,7 @@ private slots:
     // bytes as the CLI prints for the same problem (issue 4, "identical to the CLI's output").
     void exportIdentity()
     {
-        const perigee::CentralBody* body = perigee::findBody("thesis-earth");
-        QVERIFY(body);
-        const perigee::EscapeProblem problem{body->gravitationalParameter, body->radius + body->defaultAltitude, 0.1, 800.0};
+        const perigee::EscapeProblem problem = defaultProblem();
         const auto result = perigee::solveForVinf(problem, 5000 * kFoot, 5, -5000 * kFoot);
         QVERIFY(result.ok() && result.schedule);
         const Run j = run(QStringLiteral("--units thesis --format json schedule --vinf 5000 --burns 5 --lambda -5000"));

@@ -10,7 +10,7 @@ foreach(t
     test_departure_windows
     test_departure_properties
     test_departure_design)
-  perigee_add_test(${t} SOURCES ${t}.cpp departure_cases.h LIBS perigee::core Boost::headers)
+  perigee_add_test(${t} SOURCES ${t}.cpp departure_cases.h LIBS perigee::core perigee::test_support Boost::headers)
 endforeach()
 # The GUI panel, only where the widgets are built.
 if(PERIGEE_BUILD_GUI)

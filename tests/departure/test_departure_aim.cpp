@@ -1,6 +1,6 @@
 // aimDeparture: every returned solution, flown again on its own, hits the target RLA/DLA to
-// 1e-6 deg and C3 to the energy event's precision; without J2 the answer is the point-mass
-// one and the miss is 0; with J2 the bias agrees with first-order secular theory: over the
+// 1e-6 deg and C3 to the energy event's precision; the point-mass answers flown by the test's
+// own integration hit the target too; with J2 the bias agrees with first-order secular theory: over the
 // coasts the node regresses by sum Omega-dot_k T_k and the apse line (hence the asymptote,
 // fixed to it by the in-plane sweep) advances by sum omega-dot_k T_k (the rates of
 // test_j2_secular_rates with each coast's a and e from Singleton's schedule), so the RAAN
@@ -9,12 +9,14 @@
 // perigee pass and the burns' partial arcs (not orbit averages) add effects of their own, so
 // the agreement asked is 15 % (measured: 3-7 %).
 #include "departure_cases.h"
+#include "planarflight.h"
 
 #include "perigee/solver.h"
 
 #include <Eigen/Geometry>
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace perigee;
@@ -29,6 +31,39 @@ double angleTo(const Vector3d& s, double ra, double dec)
 {
     const Vector3d t(std::cos(dec) * std::cos(ra), std::cos(dec) * std::sin(ra), std::sin(dec));
     return std::atan2(s.cross(t).norm(), s.dot(t));
+}
+
+struct Independent {
+    Vector3d asymptote;
+    double finalEnergy = 0.0;
+    double lastBurnTime = 0.0;
+};
+
+// The schedule flown point-mass, primer-steered, by planarflight.h in the parking plane of
+// `orientation`, its asymptote rotated into the equatorial frame.
+Independent flyIndependently(const EscapeProblem& p, const Schedule& schedule, double c3, double inc,
+                             const ParkingOrientation& orientation, int steps)
+{
+    const double mu = p.gravitationalParameter;
+    const double r = p.parkingRadius;
+    perigee::flighttest::PlanarFlightSpec spec;
+    spec.mu = mu;
+    spec.parkingRadius = r;
+    spec.exhaustVelocity = p.exhaustVelocity();
+    spec.initialAcceleration = p.initialAcceleration();
+    for (const Burn& b : schedule.burns)
+        spec.burnTimes.push_back(b.burnTime);
+    spec.targetEnergy = 0.5 * c3;
+    spec.primerRate = mu / (r * r * std::sqrt(c3 + 2.0 * mu / r)); // (2.3-8)
+    spec.phase = orientation.ignitionArgumentOfLatitude;
+    spec.stepsPerBurn = steps;
+    spec.stepsPerCoast = 10 * steps;
+    const perigee::flighttest::PlanarFlight f = perigee::flighttest::flyPlanar(spec);
+    const auto a = perigee::flighttest::asymptote(mu, f.finalState);
+    const double node = orientation.raan;
+    const Vector3d P(std::cos(node), std::sin(node), 0.0);
+    const Vector3d Q(-std::sin(node) * std::cos(inc), std::cos(node) * std::cos(inc), std::sin(inc));
+    return {(a[0] * P + a[1] * Q).normalized(), perigee::flighttest::specificEnergy(mu, f.finalState), f.burnTimes.back()};
 }
 
 } // namespace
@@ -85,16 +120,37 @@ private slots:
         }
     }
 
-    void withoutJ2TheAnswerIsTheNoJ2Answer()
+    // The point-mass answers (of a point-mass aim, and the no-J2 answers of a J2 aim) flown by
+    // the test's own planar RK4 (planarflight.h, converged by halving its step) from the
+    // ignition point u on the parking circle of node Omega and inclination i, in the plane's
+    // basis P = (cos Omega, sin Omega, 0), Q = (-sin Omega cos i, cos Omega cos i, sin i): the
+    // asymptote of the final hyperbola, a_P P + a_Q Q, points at the target RLA/DLA, and the
+    // last burn reaches the target C3 after the duration core's flight gives it.
+    void pointMassAnswerFlownIndependentlyHitsTheTarget()
     {
         const EscapeProblem p = earth407();
-        const DepartureAim aim = aimDeparture(p, 3, {14.0625e6, 40.0 * degree, 20.0 * degree}, 28.5 * degree, pointMass());
-        QVERIFY(aim.ok());
-        for (const AimedDeparture& s : aim.solutions) {
-            QCOMPARE(s.orientation.raan, s.noJ2.raan);
-            QCOMPARE(s.orientation.ignitionArgumentOfLatitude, s.noJ2.ignitionArgumentOfLatitude);
-            QCOMPARE(s.missIfJ2Ignored, 0.0);
-            QVERIFY(angleTo(s.flight.asymptote, 40.0 * degree, 20.0 * degree) < 1e-6 * degree);
+        const AsymptoteTarget target{14.0625e6, 40.0 * degree, 20.0 * degree};
+        const double inc = 28.5 * degree;
+        for (const DepartureOptions& options : {pointMass(), withJ2()}) {
+            const DepartureAim aim = aimDeparture(p, 3, target, inc, options);
+            QVERIFY2(aim.ok(), aim.reason.text().c_str());
+            QCOMPARE(static_cast<int>(aim.solutions.size()), 2);
+            QVERIFY(std::abs(wrapPi(aim.solutions[0].noJ2.raan - aim.solutions[1].noJ2.raan)) > 1.0 * degree);
+            for (const AimedDeparture& s : aim.solutions) {
+                const Independent coarse = flyIndependently(p, *aim.schedule, target.c3, inc, s.noJ2, 2000);
+                const Independent fine = flyIndependently(p, *aim.schedule, target.c3, inc, s.noJ2, 4000);
+                QVERIFY2(std::acos(std::min(1.0, coarse.asymptote.dot(fine.asymptote))) < 1e-9, "not converged in the step");
+                const double miss = angleTo(fine.asymptote, target.rightAscension, target.declination);
+                qInfo("%s, J2 %s: the test's flight misses the target by %.3g deg", departureBranchName(s.branch),
+                      options.j2 == 0.0 ? "off" : "on", miss / degree);
+                // Core places each burn to 1e-5 rad of frame and 1e-5 of its time unit (flight.h): the
+                // two flights agree to ~2e-5 deg; ignoring J2 moves the asymptote by > 0.01 deg.
+                QVERIFY2(miss < 1e-4 * degree, qPrintable(QString::number(miss / degree)));
+                QVERIFY(std::abs(2.0 * fine.finalEnergy / target.c3 - 1.0) < 1e-12);
+                if (options.j2 == 0.0)
+                    QVERIFY2(std::abs(fine.lastBurnTime - s.flight.burns.back().burnTime) < 1e-3,
+                             qPrintable(QString::number(fine.lastBurnTime - s.flight.burns.back().burnTime)));
+            }
         }
     }
 

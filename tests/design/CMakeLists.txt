@@ -7,5 +7,5 @@ foreach(t
     test_design_limits
     test_design_bad_input
     test_design_property)
-  perigee_add_test(${t} SOURCES ${t}.cpp design_support.h LIBS perigee::core Boost::headers)
+  perigee_add_test(${t} SOURCES ${t}.cpp design_support.h LIBS perigee::core perigee::test_support Boost::headers)
 endforeach()

@@ -1,6 +1,7 @@
 // The finite-burn design against numbers from outside it:
 // - Singleton's thesis case (Appendix B, V_inf 5000 ft/s, N = 5), where the primer-law
-//   integration of the time-open schedule (verifySchedule) gives 100.34 ft/s. The design's
+//   integration of the time-open schedule (verifySchedule, checked against the test's own RK4
+//   flight of that schedule, tests/support/planarflight.h) gives about 100.3 ft/s. The design's
 //   feasible set holds (to within its polynomial pitch) that very trajectory, so it may only
 //   be lower; Robbins' model is exact to second order in the burn times (Tb/Tb_max ~ 0.7
 //   here), so it cannot be much lower: below by well under 1 %.
@@ -13,9 +14,11 @@
 //   variable raises the loss: the optimum is a local minimum, not just a stationary point).
 // - A required total time: the constrained optimum meets it and cannot beat the time-open one.
 #include "design_support.h"
+#include "planarflight.h"
 
 #include "perigee/model.h"
 #include "perigee/propagation.h"
+#include "perigee/solver.h"
 
 #include <QtTest>
 
@@ -32,6 +35,35 @@ const DesignResult& thesisN5()
     static const DesignResult r = designDeparture(thesisProblem(), c3FromVinf(5000 * ft), 5, thesisOptions());
     return r;
 }
+
+// The time-open 5-burn schedule to 5000 ft/s (Figure 4.8's) flown with the primer law by the
+// test's own RK4 (planarflight.h): c ln(m0/m_N) - Delta-V_I, Delta-V_I = sqrt(VE^2 + V_inf^2) - V0
+// (2.3-4), |lambda-dot| = mu / (R^2 sqrt(V_inf^2 + VE^2)) (2.3-8). Returns the loss with
+// `steps` RK4 steps per burn (ten times as many per coast).
+double primerLossOfSingletonsSchedule(int steps)
+{
+    const EscapeProblem p = thesisProblem();
+    const double vinf = 5000 * ft;
+    const ScheduleResult schedule = solveForVinf(p, vinf, 5);
+    if (!schedule.ok())
+        qFatal("no time-open 5-burn schedule: %s", schedule.reason.text().c_str());
+    const double mu = p.gravitationalParameter;
+    const double r = p.parkingRadius;
+    const double ve = std::sqrt(2.0 * mu / r);
+    flighttest::PlanarFlightSpec spec;
+    spec.mu = mu;
+    spec.parkingRadius = r;
+    spec.exhaustVelocity = p.exhaustVelocity();
+    spec.initialAcceleration = p.initialAcceleration();
+    for (const Burn& b : schedule.schedule->burns)
+        spec.burnTimes.push_back(b.burnTime);
+    spec.targetEnergy = 0.5 * vinf * vinf;
+    spec.primerRate = mu / (r * r * std::sqrt(vinf * vinf + ve * ve));
+    spec.stepsPerBurn = steps;
+    spec.stepsPerCoast = 10 * steps;
+    const flighttest::PlanarFlight f = flighttest::flyPlanar(spec);
+    return -spec.exhaustVelocity * std::log(f.finalMass) - (std::sqrt(ve * ve + vinf * vinf) - std::sqrt(mu / r));
+}
 } // namespace
 
 class TestDesignOptimum : public QObject {
@@ -42,7 +74,15 @@ private slots:
         const DesignResult& r = thesisN5();
         QCOMPARE(r.status, Status::Ok);
         QVERIFY(r.verifyLoss.has_value());
-        QVERIFY(std::abs(*r.verifyLoss / ft - 100.34) < 0.01); // the verify figure
+        // verifySchedule's primer-law loss of Singleton's schedule, against the test's own
+        // integration, converged by halving its step (the halving moves it by < 1e-4 ft/s).
+        const double coarse = primerLossOfSingletonsSchedule(2000);
+        const double fine = primerLossOfSingletonsSchedule(4000);
+        qInfo("primer-law loss: verifySchedule %.5f ft/s, the test's RK4 %.5f ft/s (halved step moves it %.2g ft/s)",
+              *r.verifyLoss / ft, fine / ft, (fine - coarse) / ft);
+        QVERIFY2(std::abs(fine - coarse) < 1e-4 * ft, qPrintable(QString::number((fine - coarse) / ft)));
+        QVERIFY2(std::abs(*r.verifyLoss - fine) < 1e-3 * ft,
+                 qPrintable(QStringLiteral("verifySchedule %1 ft/s, test's RK4 %2 ft/s").arg(*r.verifyLoss / ft, 0, 'f', 5).arg(fine / ft, 0, 'f', 5)));
         QVERIFY2(r.gravityLoss < *r.verifyLoss, qPrintable(QString::number(r.gravityLoss / ft)));
         QVERIFY2(r.gravityLoss > 0.99 * *r.verifyLoss, qPrintable(QString::number(r.gravityLoss / ft)));
         QVERIFY(r.robbinsLoss && r.tangentLoss);

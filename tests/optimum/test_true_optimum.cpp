@@ -7,14 +7,13 @@
 #include "perigee/optimum.h"
 
 #include "shooting.h"
+#include "thesis_csv.h"
 
 #include <QtTest>
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 using namespace perigee;
 
@@ -81,23 +80,12 @@ double transferTimeOf(const EscapeProblem& p, const std::vector<double>& x)
     return t;
 }
 
-// Figure 4.8's printed impulses for one lambda (tests/data/figure-4.8.csv), fps.
+// Figure 4.8's printed impulses for one lambda (tests/data/figure-4.8.csv), fps, by burn.
 std::vector<double> figure48Impulses(double lambdaFt)
 {
-    std::ifstream in(PERIGEE_TEST_DATA "/figure-4.8.csv");
-    std::string line;
     std::map<int, double> byBurn;
-    while (std::getline(in, line)) {
-        if (line.empty() || line[0] == '#' || line.rfind("lambda", 0) == 0)
-            continue;
-        std::stringstream ss(line);
-        std::string field;
-        std::vector<std::string> f;
-        while (std::getline(ss, field, ','))
-            f.push_back(field);
-        if (f.size() >= 4 && std::stod(f[0]) == lambdaFt)
-            byBurn[std::stoi(f[2])] = std::stod(f[3]);
-    }
+    for (const auto& row : thesis::readTable("figure-4.8.csv").rowsWhere(QStringLiteral("lambda"), lambdaFt))
+        byBurn[row.at(QStringLiteral("k")).toInt()] = thesis::number(row.at(QStringLiteral("dV_Ik_fps")));
     std::vector<double> out;
     for (const auto& [k, v] : byBurn)
         out.push_back(v);
@@ -325,6 +313,7 @@ void TestTrueOptimum::appendixBFigure48()
     for (double lambdaFt : {20000.0, -5000.0}) {
         const Schedule fixedRec = testing::recursionSchedule(p, vinf, 5, lambdaFt * ft);
         const auto printedFixed = figure48Impulses(lambdaFt);
+        QCOMPARE(printedFixed.size(), std::size_t(4));
         for (int k = 0; k < 4; ++k)
             QVERIFY(std::abs(fixedRec.burns[k].impulse / ft - printedFixed[k]) < 1.0 + 1e-6);
         const ExactSolution opt = solveOptimumFrom(p, vinf, fixedRec, fixedRec.transferTime).trueOptimum;

@@ -1,8 +1,9 @@
 #pragma once
 
-// Reads the thesis tables in tests/data (PERIGEE_TEST_DATA): comma-separated, '#' comments,
-// first non-comment line the header. Values are kept as printed, so that a test can derive
-// its tolerance from the printed precision.
+// The one reader of the thesis tables in tests/data (PERIGEE_TEST_DATA, defined for every test
+// by perigee_add_test): comma-separated, '#' comments, first non-comment line the header.
+// Values are kept as printed, so that a test can derive its tolerance from the printed
+// precision. Needs Qt Core and Qt Test (every test links both).
 
 #include <QFile>
 #include <QString>
@@ -20,6 +21,17 @@ namespace thesis {
 struct Table {
     QStringList header;
     std::vector<std::map<QString, QString>> rows;
+    // The rows whose `column` reads as the number `value` ("-5000" and "-5000.0" alike).
+    std::vector<std::map<QString, QString>> rowsWhere(const QString& column, double value) const
+    {
+        std::vector<std::map<QString, QString>> out;
+        for (const auto& row : rows) {
+            const auto cell = row.find(column);
+            if (cell != row.end() && cell->second.toDouble() == value)
+                out.push_back(row);
+        }
+        return out;
+    }
 };
 
 inline Table readTable(const char* fileName)
