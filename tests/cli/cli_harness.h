@@ -1,8 +1,8 @@
 #pragma once
 
 // Drives perigee-cli in-process through perigee::cli::runCli and reads what it prints: JSON
-// through QJsonDocument, CSV through a small RFC 4180 reader, and the thesis tables of
-// PERIGEE_TEST_DATA.
+// through QJsonDocument, CSV through a small RFC 4180 reader. The thesis tables are read by
+// tests/support/thesis_csv.h.
 
 #include "cli.h"
 
@@ -145,14 +145,6 @@ inline Csv parseCsv(const QString& text)
             csv.rows.push_back(splitCsvLine(line));
     }
     return csv;
-}
-
-inline Csv readDataCsv(const QString& name)
-{
-    QFile file(QStringLiteral(PERIGEE_TEST_DATA "/") + name);
-    if (!file.open(QIODevice::ReadOnly | QIODevice::Text))
-        qWarning("cannot open %s", qPrintable(file.fileName()));
-    return parseCsv(QString::fromUtf8(file.readAll()));
 }
 
 // No NaN or infinity, in any spelling, anywhere in the text. "V_inf" and "infeasible" are

@@ -10,6 +10,7 @@
 #include "perigee/error.h"
 #include "perigee/families.h"
 #include "perigee/problem.h"
+#include "perigee/solver.h"
 
 #include <QtTest>
 
@@ -101,6 +102,30 @@ private slots:
         for (const BurnCountPoint& p : s.optimal)
             five = five || (p.burns == 5 && p.shortBurnOk);
         QVERIFY(five);
+    }
+
+    void familyReachIsWhereBurnNMinus1Escapes_data()
+    {
+        QTest::addColumn<int>("burns");
+        for (int n : {2, 3, 5, 10})
+            QTest::newRow(qPrintable(QStringLiteral("N = %1").arg(n))) << n;
+    }
+
+    // familyRange's upper end of the time-open N-burn family is the recursion's, worked out in
+    // appendixbfamilies.h with Appendix B's V0 and c; for N = 5 it is the 15467 ft/s the
+    // workbench's banner quotes (docs/workbench.md).
+    void familyReachIsWhereBurnNMinus1Escapes()
+    {
+        QFETCH(int, burns);
+        const EscapeProblem p = appendixBProblem();
+        const FamilyRange range = familyRange(p, burns, 0.0);
+        QVERIFY(range.exists);
+        const double derived = familiestest::timeOpenFamilyMaxVinf(p.circularSpeed(), p.exhaustVelocity(), burns);
+        QVERIFY2(std::abs(range.maxVinf / derived - 1.0) < 1e-9,
+                 qPrintable(QStringLiteral("%1 ft/s, derived %2 ft/s").arg(range.maxVinf / constants::foot, 0, 'f', 6)
+                                .arg(derived / constants::foot, 0, 'f', 6)));
+        if (burns == 5)
+            QCOMPARE(QString::number(derived / constants::foot, 'f', 0), QStringLiteral("15467"));
     }
 
     void cancelAndBadRequest()
