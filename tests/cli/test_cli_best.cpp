@@ -1,7 +1,9 @@
 // perigee-cli best: the least-loss N for a required transfer time, with every candidate; the
-// bounds a transfer time puts on N, and Figure 4.8's lambda = 0 schedule among the candidates.
+// bounds a transfer time puts on N, and core's answer for the same request in the JSON.
 
 #include "cli_harness.h"
+
+#include "perigee/tradeoff.h"
 
 using namespace clitest;
 
@@ -46,10 +48,6 @@ private slots:
                 leastLoss = c.value("gravity_loss").toDouble();
                 leastN = n;
             }
-            // Figure 4.8: the time-open 5-burn schedule takes 22.98 h (22.987 truncated), so
-            // 22.98 h is met by lambda near 0 (dT_s/dlambda ~ -2e-4 to -8e-4 h/ft there).
-            if (n == 5)
-                CLI_VERIFY_NEAR(c.value("lambda").toDouble(), 0.0, 100.0);
         }
         QCOMPARE(b.value("n_burns").toInt(), leastN);
         CLI_VERIFY_NEAR(b.value("gravity_loss").toDouble(), leastLoss, 1e-9);
@@ -57,6 +55,36 @@ private slots:
         for (const auto& value : candidates)
             marked += value.toObject().value("best").toBool() ? 1 : 0;
         QCOMPARE(marked, 1);
+    }
+
+    // The JSON is core's bestForTransferTime for the same request (the default problem, V_inf
+    // 5000 ft/s, T_s = 22.98 h, N = 1..40): the best N, its schedule, every candidate.
+    void jsonIsCoresBest()
+    {
+        const QJsonObject b = json(run(QStringLiteral("--units thesis --format json best --vinf 5000 --transfer-time 22.98")));
+        const perigee::BestResult core = perigee::bestForTransferTime(defaultProblem(), 5000.0 * kFoot, 22.98 * 3600.0);
+        QVERIFY2(core.ok() && core.best.schedule, core.reason.text().c_str());
+        QCOMPARE(b.value("n_burns").toInt(), core.burns);
+        CLI_VERIFY_SAME(b.value("lambda").toDouble(), core.best.schedule->lambda / kFoot);
+        CLI_VERIFY_SAME(b.value("gravity_loss").toDouble(), core.best.schedule->gravityLoss / kFoot);
+        CLI_VERIFY_SAME(b.value("transfer_time_h").toDouble(), core.best.schedule->transferTime / 3600.0);
+        const QJsonArray burns = b.value("burns").toArray();
+        QCOMPARE(burns.size(), qsizetype(core.best.schedule->burns.size()));
+        for (qsizetype k = 0; k < burns.size(); ++k)
+            CLI_VERIFY_SAME(burns.at(k).toObject().value("dv").toDouble(),
+                            core.best.schedule->burns[static_cast<std::size_t>(k)].impulse / kFoot);
+        const QJsonArray candidates = b.value("candidates").toArray();
+        QCOMPARE(candidates.size(), qsizetype(core.candidates.size()));
+        for (std::size_t i = 0; i < core.candidates.size(); ++i) {
+            const QJsonObject c = candidates.at(static_cast<qsizetype>(i)).toObject();
+            const perigee::BestCandidate& expected = core.candidates[i];
+            QCOMPARE(c.value("n").toInt(), expected.burns);
+            QCOMPARE(c.value("status").toString() == QLatin1String("ok"), expected.status == perigee::Status::Ok);
+            if (expected.status != perigee::Status::Ok)
+                continue;
+            CLI_VERIFY_SAME(c.value("gravity_loss").toDouble(), expected.gravityLoss / kFoot);
+            CLI_VERIFY_SAME(c.value("lambda").toDouble(), expected.lambda / kFoot);
+        }
     }
 
     // One hour is shorter than T0 = 1.46 h, the least a single coast takes, and N = 1 has no

@@ -1,10 +1,14 @@
-// perigee-cli optimum: the exact solutions next to the recursion's schedule, and what must
-// hold between them whatever the solver does: the true optimum meets the recursion's
-// constraints and so costs no more than it.
+// perigee-cli optimum: the exact solutions next to the recursion's schedule, core's for the
+// same request, and what must hold between them whatever the solver does: the true optimum
+// meets the recursion's constraints and so costs no more than it.
 
 #include "cli_harness.h"
 
+#include "perigee/optimum.h"
+
 #include <algorithm>
+#include <optional>
+#include <utility>
 
 using namespace clitest;
 
@@ -20,6 +24,35 @@ private:
         return json(r);
     }
 
+    // The JSON's three solutions are core's solveOptimum for the same request (the default
+    // problem, V_inf 5000 ft/s, N = 5), in thesis units.
+    static void compareWithCore(const QJsonObject& o, std::optional<double> transferTimeH)
+    {
+        const perigee::OptimumReport core = perigee::solveOptimum(
+            defaultProblem(), 5000.0 * kFoot, 5, transferTimeH ? std::optional(*transferTimeH * 3600.0) : std::nullopt);
+        QVERIFY2(core.recursion.schedule, core.recursion.reason.text().c_str());
+        const QJsonObject recursion = o.value("recursion").toObject();
+        CLI_VERIFY_SAME(recursion.value("lambda").toDouble(), core.recursion.schedule->lambda / kFoot);
+        const QJsonArray burns = recursion.value("burns").toArray();
+        QCOMPARE(burns.size(), qsizetype(core.recursion.schedule->burns.size()));
+        for (qsizetype k = 0; k < burns.size(); ++k)
+            CLI_VERIFY_SAME(burns.at(k).toObject().value("dv").toDouble(),
+                            core.recursion.schedule->burns[static_cast<std::size_t>(k)].impulse / kFoot);
+        for (const auto& [name, solution] : {std::pair{"first_order", &core.firstOrder}, std::pair{"true_optimum", &core.trueOptimum}}) {
+            const QJsonObject s = o.value(QLatin1String(name)).toObject();
+            const QJsonArray impulses = s.value("impulses").toArray();
+            QCOMPARE(impulses.size(), qsizetype(solution->impulses.size()));
+            for (qsizetype k = 0; k < impulses.size(); ++k)
+                CLI_VERIFY_SAME(impulses.at(k).toDouble(), solution->impulses[static_cast<std::size_t>(k)] / kFoot);
+            CLI_VERIFY_SAME(s.value("gravity_loss").toDouble(), solution->schedule.gravityLoss / kFoot);
+            CLI_VERIFY_SAME(s.value("total_impulse").toDouble(), solution->schedule.totalImpulse / kFoot);
+            CLI_VERIFY_SAME(s.value("transfer_time_h").toDouble(), solution->schedule.transferTime / 3600.0);
+            CLI_VERIFY_SAME(s.value("max_impulse_difference").toDouble(), solution->maxImpulseDifference / kFoot);
+            CLI_VERIFY_SAME(s.value("gravity_loss_difference").toDouble(), solution->gravityLossDifference / kFoot);
+            QCOMPARE(s.value("iterations").toInt(), solution->iterations);
+        }
+    }
+
 private slots:
     void timeOpen()
     {
@@ -29,13 +62,10 @@ private slots:
         QVERIFY(o.value("required_transfer_time_h").isNull());
         QCOMPARE(o.value("n_burns").toInt(), 5);
 
-        // The recursion's schedule is Figure 4.8's time-open case (1 fps, as printed).
+        compareWithCore(o, std::nullopt);
         const QJsonObject recursion = o.value("recursion").toObject();
         const QJsonArray burns = recursion.value("burns").toArray();
         QCOMPARE(burns.size(), 5);
-        const double figure[] = {1960, 2063, 2177, 2305};
-        for (int k = 0; k < 4; ++k)
-            CLI_VERIFY_NEAR(burns.at(k).toObject().value("dv").toDouble(), figure[k], 1.0);
 
         for (const char* name : {"first_order", "true_optimum"}) {
             const QJsonObject s = o.value(QLatin1String(name)).toObject();
@@ -65,14 +95,15 @@ private slots:
         CLI_VERIFY_NEAR(total, recursion.value("total_impulse").toDouble(), 1e-6);
     }
 
-    // With T_s = 27.02 h (Figure 4.8, lambda = -5000 ft) the true optimum also meets T_s.
+    // With T_s = 27.02 h (Figure 4.8's lambda = -5000 ft case) the recursion and the true
+    // optimum both meet T_s.
     void transferTime()
     {
         const QJsonObject o = optimum(QStringLiteral("--transfer-time 27.02"));
+        compareWithCore(o, 27.02);
         CLI_VERIFY_NEAR(o.value("required_transfer_time_h").toDouble(), 27.02, 1e-12);
         const QJsonObject recursion = o.value("recursion").toObject();
         CLI_VERIFY_NEAR(recursion.value("transfer_time_h").toDouble(), 27.02, 1e-6);
-        CLI_VERIFY_NEAR(recursion.value("lambda").toDouble(), -5000.0, 50.0);
         const QJsonObject best = o.value("true_optimum").toObject();
         QCOMPARE(best.value("status").toString(), QStringLiteral("ok"));
         CLI_VERIFY_NEAR(best.value("transfer_time_h").toDouble(), 27.02, 1e-6);

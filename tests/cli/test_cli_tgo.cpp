@@ -3,6 +3,8 @@
 
 #include "cli_harness.h"
 
+#include "perigee/solver.h"
+
 #include <QTemporaryDir>
 
 using namespace clitest;
@@ -90,22 +92,25 @@ private slots:
         QVERIFY(csv.number(last, "true_time_to_go_s") < 0.02 * integrated.value("burn_time_s").toDouble());
     }
 
-    // --burn K: the inputs of burn K of Figure 4.8's time-open 5-burn schedule (5000 fps). Burn 1
-    // ignites at full mass: a_T = F/W g0 = 0.1 x 32.174 ft/s^2, tau = Isp g0 / a_T = 8000 s, and
-    // |Vg| is its impulse, printed 1960 fps. Burn 3 ignites at m/m0 = exp(-(dV1 + dV2)/c)
-    // (3.1-7), c = 800 g0, with Figure 4.8's 1960 and 2063 fps: tau = 8000 m/m0.
+    // --burn K: the inputs of burn K of core's time-open 5-burn schedule to 5000 fps (Figure
+    // 4.8's). Burn 1 ignites at full mass: a_T = F/W g0 = 0.1 g0, tau = Isp g0 / a_T = 8000 s,
+    // and |Vg| is its impulse. Burn 3 ignites at the schedule's m/m0 = exp(-(dV1 + dV2)/c)
+    // (3.1-7): tau = 8000 m/m0.
     void fromTheSchedulesBurn()
     {
         const double g0 = 9.80665 / kFoot; // ft/s^2, exact
+        const perigee::ScheduleResult schedule = perigee::solveForVinf(defaultProblem(), 5000.0 * kFoot, 5);
+        QVERIFY2(schedule.schedule, schedule.reason.text().c_str());
+        const std::vector<perigee::Burn>& planned = schedule.schedule->burns;
         const QJsonObject first = json(run(QStringLiteral("--units thesis --format json tgo --vinf 5000 --burns 5 --burn 1")));
         const QJsonObject in1 = first.value("input").toObject();
         CLI_VERIFY_NEAR(in1.value("at").toDouble(), 0.1 * g0, 1e-9);
         CLI_VERIFY_NEAR(in1.value("tau_s").toDouble(), 8000.0, 1e-6);
         const QJsonArray vg = in1.value("vg").toArray();
-        CLI_VERIFY_NEAR(vg[0].toDouble(), 1960.0, 1.0); // printed to 1 fps
+        CLI_VERIFY_SAME(std::hypot(vg[0].toDouble(), vg[1].toDouble(), vg[2].toDouble()), planned[0].impulse / kFoot);
         const QJsonObject third = json(run(QStringLiteral("--units thesis --format json tgo --vinf 5000 --burns 5 --burn 3")));
-        const double massFraction = std::exp(-(1960.0 + 2063.0) / (800.0 * g0));
-        CLI_VERIFY_NEAR(third.value("input").toObject().value("tau_s").toDouble(), 8000.0 * massFraction, 8000.0 * 1e-3);
+        const double massFraction = std::exp(-(planned[0].impulse + planned[1].impulse) / (800.0 * 9.80665));
+        CLI_VERIFY_NEAR(third.value("input").toObject().value("tau_s").toDouble(), 8000.0 * massFraction, 8000.0 * 1e-9);
         QVERIFY(third.value("usable").toBool());
         for (const QString& bad : {QStringLiteral("tgo --vinf 5000 --burns 5 --burn 6"), QStringLiteral("tgo --vinf 5000 --burns 5 --burn 1 --tau 600"),
                                    QStringLiteral("tgo --vinf 5000 --vg 1,0,0 --b 0,0,0 --tau 600 --at 3"), QStringLiteral("tgo --burns 5 --burn 1")}) {

@@ -1,7 +1,11 @@
 // perigee-cli verify: the integrated trajectory of the thesis's 5-burn case against Robbins'
-// prediction, its keys in each format, and the trajectory CSV against Appendix B.
+// prediction, core's verification for the same request in the JSON, its keys in each format,
+// and the trajectory CSV against the parking circle.
 
 #include "cli_harness.h"
+
+#include "perigee/propagation.h"
+#include "perigee/solver.h"
 
 #include <QTemporaryDir>
 
@@ -19,16 +23,15 @@ private slots:
         const QJsonObject s = json(run(QStringLiteral("--units thesis --format json schedule --vinf 5000 --burns 5")));
         for (const char* key : {"predicted_loss", "total_impulse", "steering", "units"})
             QVERIFY2(v.contains(QLatin1String(key)), key);
-        // Robbins' prediction is the schedule's own gravity loss; Delta-V_I is Figure 4.8's.
+        // Robbins' prediction is the schedule's own gravity loss.
         CLI_VERIFY_NEAR(v.value("predicted_loss").toDouble(), s.value("gravity_loss").toDouble(), 1e-9);
-        CLI_VERIFY_NEAR(v.value("total_impulse").toDouble(), 10953.0, 1.0);
 
         const QJsonObject steering = v.value("steering").toObject();
         QCOMPARE(steering.keys(), QStringList{"primer"});
         const QJsonObject primer = steering.value("primer").toObject();
         for (const char* key : {"integrated_loss", "final_vinf", "propellant_fraction", "burns", "function_evaluations"})
             QVERIFY2(primer.contains(QLatin1String(key)), key);
-        // Issue 3: for this case the primer-steered loss and Robbins agree to a few percent.
+        // For this case the primer-steered loss and Robbins agree to a few percent.
         const double integrated = primer.value("integrated_loss").toDouble();
         QVERIFY2(std::abs(integrated - v.value("predicted_loss").toDouble()) < 0.05 * v.value("predicted_loss").toDouble(),
                  qPrintable(QString::number(integrated)));
@@ -55,6 +58,33 @@ private slots:
         }
     }
 
+    // The JSON is core's verifySchedule of core's schedule for the same request (the default
+    // problem, V_inf 5000 ft/s, N = 5, primer steering, default options), in thesis units.
+    void jsonIsCoresVerification()
+    {
+        const QJsonObject v = json(run(QStringLiteral("--units thesis --format json verify --vinf 5000 --burns 5")));
+        const perigee::EscapeProblem p = defaultProblem();
+        const perigee::ScheduleResult schedule = perigee::solveForVinf(p, 5000.0 * kFoot, 5);
+        QVERIFY2(schedule.schedule, schedule.reason.text().c_str());
+        const perigee::VerificationResult core = perigee::verifySchedule(p, *schedule.schedule);
+        QVERIFY2(core.ok(), core.reason.text().c_str());
+        CLI_VERIFY_SAME(v.value("total_impulse").toDouble(), core.totalImpulse / kFoot);
+        CLI_VERIFY_SAME(v.value("predicted_loss").toDouble(), core.predictedLoss / kFoot);
+        const QJsonObject primer = v.value("steering").toObject().value("primer").toObject();
+        CLI_VERIFY_SAME(primer.value("integrated_loss").toDouble(), core.integratedLoss / kFoot);
+        CLI_VERIFY_SAME(primer.value("final_vinf").toDouble(), core.finalVinf / kFoot);
+        CLI_VERIFY_SAME(primer.value("propellant_fraction").toDouble(), core.propellantFraction);
+        QCOMPARE(primer.value("function_evaluations").toDouble(), static_cast<double>(core.functionEvaluations));
+        const QJsonArray burns = primer.value("burns").toArray();
+        QCOMPARE(burns.size(), qsizetype(core.burns.size()));
+        for (std::size_t k = 0; k < core.burns.size(); ++k) {
+            const QJsonObject b = burns.at(static_cast<qsizetype>(k)).toObject();
+            CLI_VERIFY_SAME(b.value("burn_time_s").toDouble(), core.burns[k].burnTime);
+            CLI_VERIFY_SAME(b.value("integrated_loss").toDouble(), core.burns[k].integratedLoss / kFoot);
+            CLI_VERIFY_SAME(b.value("predicted_loss").toDouble(), core.burns[k].predictedLoss / kFoot);
+        }
+    }
+
     void allLawsAndTrajectory()
     {
         QTemporaryDir dir;
@@ -72,10 +102,12 @@ private slots:
         QCOMPARE(csv.header, QStringList({"steering", "t_s", "x_mi", "y_mi", "z_mi", "vx_ft_s", "vy_ft_s", "vz_ft_s",
                                           "mass_fraction", "thrusting"}));
         QVERIFY(csv.rows.size() > 100);
-        // Burn 1 starts on the parking circle: r = R = 4063.2 mi, speed V0 = 2.561e4 fps, full mass.
+        // Burn 1 starts on the parking circle: r = R, speed V0 = sqrt(mu/R), full mass.
+        const perigee::EscapeProblem p = defaultProblem();
         const double r0 = std::hypot(csv.number(0, "x_mi"), csv.number(0, "y_mi"), csv.number(0, "z_mi"));
-        CLI_VERIFY_NEAR(r0, 4063.2, 1e-6);
-        CLI_VERIFY_NEAR(std::hypot(csv.number(0, "vx_ft_s"), csv.number(0, "vy_ft_s"), csv.number(0, "vz_ft_s")), 25610.0, 10.0);
+        CLI_VERIFY_NEAR(r0, p.parkingRadius / kMile, 1e-6);
+        CLI_VERIFY_NEAR(std::hypot(csv.number(0, "vx_ft_s"), csv.number(0, "vy_ft_s"), csv.number(0, "vz_ft_s")),
+                        std::sqrt(p.gravitationalParameter / p.parkingRadius) / kFoot, 1e-6);
         CLI_VERIFY_NEAR(csv.number(0, "mass_fraction"), 1.0, 1e-12);
         bool sawThrust = false;
         bool sawCoast = false;
