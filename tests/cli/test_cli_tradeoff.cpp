@@ -1,7 +1,10 @@
-// perigee-cli tradeoff: the curve-point rows in each format, Figure 4.8's (lambda, T_s) pairs on
-// the 5-burn curve, the short-burn flag against Appendix B's Tb_max, and the lower envelope.
+// perigee-cli tradeoff: the curve-point rows in each format, core's curves for the same request
+// in the JSON, the short-burn flag against (3.1-11)'s Tb_max, and the lower envelope.
 
 #include "cli_harness.h"
+
+#include "perigee/approximate.h"
+#include "perigee/tradeoff.h"
 
 #include <algorithm>
 
@@ -46,14 +49,17 @@ private:
     }
 
 private slots:
-    // Default burn range: Table 3.1's smallest N at 5000 fps (4) and the six after it.
+    // Default burn range: the approximate solution's smallest N at 5000 fps (section 3.1) and
+    // the six after it.
     void keysAndDefaultRange()
     {
         const QJsonObject t = tradeoff(QStringLiteral("--points 10"));
         const QJsonArray curves = t.value("curves").toArray();
         QCOMPARE(curves.size(), 7);
+        const std::optional<int> least = perigee::approximateLimits(defaultProblem(), 5000.0 * kFoot).minBurns;
+        QVERIFY(least.has_value());
         for (qsizetype i = 0; i < curves.size(); ++i)
-            QCOMPARE(curves.at(i).toObject().value("n").toInt(), 4 + static_cast<int>(i));
+            QCOMPARE(curves.at(i).toObject().value("n").toInt(), *least + static_cast<int>(i));
         const QJsonArray rows = t.value("points").toArray();
         QVERIFY(!rows.isEmpty());
         for (const auto& value : rows)
@@ -84,44 +90,48 @@ private slots:
         QVERIFY2(within.code == 0, qPrintable(within.err));
     }
 
-    // Figure 4.8: the 5-burn curve passes through (lambda, T_s) = (-5000 ft, 27.02 h),
-    // (0, 22.98 h) and (20000 ft, 18.79 h). Lambda folds near -6000 ft (issue 2), so -5000 ft
-    // is met twice; the figure's schedule is the one of least loss. Tolerance: the printed
-    // 0.01 h plus the 0.007 h the thesis truncates 22.987 h by.
-    void figure48OnCurve()
+    // The points are core's traceTradeoff for the same request (the default problem, V_inf
+    // 5000 ft/s, N = 4-6, 60 points a curve); tests/core checks the curves against Figure 4.8.
+    void jsonIsCoresTradeoff()
     {
-        const std::vector<Point> curve = points(tradeoff(QStringLiteral("--burns 5 --points 400")));
-        QVERIFY(curve.size() >= 300);
-        for (auto [lambda, hours] : {std::pair{-5000.0, 27.02}, std::pair{0.0, 22.98}, std::pair{20000.0, 18.79}}) {
-            double bestLoss = 1e300;
-            double bestTime = 0;
-            for (std::size_t i = 0; i + 1 < curve.size(); ++i) {
-                const Point& a = curve[i];
-                const Point& b = curve[i + 1];
-                if ((a.lambda - lambda) * (b.lambda - lambda) > 0 || a.lambda == b.lambda)
-                    continue;
-                const double u = (lambda - a.lambda) / (b.lambda - a.lambda);
-                const double loss = a.loss + u * (b.loss - a.loss);
-                if (loss < bestLoss) {
-                    bestLoss = loss;
-                    bestTime = a.transferTime + u * (b.transferTime - a.transferTime);
-                }
+        const QJsonObject t = tradeoff(QStringLiteral("--burns 4-6 --points 60"));
+        const perigee::TradeoffFamily core = perigee::traceTradeoff(defaultProblem(), 5000.0 * kFoot, 4, 6, 60);
+        const QJsonArray curves = t.value("curves").toArray();
+        QCOMPARE(curves.size(), qsizetype(core.curves.size()));
+        const QJsonArray rows = t.value("points").toArray();
+        qsizetype row = 0;
+        for (std::size_t c = 0; c < core.curves.size(); ++c) {
+            const perigee::TradeoffCurve& curve = core.curves[c];
+            QCOMPARE(curves.at(static_cast<qsizetype>(c)).toObject().value("n").toInt(), curve.burns);
+            QCOMPARE(curves.at(static_cast<qsizetype>(c)).toObject().value("points").toInt(), static_cast<int>(curve.points.size()));
+            for (const perigee::TradeoffPoint& expected : curve.points) {
+                QVERIFY(row < rows.size());
+                const QJsonObject p = rows.at(row++).toObject();
+                QCOMPARE(p.value("n").toInt(), curve.burns);
+                CLI_VERIFY_SAME(p.value("lambda").toDouble(), expected.lambda / kFoot);
+                CLI_VERIFY_SAME(p.value("dv1").toDouble(), expected.firstImpulse / kFoot);
+                CLI_VERIFY_SAME(p.value("transfer_time_h").toDouble(), expected.transferTime / 3600.0);
+                CLI_VERIFY_SAME(p.value("gravity_loss").toDouble(), expected.gravityLoss / kFoot);
+                CLI_VERIFY_SAME(p.value("longest_burn_time_s").toDouble(), expected.longestBurnTime);
+                QCOMPARE(p.value("short_burn_ok").toBool(), expected.shortBurnOk);
+                QCOMPARE(p.value("on_envelope").toBool(), expected.onEnvelope);
             }
-            QVERIFY2(bestLoss < 1e300, qPrintable(QStringLiteral("lambda %1 not on the curve").arg(lambda)));
-            CLI_VERIFY_NEAR(bestTime, hours, 0.02);
         }
+        QCOMPARE(row, rows.size());
     }
 
-    // (3.1-11): a point meets the short-burn limit iff its longest burn is under Tb_max = 837.6 s.
-    // Points are ordered by transfer time along each curve.
+    // (3.1-11): a point meets the short-burn limit iff its longest burn is under
+    // Tb_max = sqrt(R^3/mu). Points are ordered by transfer time along each curve.
     void shortBurnFlag()
     {
         const std::vector<Point> all = points(tradeoff(QStringLiteral("--burns 4-6 --points 60")));
         QVERIFY(!all.empty());
+        const perigee::EscapeProblem problem = defaultProblem();
+        const double tbMax = std::sqrt(std::pow(problem.parkingRadius, 3) / problem.gravitationalParameter);
         for (std::size_t i = 0; i < all.size(); ++i) {
             const Point& p = all[i];
-            if (std::abs(p.longest - 837.6) > 0.1)
-                QCOMPARE(p.shortBurn, p.longest < 837.6);
+            if (std::abs(p.longest - tbMax) > 1e-6 * tbMax)
+                QCOMPARE(p.shortBurn, p.longest < tbMax);
             if (i > 0 && all[i - 1].n == p.n)
                 QVERIFY(all[i - 1].transferTime <= p.transferTime);
         }

@@ -2,6 +2,8 @@
 // runRecursion/evaluateSchedule; traced through the fold of the lambda parametrisation; the
 // lower envelope cross-checked against bestForTransferTime, which solves each N separately.
 
+#include "thesis_csv.h"
+
 #include "perigee/constants.h"
 #include "perigee/tradeoff.h"
 
@@ -9,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 using namespace perigee;
 
@@ -24,6 +27,7 @@ private slots:
     void tracesThroughTheFold();
     void envelopeAgreesWithBest();
     void singleBurnHasNoCurve();
+    void figure48OnTheFiveBurnCurve();
 
 private:
     TradeoffFamily m_family;
@@ -61,7 +65,7 @@ void TestTradeoff::pointsAreSchedulesOfTheirCurve()
     }
 }
 
-// N = 5, V_inf = 5000 ft/s: the fold near lambda = -6000 ft (issue 2) lies on the curve. Along
+// N = 5, V_inf = 5000 ft/s: the fold near lambda = -6000 ft lies on the curve. Along
 // d_1, lambda falls past -6000 ft and rises again: a lambda-parametrised trace would stop there.
 void TestTradeoff::tracesThroughTheFold()
 {
@@ -110,6 +114,41 @@ void TestTradeoff::singleBurnHasNoCurve()
     QCOMPARE(f.curves.front().status, Status::NoSolution);
     QVERIFY(f.curves.front().points.empty());
     QVERIFY(!f.curves.front().reason.empty());
+}
+
+// Figure 4.8 (tests/data): the 5-burn curve passes through its (lambda, T_s) pairs. Lambda folds
+// near -6000 ft, so -5000 ft is met twice; the figure's schedule is the one of least loss. The
+// curve is interpolated linearly between 400 points; tolerance: the printed 0.01 h plus the
+// 0.007 h the thesis truncates 22.987 h by.
+void TestTradeoff::figure48OnTheFiveBurnCurve()
+{
+    const TradeoffFamily family = traceTradeoff(appendixBProblem(), 5000.0 * ft, 5, 5, 400);
+    QCOMPARE(family.curves.size(), std::size_t(1));
+    const std::vector<TradeoffPoint>& curve = family.curves.front().points;
+    std::map<double, double> printed; // lambda (ft) -> T_s (h)
+    for (const auto& row : thesis::readTable("figure-4.8.csv").rows)
+        printed[thesis::number(row.at(QStringLiteral("lambda")))] = thesis::number(row.at(QStringLiteral("T_s_h")));
+    QCOMPARE(printed.size(), std::size_t(3));
+    for (const auto& [lambdaFt, hours] : printed) {
+        const double lambda = lambdaFt * ft;
+        double bestLoss = 1e300;
+        double bestTime = 0.0;
+        for (std::size_t i = 0; i + 1 < curve.size(); ++i) {
+            const TradeoffPoint& a = curve[i];
+            const TradeoffPoint& b = curve[i + 1];
+            if ((a.lambda - lambda) * (b.lambda - lambda) > 0.0 || a.lambda == b.lambda)
+                continue;
+            const double u = (lambda - a.lambda) / (b.lambda - a.lambda);
+            const double loss = a.gravityLoss + u * (b.gravityLoss - a.gravityLoss);
+            if (loss < bestLoss) {
+                bestLoss = loss;
+                bestTime = (a.transferTime + u * (b.transferTime - a.transferTime)) / 3600.0;
+            }
+        }
+        QVERIFY2(bestLoss < 1e300, qPrintable(QStringLiteral("lambda %1 ft not on the curve").arg(lambdaFt)));
+        QVERIFY2(std::abs(bestTime - hours) < 0.02, qPrintable(QStringLiteral("lambda %1 ft: T_s %2 h, printed %3 h")
+                                                                   .arg(lambdaFt).arg(bestTime).arg(hours)));
+    }
 }
 
 QTEST_APPLESS_MAIN(TestTradeoff)
