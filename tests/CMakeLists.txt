@@ -1,6 +1,6 @@
 # One QtTest executable per unit. perigee_add_test(NAME SOURCES ... LIBS ...) registers it
 # with CTest, headless (QT_QPA_PLATFORM=offscreen), with PERIGEE_TEST_DATA pointing at
-# tests/data (the thesis tables, copied from shared/reference so the project stands alone).
+# tests/data (the thesis tables as printed, kept here so that the project stands alone).
 function(perigee_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})

@@ -38,7 +38,7 @@ inline perigee::EscapeProblem defaultProblem()
     const perigee::CentralBody* body = perigee::findBody("thesis-earth");
     if (!body)
         qFatal("no thesis-earth body");
-    return {body->gravitationalParameter, body->radius + body->defaultAltitude, 0.1, 800.0};
+    return {body->gravitationalParameter, body->radius + body->defaultAltitude, 0.1, 800.0, body->radius};
 }
 
 struct Run {

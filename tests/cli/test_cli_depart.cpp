@@ -34,7 +34,7 @@ private slots:
             QVERIFY2(o.contains(QLatin1String(key)), key);
         QCOMPARE(o.value("status").toString(), QStringLiteral("ok"));
         QCOMPARE(o.value("units").toObject().value("c3").toString(), QStringLiteral("km^2/s^2"));
-        // The earth preset's J2 is the issue's 1.08262668e-3 at 6378.137 km.
+        // The earth preset's J2 is JGM-3's 1.08262668e-3 at 6378.137 km.
         CLI_VERIFY_NEAR(o.value("j2").toObject().value("value").toDouble(), 1.08262668e-3, 1e-15);
         CLI_VERIFY_NEAR(o.value("j2").toObject().value("reference_radius").toDouble(), 6378.137, 1e-9);
         const QJsonArray solutions = o.value("solutions").toArray();
@@ -63,7 +63,7 @@ private slots:
     }
 
     // --schedule design: the design engine's burns flown and aimed; the JSON says so, and the
-    // printed answer hits the target as the singleton one does (to the 1e-6 deg of the issue).
+    // printed answer hits the target as the singleton one does (to 1e-6 deg).
     void designSchedule()
     {
         const Run r = run(kCase + QStringLiteral("--c3 14.0625 --schedule design"));

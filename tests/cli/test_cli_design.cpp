@@ -1,8 +1,12 @@
-// perigee-cli design: the finite-burn optimum per N. Numbers come from outside the design:
-// the issue's verify figure for the thesis case (100.34 ft/s, Singleton Appendix B, N = 5),
-// vis-viva for C3 and Delta-V_I, the rocket equation for the propellant, and the issue's own
-// refusal of N = 1 on the 407 km case (1956 s > Tb_max), which design must answer.
+// perigee-cli design: the finite-burn optimum per N. The JSON is core's designDeparture for the
+// thesis case (Singleton Appendix B, V_inf 5000 ft/s, N = 5; tests/design checks it); the rest
+// comes from outside the design: vis-viva for C3 and Delta-V_I, the rocket equation for the
+// propellant, and the 407 km case whose single burn verify refuses (1956 s > Tb_max), which
+// design must answer.
 #include "cli_harness.h"
+
+#include "perigee/design.h"
+#include "perigee/target.h"
 
 using namespace clitest;
 
@@ -31,7 +35,23 @@ private slots:
             QVERIFY2(d.contains(QLatin1String(key)), key);
         QCOMPARE(d["n"].toInt(), 5);
         QCOMPARE(d["status"].toString(), QStringLiteral("ok"));
-        QVERIFY(std::abs(d["verify_loss"].toDouble() - 100.34) < 0.01);
+        const perigee::DesignResult core =
+            perigee::designDeparture(defaultProblem(), perigee::Target::fromVinf(5000.0 * kFoot).c3(), 5, perigee::DesignOptions{});
+        QVERIFY2(core.ok() && core.verifyLoss && core.tangentLoss && core.robbinsLoss, core.reason.text().c_str());
+        CLI_VERIFY_SAME(d["gravity_loss"].toDouble(), core.gravityLoss / kFoot);
+        CLI_VERIFY_SAME(d["verify_loss"].toDouble(), *core.verifyLoss / kFoot);
+        CLI_VERIFY_SAME(d["tangent_loss"].toDouble(), *core.tangentLoss / kFoot);
+        CLI_VERIFY_SAME(d["robbins_loss"].toDouble(), *core.robbinsLoss / kFoot);
+        CLI_VERIFY_SAME(d["propellant_fraction"].toDouble(), core.propellantFraction);
+        CLI_VERIFY_SAME(d["total_time_h"].toDouble(), core.totalTime / 3600.0);
+        QCOMPARE(d["iterations"].toInt(), core.iterations);
+        for (std::size_t k = 0; k < core.burns.size() && k < std::size_t(d["burns"].toArray().size()); ++k) {
+            const QJsonObject b = d["burns"].toArray()[static_cast<qsizetype>(k)].toObject();
+            CLI_VERIFY_SAME(b["ignition_time_s"].toDouble(), core.burns[k].ignitionTime);
+            CLI_VERIFY_SAME(b["burn_time_s"].toDouble(), core.burns[k].burnTime);
+            CLI_VERIFY_SAME(b["delivered_dv"].toDouble(), core.burns[k].deliveredDv / kFoot);
+            CLI_VERIFY_SAME(b["gravity_loss"].toDouble(), core.burns[k].gravityLoss / kFoot);
+        }
         const double loss = d["gravity_loss"].toDouble();
         QVERIFY(loss < d["verify_loss"].toDouble() && loss > 0.99 * d["verify_loss"].toDouble());
         QVERIFY(loss < d["tangent_loss"].toDouble());
@@ -59,7 +79,7 @@ private slots:
 
     void longBurnsAgainstN()
     {
-        // The issue's case that verify refuses at N = 1: every N from 1 to 3 is designed, the
+        // The case whose single burn verify refuses: every N from 1 to 3 is designed, the
         // loss falls with N, and Singleton's baselines are null where his burns are too long.
         const Run r = run(QStringList{"--body", "earth", "--altitude", "407", "--fw", "0.139", "--isp", "900", "--format", "json",
                                       "design", "--vinf", "0", "--burns", "1-3"});
@@ -82,7 +102,7 @@ private slots:
 
     void boundTargetByC3()
     {
-        // Lunar transfer (issue 10's preset): C3 = -1.671 km^2/s^2 is bound, so V_inf is null
+        // Lunar transfer (the lunar-transfer preset): C3 = -1.671 km^2/s^2 is bound, so V_inf is null
         // and the last burn leaves an ellipse whose apogee follows from vis-viva:
         // a = -mu/C3, r_a = 2a - r_p.
         const Run r = run(QStringList{"--body", "earth", "--altitude", "407", "--fw", "0.11", "--isp", "900", "--format", "json",

@@ -71,11 +71,11 @@ private slots:
     }
 
     // (2.1-4) as written, d_k = |lambda-dot| dV_Ik Tb_k^2 f_k / 12, worked here for every burn of
-    // the time-open schedule from its impulses and Appendix B (README): mu = 1.4076e16 ft^3/s^2,
+    // the time-open schedule from its impulses and Appendix B: mu = 1.4076e16 ft^3/s^2,
     // R = 4063.2 mi, Isp = 800 s, F/W = 0.1, g0 the standard 9.80665 m/s^2 (32.174 ft/s^2 as the
     // thesis rounds it). Tb_k by (3.1-6), f_k by (2.1-3),
     // |lambda-dot| by (2.3-8). Table 4.2 prints for burn 1 the value with the next burn's impulse
-    // instead (the known inconsistency, shared/reference README): (2.1-4) gives about 5 % less.
+    // instead (the inconsistency test_table_4_2_error_quantities explains): (2.1-4) gives about 5 % less.
     void radialDisplacementFollowsEquation()
     {
         const double mu = 1.4076e16;
@@ -165,7 +165,7 @@ private slots:
     }
 
     // The GUI's schedule export calls perigee::io::scheduleJsonText / scheduleCsvText: the same
-    // bytes as the CLI prints for the same problem (issue 4, "identical to the CLI's output").
+    // bytes as the CLI prints for the same problem (byte for byte).
     void exportIdentity()
     {
         const perigee::EscapeProblem problem = defaultProblem();

@@ -1,4 +1,4 @@
-// perigee-cli target options (issue 10): exactly one of --vinf, --c3, --apogee-altitude on every
+// perigee-cli target options: exactly one of --vinf, --c3, --apogee-altitude on every
 // command that takes a target; C3 in km^2/s^2 (si) or ft^2/s^2 (thesis); bound targets carry
 // their final ellipse. Expected numbers from vis-viva and Kepler's third law, derived here.
 

@@ -1,6 +1,6 @@
 // Singleton Appendix B and section 3.1: the worked case's constants and the derived limits,
 // against appendix-b.csv. Tolerance: one unit of the last printed digit (the thesis rounds or
-// truncates; the README of shared/reference checks this reading).
+// truncates).
 
 #include "thesis_csv.h"
 

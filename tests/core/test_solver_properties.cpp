@@ -19,8 +19,8 @@ using namespace perigee;
 namespace {
 const double ft = constants::foot;
 
-// Singleton (3.2-19)/(3.2-20), written out from the reference README independently of the
-// model: d_{k+1}^2 = (1/3)(r^2 + 2r) d_k^2 + (lambda/3)(F/m_k)^2 dT/dx, r = exp(d_k/c).
+// Singleton (3.2-19)/(3.2-20), written out here independently of the model:
+// d_{k+1}^2 = (1/3)(r^2 + 2r) d_k^2 + (lambda/3)(F/m_k)^2 dT/dx, r = exp(d_k/c).
 double nextImpulseSquared(const EscapeProblem& p, double lambda, double d, double x)
 {
     const double c = p.specificImpulse * constants::standardGravity;

@@ -1,7 +1,7 @@
 // Singleton Table 4.1: worst-case error quantities of the time-open schedules (lambda = 0),
 // V_inf = 5000 ft/s for N = 4..9 and 10000 ft/s for N = 4..8: the first (longest) burn's time
 // within one unit of the printed second, and the escape burn's correction factor f_N within
-// +-1 in the fifth decimal (the agreement the reference README finds for every printed f).
+// +-1 in the fifth decimal (the agreement every printed f of the thesis shows).
 
 #include "thesis_csv.h"
 

@@ -1,6 +1,6 @@
 // Singleton Table 4.2: error quantities along the three 5-burn schedules of Figure 4.8.
 // Burn times within one unit of the printed second, f_k within +-1 in the fifth decimal
-// (the reference README's finding). The radial-displacement column is the known
+// (the agreement every printed f of the thesis shows). The radial-displacement column is the known
 // inconsistency: it matches |lamdot| dV_I,(k+1) Tb_k^2 f_k / 12 with the NEXT burn's impulse
 // (the recursion's next impulse, recursionRadicand, for the last burn), within one unit of
 // the last printed digit, while (2.1-4) as implemented gives about 5 % less.

@@ -1,4 +1,4 @@
-// Bound and escape targets in C3 (issue 10). Every expected number is derived here, apart from
+// Bound and escape targets in C3. Every expected number is derived here, apart from
 // core: vis-viva for Delta-V_I and the final ellipse, a test-side time-open recursion (3.2-19)
 // solved by bisection, Robbins' loss (3.1-2/3.1-3) with V_inf^2 read as C3, Kepler's third law.
 
@@ -23,7 +23,7 @@ constexpr double kG0 = 9.80665;              // standard gravity, m/s^2 (CGPM 19
 constexpr double kEarthMu = 3.986004418e14;  // m^3/s^2 (IERS 2010 / WGS 84 GM)
 constexpr double kEarthRadius = 6378137.0;   // m (WGS 84 equatorial radius)
 
-// The issue's lunar-transfer case: 407 km circular, F/W 0.11, Isp 900 s.
+// The lunar-transfer case: 407 km circular, F/W 0.11, Isp 900 s.
 EscapeProblem lunarProblem()
 {
     EscapeProblem p;
@@ -109,7 +109,7 @@ private slots:
     void outOfRangeTargetsAreRefused();
 };
 
-// Issue 10's own check: N = 1, C3 = -1.671 km^2/s^2 from 407 km above R = 6378.137 km,
+// N = 1, C3 = -1.671 km^2/s^2 from 407 km above R = 6378.137 km,
 // mu = 3.986004418e14: Delta-V_I = sqrt(2 mu/R + C3) - sqrt(mu/R) = 3097.43 m/s.
 void TestTargetEnergy::lunarSingleBurnImpulseIsVisViva()
 {
@@ -136,7 +136,7 @@ void TestTargetEnergy::finalOrbitFollowsVisVivaAndKepler()
     QVERIFY(std::abs(orbit->semiMajorAxis - a) < 1e-6 * a);
     QVERIFY(std::abs(orbit->apogeeRadius - (2.0 * a - p.parkingRadius)) < 1e-6 * a);
     QVERIFY(std::abs(orbit->period - 2.0 * kPi * std::sqrt(a * a * a / kEarthMu)) < 1e-6 * orbit->period);
-    // The issue: "an apogee of about 470 000 km, past the Moon" (mean distance 384 400 km).
+    // An apogee of about 470 000 km, past the Moon (mean distance 384 400 km).
     QVERIFY(orbit->apogeeRadius > 4.6e8 && orbit->apogeeRadius < 4.8e8);
     // From the apogee radius: C3 = -2 mu / (R + r_a).
     const double ra = 4.0e8;

@@ -1,4 +1,4 @@
-# Aimed departures (issue 13): the point-mass + J2 field against secular theory and
+# Aimed departures: the point-mass + J2 field against secular theory and
 # conservation, the 3-D flight against the planar verifySchedule with J2 off, the aim's round
 # trip and bad input. Each derivation is stated in its test.
 find_package(Boost REQUIRED)

@@ -10,7 +10,7 @@ namespace departure_cases {
 
 inline constexpr double degree = perigee::constants::pi / 180.0;
 inline constexpr double earthMu = 3.986004418e14;     // IERS 2010, as the earth preset
-inline constexpr double earthJ2 = 1.08262668e-3;      // the value
+inline constexpr double earthJ2 = 1.08262668e-3;      // as the earth preset (JGM-3 / EGM96)
 inline constexpr double earthJ2Radius = 6378.137e3;   // m
 
 inline perigee::EscapeProblem earth407(double fw = 0.2, double isp = 450.0)

@@ -1,4 +1,4 @@
-// The departure panel (issue 13 item 6) headless: it aims on its worker thread once it has a
+// The departure panel headless: it aims on its worker thread once it has a
 // vehicle, shows both branches and the target on the sky map, puts the RAAN and ignition
 // point in its status line, follows a slider change with a new aim, and reports an
 // unreachable DLA with the least inclination, and flies the design engine's burns when its

@@ -25,7 +25,7 @@ inline double propertyScale()
 
 inline EscapeProblem earth407(double thrustToWeight)
 {
-    // Earth (EGM2008/WGS 84 mu and equatorial radius), 407 km circular, Isp 900 s: the case.
+    // Earth (EGM2008/WGS 84 mu and equatorial radius), 407 km circular, Isp 900 s.
     return {3.986004418e14, 6378137.0 + 407000.0, thrustToWeight, 900.0, 6378137.0};
 }
 

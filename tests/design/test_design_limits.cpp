@@ -75,13 +75,16 @@ private slots:
 
     void boundTarget()
     {
-        // Lunar transfer (issue 10): C3 = -1.671 km^2/s^2 from 407 km, F/W 0.11, Isp 900 s.
+        // Lunar transfer: C3 = -1.671 km^2/s^2 from 407 km, F/W 0.11, Isp 900 s.
         const EscapeProblem p = earth407(0.11);
         const double c3 = -1.671e6;
         DesignOptions o;
         const DesignResult r = designDeparture(p, c3, 4, o);
         QCOMPARE(r.status, Status::Ok);
-        QVERIFY(std::abs(r.totalImpulse - 3097.43) < 0.01); // issue 10's hand-derived figure
+        // Delta-V_I = sqrt(2 mu/R + C3) - sqrt(mu/R) (vis-viva at the parking radius R): 3097.43 m/s.
+        const double mu = p.gravitationalParameter;
+        const double r0 = p.parkingRadius;
+        QVERIFY(std::abs(r.totalImpulse - (std::sqrt(2.0 * mu / r0 + c3) - std::sqrt(mu / r0))) < 1e-9);
         // Singleton's schedule holds here (every burn short): the design is at most its
         // primer-law integration and, as in the thesis case, within 1 % of it.
         QVERIFY(r.robbinsLoss && r.verifyLoss);

@@ -181,7 +181,7 @@ private slots:
             QCOMPARE(r.status, Status::Ok);
             QVERIFY2(std::abs(r.gravityLoss - base) < 5e-4 * base, qPrintable(QString::number(r.gravityLoss / ft, 'f', 6)));
         }
-        // One long burn (the first case, which verify refuses: 1956 s > Tb_max): the
+        // One long burn (the 407 km case at F/W 0.139, which verify refuses: 1956 s > Tb_max): the
         // pitch order matters most there.
         const EscapeProblem earth = earth407(0.139);
         DesignOptions o;

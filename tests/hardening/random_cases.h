@@ -1,6 +1,6 @@
 #pragma once
 
-// Random escape problems across the parameter space, from a fixed seed
+// Random escape problems across the parameter space of the design tests, from a fixed seed
 // (std::mt19937_64), so every run draws the same cases and a failure names its case index.
 //   mu             log-uniform, Moon 4.9028e12 .. Jupiter 1.26687e17 m^3/s^2 (JPL DE440 GM values)
 //   parking radius log-uniform, 1.8e6 m (Moon, 100 km up) .. 7.5e7 m (Jupiter, ~3500 km up)

@@ -150,7 +150,7 @@ void TestWorkbenchAbuse::slidersDraggedAtRandom()
     QCOMPARE(window->model()->results().settings, last);
     QCOMPARE(window->model()->results().generation, window->model()->generation());
     auto reference = makeWindow();
-    // Infeasible final settings keep the last valid plots on screen, dimmed (issue 4), so the
+    // Infeasible final settings keep the last valid plots on screen, dimmed, so the
     // picture depends on which settings were last valid: drive the reference through those
     // first, then straight on to the final ones, as the storm did (the background work of the
     // superseded settings is cancelled in both windows).
@@ -197,7 +197,7 @@ void TestWorkbenchAbuse::slidersDraggedAtRandom()
     }
 }
 
-// Infeasible settings dim the plots on the last valid settings (issue 4). The verification
+// Infeasible settings dim the plots on the last valid settings. The verification
 // chart must then show the last valid settings' integration when it finished, and nothing when
 // it did not: never the integration of an older setting that happened to finish earlier.
 // Appendix B with N = 1 is infeasible: one burn of the whole Delta-V_I lasts far over Tb_max.

@@ -284,7 +284,7 @@ void TestTrueOptimum::perturbationsNeverLowerTheCost()
 }
 
 // Appendix B, N = 5, V_inf = 5000 fps. Figure 4.8 prints the recursion's impulses (truncated to
-// the fps, README: within one unit). The exact optimum is those plus the predicted shift,
+// the fps: within one unit). The exact optimum is those plus the predicted shift,
 // within the figure's last digit and the prediction's own O(u) error.
 void TestTrueOptimum::appendixBFigure48()
 {

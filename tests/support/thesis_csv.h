@@ -92,7 +92,7 @@ inline double lastDigitUnit(const QString& printed)
 
 } // namespace thesis
 
-// The thesis prints its numbers rounded or truncated (reference README): the value the
+// The thesis prints its numbers rounded or sometimes truncated (22.987 h as 22.98): the value the
 // equations give lies within one unit of the last printed digit of the printed value.
 #define PERIGEE_COMPARE_PRINTED(computed, printedText)                                                            \
     do {                                                                                                          \

@@ -15,7 +15,7 @@ using Eigen::Vector3d;
 Q_DECLARE_METATYPE(perigee::CoppsInput)
 
 namespace {
-// Eq. (24) exactly as printed, with the roots of (9) from README: for generic data only.
+// Eq. (24) exactly as printed, with the roots of (9) (Copps eqs. 2, 3, 9): for generic data only.
 double printedEquation24(const CoppsInput& in)
 {
     const Vector3d& vg = in.velocityToBeGained;

@@ -81,7 +81,7 @@ private slots:
               r.integratedLoss / constants::foot, expected.loss / constants::foot,
               100.0 * (r.integratedLoss / expected.loss - 1.0));
         QVERIFY(std::abs(r.predictedLoss / expected.loss - 1.0) < 1e-12);
-        // "A few per cent" (issue 3): Robbins' error is second order in omega_s Tb, here ~0.7.
+        // A few per cent: Robbins' error is second order in omega_s Tb, here ~0.7.
         QVERIFY(std::abs(r.integratedLoss / expected.loss - 1.0) < 0.03);
         // The target was met and the per-burn losses add up to the total.
         QVERIFY(std::abs(r.finalVinf - schedule.vinf) < 1e-6);

@@ -1,4 +1,4 @@
-// Issue 3's accuracy requirement: halving the integration tolerance changes the integrated
+// The accuracy asked of verifySchedule: halving the integration tolerance changes the integrated
 // loss by less than 0.01 ft/s, for every steering law, at the default tolerance and around it.
 #include "perigee/propagation.h"
 #include "thesisschedule.h"
