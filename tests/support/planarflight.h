@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <numbers>
 #include <stdexcept>
 #include <vector>
 
@@ -68,8 +69,8 @@ inline double timeToPerigee(double mu, const State& s)
     const double eCosE = 1.0 - r / a;
     double meanAnomaly = std::atan2(eSinE, eCosE) - eSinE;
     if (meanAnomaly < 0.0)
-        meanAnomaly += 2.0 * M_PI;
-    return (2.0 * M_PI - meanAnomaly) / std::sqrt(mu / (a * a * a));
+        meanAnomaly += 2.0 * std::numbers::pi;
+    return (2.0 * std::numbers::pi - meanAnomaly) / std::sqrt(mu / (a * a * a));
 }
 
 class PlanarFlyer {
@@ -183,7 +184,8 @@ private:
         m_frame = {{std::cos(angle), std::sin(angle)}, {-std::sin(angle), std::cos(angle)}};
         State end{};
         double start = 0.0;
-        for (int iteration = 0; iteration < 50; ++iteration) {
+        bool settled = false;
+        for (int iteration = 0; iteration < 50 && !settled; ++iteration) {
             const double offset = centroidOffset(duration, startAcceleration, m_spec.exhaustVelocity);
             start = k == 0 ? 0.0 : perigee - offset;
             m_centroid = start + offset;
@@ -202,11 +204,11 @@ private:
                 x = integrate(x, m_centroid, start + duration, half, true);
             }
             end = x;
-            const bool settled = std::abs(turn) < 1e-13 && std::abs(newDuration - duration) < 1e-9;
+            settled = std::abs(turn) < 1e-13 && std::abs(newDuration - duration) < 1e-9;
             duration = newDuration;
-            if (settled)
-                break;
         }
+        if (!settled)
+            throw std::runtime_error("a burn's placement did not settle");
         m_state = end;
         m_mass -= m_spec.initialAcceleration / m_spec.exhaustVelocity * duration;
         m_time = start + duration;
@@ -231,7 +233,7 @@ private:
         const double angle = std::atan2(atCentroid[1], atCentroid[0]);
         const double before = std::atan2(m_frame.radial[1], m_frame.radial[0]);
         m_frame = {{std::cos(angle), std::sin(angle)}, {-std::sin(angle), std::cos(angle)}};
-        return std::remainder(angle - before, 2.0 * M_PI);
+        return std::remainder(angle - before, 2.0 * std::numbers::pi);
     }
 
     PlanarFlightSpec m_spec;
