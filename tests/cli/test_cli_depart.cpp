@@ -63,7 +63,7 @@ private slots:
     }
 
     // --schedule design: the design engine's burns flown and aimed; the JSON says so, and the
-    // printed answer hits the target as the singleton one does (to 1e-6 deg, as in docs/departure.md).
+    // printed answer hits the target as the singleton one does (to 1e-6 deg).
     void designSchedule()
     {
         const Run r = run(kCase + QStringLiteral("--c3 14.0625 --schedule design"));
