@@ -1,6 +1,6 @@
 #pragma once
 
-// Test-side reference solutions, independent of core/src/optimum.cpp: one-dimensional shooting
+// Test-side reference solutions, independent of core/singleton/src/optimum.cpp: one-dimensional shooting
 // on the first impulse, with bisection, for
 //  - the recursion (3.2-19) itself (model.h's runRecursion), to get the recursion's schedule
 //    without depending on solver.cpp;

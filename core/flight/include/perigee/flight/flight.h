@@ -1,6 +1,6 @@
 #pragma once
 // Internal to perigee::core: the building blocks of an integrated flight, shared by
-// verifySchedule (propagation.cpp, point mass) and the departure flights (departure.cpp, J2):
+// verifySchedule (singleton/src/verify.cpp, point mass) and the departure flights (departure.cpp, J2):
 // integrate a burn to its cut-off, recording its centroid and samples on the way
 // (integrateBurn); place a burn so that its thrust centroid sits at the perigee (placeBurn,
 // measuring the frame at the centroid); and the impulsive cost-to-go that measures a burn.
