@@ -36,6 +36,7 @@ endif()
 add_subdirectory(core)
 add_subdirectory(io)
 if(PERIGEE_BUILD_GUI)
+  add_subdirectory(model) # the workbench's application layer: Qt Core and Concurrent, no widgets
   add_subdirectory(widgets)
 endif()
 add_subdirectory(app)

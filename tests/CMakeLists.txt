@@ -11,8 +11,8 @@ function(perigee_add_test name)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endfunction()
 
-# Every area listed: a renamed or missing one fails the configure step. The widget areas
-# need the GUI library.
+# Every area listed: a renamed or missing one fails the configure step. The workbench areas
+# (its model, widgets and plots) are built with the GUI only.
 add_subdirectory(core)
 add_subdirectory(optimum)
 add_subdirectory(truth)
@@ -21,6 +21,7 @@ add_subdirectory(departure)
 add_subdirectory(cli)
 add_subdirectory(hardening)
 if(PERIGEE_BUILD_GUI)
+  add_subdirectory(model)
   add_subdirectory(gui)
   add_subdirectory(plots)
 endif()

@@ -1,6 +1,6 @@
 # perigee::widgets: the workbench's Qt widgets on QCustomPlot (plots in src/plots, the main
-# window, parameter panel and model in src). Sources are globbed per folder so the plot and
-# shell work can add files independently.
+# window and parameter panel in src); they lay out and draw what perigee::model computes.
+# Sources are globbed per folder so the plot and shell work can add files independently.
 file(GLOB widget_sources CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/*.h
   ${CMAKE_CURRENT_SOURCE_DIR}/src/plots/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/include/perigee/widgets/*.h)
@@ -11,5 +11,5 @@ target_include_directories(perigee_widgets PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(perigee_widgets
-  PUBLIC perigee::core perigee::io Qt6::Widgets Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6
-  PRIVATE Qt6::Svg Qt6::Concurrent perigee::warnings perigee::sanitizers)
+  PUBLIC perigee::model Qt6::Widgets Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6
+  PRIVATE Qt6::Svg perigee::warnings perigee::sanitizers)

@@ -2,7 +2,7 @@
 // the schedule, orbit and tradeoff plots have all finished their replot. Includes the
 // synchronous model work (schedule, N ranges, coarse tradeoff family). Target: < 16 ms.
 #include "perigee/io/session.h"
-#include "perigee/widgets/designsweep.h"
+#include "perigee/model/designsweep.h"
 #include "perigee/widgets/mainwindow.h"
 #include "perigee/widgets/orbitview.h"
 #include "perigee/widgets/parameterpanel.h"
@@ -16,6 +16,7 @@
 #include <QSlider>
 #include <QTest>
 
+using namespace perigee::model;
 using namespace perigee::widgets;
 
 class BenchWorkbench : public QObject {

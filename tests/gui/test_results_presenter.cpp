@@ -8,6 +8,7 @@
 #include <QtTest>
 
 using namespace perigee;
+using namespace perigee::model;
 using namespace perigee::widgets;
 
 namespace perigee::widgets {

@@ -13,6 +13,7 @@
 #include <cmath>
 
 using namespace perigee;
+using namespace perigee::model;
 using namespace perigee::widgets;
 using guitest::kFoot;
 

@@ -25,6 +25,7 @@
 #include <set>
 
 using namespace perigee;
+using namespace perigee::model;
 using namespace perigee::widgets;
 
 namespace {

@@ -35,6 +35,7 @@
 #include <cmath>
 
 using namespace perigee;
+using namespace perigee::model;
 using namespace perigee::widgets;
 using guitest::kFoot;
 

@@ -35,6 +35,7 @@
 #include <random>
 
 using namespace perigee;
+using namespace perigee::model;
 using namespace perigee::widgets;
 
 namespace {

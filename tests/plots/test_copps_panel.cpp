@@ -1,7 +1,8 @@
 // CoppsPanel: vehicle defaults follow from Appendix B (a_T = 0.1 g0 and tau = Isp g0 / a_T =
 // 8000 s at the first ignition; later burns from the lighter vehicle m/m0 = exp(-x/c)); the
 // readouts show the core's estimate and integrated burn; invalid input names the parameter;
-// the meter plays back, pauses and scrubs.
+// the meter plays back, pauses and scrubs. The burn and the meter are integrated off the GUI
+// thread; an input core refuses is reported at once.
 
 #include "plot_fixtures.h"
 
@@ -43,6 +44,8 @@ private slots:
         const EscapeProblem problem = fixtures::appendixB();
         const Schedule s = fixtures::figure48Schedule(0.0);
         panel.setSchedule(problem, s, 2, UnitSystem::Thesis);
+        QVERIFY(panel.isBusy()); // the burn and the meter integrate off the GUI thread
+        QVERIFY(panel.waitForResults());
         QVERIFY(panel.fromVehicle());
         QCOMPARE(panel.burnNumber(), 2);
         QVERIFY(panel.inputValid());
@@ -93,6 +96,7 @@ private slots:
         in.massTimeConstant = 1000.0;
         in.thrustAcceleration = 0.0; // a_T must be > 0
         panel.setInput(in, UnitSystem::SI);
+        QVERIFY(!panel.isBusy()); // refused at once, nothing to integrate
         QVERIFY(!panel.inputValid());
         QVERIFY2(panel.usableText().contains(QStringLiteral("Invalid input")), qPrintable(panel.usableText()));
         QVERIFY(panel.meter().empty());
@@ -104,6 +108,7 @@ private slots:
     {
         CoppsPanel panel;
         panel.setSchedule(fixtures::appendixB(), fixtures::figure48Schedule(0.0), 1, UnitSystem::SI);
+        QVERIFY(panel.waitForResults());
         panel.show();
         QVERIFY(QTest::qWaitForWindowExposed(&panel));
         QCOMPARE(panel.playbackIndex(), 0);

@@ -11,7 +11,7 @@
 #include "perigee/limits.h"
 #include "perigee/solver.h"
 #include "perigee/widgets/designchart.h"
-#include "perigee/widgets/designsweep.h"
+#include "perigee/model/designsweep.h"
 #include "perigee/widgets/mainwindow.h"
 #include "perigee/widgets/orbitview.h"
 #include "perigee/widgets/plotstyle.h"
@@ -27,6 +27,7 @@
 #include <memory>
 
 using namespace perigee;
+using namespace perigee::model;
 using namespace perigee::widgets;
 
 namespace {

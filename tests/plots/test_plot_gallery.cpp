@@ -116,6 +116,7 @@ private slots:
 
         CoppsPanel copps;
         copps.setSchedule(problem, open, 1, u);
+        QVERIFY(copps.waitForResults());
         copps.setPlaybackIndex(60);
         save(&copps, QStringLiteral("copps") + suffix, {1100, 480});
         copps.setStale(true);

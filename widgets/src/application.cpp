@@ -1,5 +1,6 @@
 #include "perigee/widgets/application.h"
 
+#include "perigee/widgets/coppspanel.h"
 #include "perigee/widgets/designchart.h"
 #include "perigee/widgets/mainwindow.h"
 
@@ -36,6 +37,7 @@ QString renderScreenshot(MainWindow& window, const QString& path, const QSize& s
     QApplication::processEvents();
     window.model()->waitForBackground();
     window.designChart()->waitForSweep();
+    window.coppsPanel()->waitForResults();
     for (int i = 0; i < 5; ++i)
         QApplication::processEvents();
     const QImage image = window.grab().toImage();

@@ -20,7 +20,7 @@
 #include "perigee/widgets/figureexportdialog.h"
 #include "perigee/widgets/resultspresenter.h"
 #include "perigee/limits.h"
-#include "reasontext.h"
+#include "perigee/model/reasontext.h"
 
 #include <qcustomplot.h>
 
@@ -108,24 +108,24 @@ QSplitter* splitter(Qt::Orientation orientation, const char* name, QWidget* firs
 MainWindow::MainWindow(QWidget* parent) : MainWindow(Options{}, parent) {}
 
 MainWindow::MainWindow(const Options& options, QWidget* parent)
-    : QMainWindow(parent), m_options(options), m_model(new WorkbenchModel(this)), m_undo(new QUndoStack(this))
+    : QMainWindow(parent), m_options(options), m_model(new model::WorkbenchModel(this)), m_undo(new QUndoStack(this))
 {
     setObjectName(QStringLiteral("perigeeMainWindow"));
     if (QFile::exists(QStringLiteral(":/perigee/perigee.svg")))
         setWindowIcon(QIcon(QStringLiteral(":/perigee/perigee.svg")));
     buildUi();
     buildActions();
-    connect(m_model, &WorkbenchModel::settingsChanged, this, &MainWindow::onSettingsChanged);
-    connect(m_model, &WorkbenchModel::resultsChanged, this, &MainWindow::onResultsChanged);
-    connect(m_model, &WorkbenchModel::backgroundResultsChanged, this, &MainWindow::onBackgroundResults);
-    connect(m_model, &WorkbenchModel::busyChanged, this, &MainWindow::onBusy);
-    connect(m_model, &WorkbenchModel::backgroundProgress, this, [this](int done, int total, const QString& what) {
+    connect(m_model, &model::WorkbenchModel::settingsChanged, this, &MainWindow::onSettingsChanged);
+    connect(m_model, &model::WorkbenchModel::resultsChanged, this, &MainWindow::onResultsChanged);
+    connect(m_model, &model::WorkbenchModel::backgroundResultsChanged, this, &MainWindow::onBackgroundResults);
+    connect(m_model, &model::WorkbenchModel::busyChanged, this, &MainWindow::onBusy);
+    connect(m_model, &model::WorkbenchModel::backgroundProgress, this, [this](int done, int total, const QString& what) {
         m_progress->setRange(0, total);
         m_progress->setValue(done);
         m_progress->setFormat(what.isEmpty() ? QStringLiteral("%v/%m") : what + QStringLiteral(" (%v/%m)"));
     });
     connect(m_undo, &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
-    connect(m_panel, &ParameterPanel::edited, this, [this](const WorkbenchSettings& next, int field) {
+    connect(m_panel, &ParameterPanel::edited, this, [this](const io::WorkbenchSettings& next, int field) {
         applySettings(next, field, tr("Change parameter"));
     });
     for (QLineEdit* line : m_panel->findChildren<QLineEdit*>())
@@ -193,11 +193,11 @@ void MainWindow::buildUi()
     auto* departurePanel = new DeparturePanel;
     m_tabs->addTab(departurePanel, tr("&Departure"));
     auto feedDeparture = [this, departurePanel] {
-        const WorkbenchResults& r = m_model->results();
+        const model::WorkbenchResults& r = m_model->results();
         if (r.inputsValid)
             departurePanel->setVehicle(r.problem, r.settings.bodyKey, r.settings.units);
     };
-    connect(m_model, &WorkbenchModel::resultsChanged, departurePanel, feedDeparture);
+    connect(m_model, &model::WorkbenchModel::resultsChanged, departurePanel, feedDeparture);
     feedDeparture();
     m_table = new ScheduleTable;
     m_table->setObjectName(QStringLiteral("scheduleTable"));
@@ -317,7 +317,7 @@ void MainWindow::buildActions()
     for (QDockWidget* dock : findChildren<QDockWidget*>())
         view->addAction(dock->toggleViewAction());
     QAction* units = view->addAction(tr("Toggle &units SI / thesis"), this, [this] {
-        WorkbenchSettings next = m_model->settings();
+        io::WorkbenchSettings next = m_model->settings();
         next.units = next.units == UnitSystem::SI ? UnitSystem::Thesis : UnitSystem::SI;
         applySettings(next, ParameterPanel::UnitsField, tr("Change units"));
     });
@@ -377,7 +377,7 @@ QList<QPair<QString, QCustomPlot*>> MainWindow::figures() const
     return list;
 }
 
-void MainWindow::applySettings(const WorkbenchSettings& settings, int field, const QString& text)
+void MainWindow::applySettings(const io::WorkbenchSettings& settings, int field, const QString& text)
 {
     if (settings == m_model->settings())
         return;
@@ -397,7 +397,7 @@ void MainWindow::onSettingsChanged()
 
 void MainWindow::onResultsChanged()
 {
-    const WorkbenchResults& r = m_model->results();
+    const model::WorkbenchResults& r = m_model->results();
     const QString problem = m_model->problemText();
     m_problem->setText(problem);
     m_problem->setVisible(!problem.isEmpty());
@@ -411,7 +411,7 @@ void MainWindow::onResultsChanged()
     if (better)
         m_bestButton->setText(tr("Use N = %1").arg(*better));
     m_bestButton->setVisible(better.has_value());
-    const bool timed = r.settings.mode == ScheduleMode::FixedTransferTime;
+    const bool timed = r.settings.mode == io::ScheduleMode::FixedTransferTime;
     m_tradeoffChart->setRequiredTransferTime(timed ? std::optional<double>(r.settings.transferTime) : std::nullopt);
     // Only on a change: setting a style sheet re-polishes the label and repaints around it.
     const QString headlineStyle = r.scheduleOk ? QString() : QStringLiteral("color: #8a1c12;");
@@ -428,11 +428,11 @@ void MainWindow::onBackgroundResults()
 
 void MainWindow::showPlan(const ViewPlan& plan)
 {
-    const WorkbenchResults& r = m_model->results();
-    const std::optional<WorkbenchResults>& lastValid = m_model->lastValid();
+    const model::WorkbenchResults& r = m_model->results();
+    const std::optional<model::WorkbenchResults>& lastValid = m_model->lastValid();
     const UnitSystem units = r.settings.units;
     // The results a view draws; null when it keeps what it shows or is emptied.
-    auto from = [&](Source source) -> const WorkbenchResults* {
+    auto from = [&](Source source) -> const model::WorkbenchResults* {
         if (source == Source::Current)
             return &r;
         if (source == Source::LastValid && lastValid)
@@ -444,7 +444,7 @@ void MainWindow::showPlan(const ViewPlan& plan)
             view->setStale(*stale);
     };
 
-    if (const WorkbenchResults* s = from(plan.schedule)) {
+    if (const model::WorkbenchResults* s = from(plan.schedule)) {
         m_scheduleChart->setSchedule(s->problem, *s->schedule.schedule, units);
         // The integrated arcs belong to the old inputs: drop them (they return from the worker).
         if (!m_orbitView->burnArcCurves().isEmpty())
@@ -459,11 +459,11 @@ void MainWindow::showPlan(const ViewPlan& plan)
     dim(m_scheduleChart, plan.scheduleStale);
     dim(m_orbitView, plan.scheduleStale);
 
-    if (const WorkbenchResults* f = from(plan.tradeoffFamily))
+    if (const model::WorkbenchResults* f = from(plan.tradeoffFamily))
         m_tradeoffChart->setFamily(f->tradeoff, units);
     else if (plan.tradeoffFamily == Source::Nothing)
         m_tradeoffChart->clear();
-    if (const WorkbenchResults* p = from(plan.tradeoffPoint))
+    if (const model::WorkbenchResults* p = from(plan.tradeoffPoint))
         m_tradeoffChart->setCurrentPoint(p->settings.burns, p->schedule.schedule->transferTime, p->schedule.schedule->gravityLoss);
     else if (plan.tradeoffPoint == Source::Nothing)
         m_tradeoffChart->clearCurrentPoint();
@@ -473,13 +473,13 @@ void MainWindow::showPlan(const ViewPlan& plan)
         m_familiesChart->setData(*plan.families, units);
     dim(m_familiesChart, plan.familiesStale);
 
-    if (const WorkbenchResults* v = from(plan.verification))
+    if (const model::WorkbenchResults* v = from(plan.verification))
         m_verificationChart->setResults(v->problem, *v->schedule.schedule, v->verification, units);
     else if (plan.verification == Source::Nothing)
         m_verificationChart->clear(tr("No verification: the current inputs have no valid schedule to integrate."));
     dim(m_verificationChart, plan.verificationStale);
 
-    if (const WorkbenchResults* c = from(plan.copps))
+    if (const model::WorkbenchResults* c = from(plan.copps))
         m_coppsPanel->setSchedule(c->problem, *c->schedule.schedule, c->settings.coppsBurn, units);
     else if (plan.copps == Source::Nothing)
         m_coppsPanel->clearVehicle();
@@ -496,7 +496,7 @@ void MainWindow::updateDesignOffer()
 {
     // Where Singleton's schedule breaks the short-burn limit, the integrated design still
     // answers: offer it beside the banner, with its loss once designed.
-    const WorkbenchResults& r = m_model->results();
+    const model::WorkbenchResults& r = m_model->results();
     const int n = r.settings.burns;
     const bool longBurns = r.inputsValid && !r.scheduleOk && r.schedule.schedule && !r.schedule.schedule->shortBurnOk &&
                            n >= 1 && n <= limits::maxDesignBurns;
@@ -506,14 +506,14 @@ void MainWindow::updateDesignOffer()
         return;
     }
     const UnitSystem u = r.settings.units;
-    const DesignSweepPoint* point = m_designChart->currentPoint(n);
+    const model::DesignSweepPoint* point = m_designChart->currentPoint(n);
     QString text;
     if (!point)
         text = tr("Designing N = %1 on the integrated trajectory… (open)").arg(n);
     else if (point->design.ok())
         text = tr("Designed instead: N = %1 loses %2 (open)").arg(n).arg(plotstyle::quantity(point->design.gravityLoss, u, Quantity::Speed, 1));
     else
-        text = tr("No N = %1 design: %2 (open)").arg(n).arg(point->error.isEmpty() ? reasonText(point->design.reason, u) : point->error);
+        text = tr("No N = %1 design: %2 (open)").arg(n).arg(point->error.isEmpty() ? model::reasonText(point->design.reason, u) : point->error);
     m_designOffer->setText(text);
     m_designOffer->setToolTip(tr("Robbins' loss needs burns shorter than Tb_max; the finite-burn design optimises the integrated "
                                  "trajectory for any burn length. Opens the loss-against-N view on N = %1.")
@@ -525,7 +525,7 @@ bool MainWindow::switchToBestBurns()
     const std::optional<int> better = m_model->betterBurns();
     if (!better)
         return false;
-    WorkbenchSettings next = m_model->settings();
+    io::WorkbenchSettings next = m_model->settings();
     next.burns = *better;
     applySettings(next, -1, tr("Use the best N for T_s"));
     return true;
@@ -574,7 +574,7 @@ void MainWindow::copySchedule()
 
 QString MainWindow::exportSchedule(const QString& path, io::ReportFormat format) const
 {
-    const WorkbenchResults& r = m_model->results();
+    const model::WorkbenchResults& r = m_model->results();
     if (!r.scheduleOk)
         return tr("There is no valid schedule to export: %1").arg(m_model->problemText());
     const Schedule& s = *r.schedule.schedule;
@@ -584,7 +584,7 @@ QString MainWindow::exportSchedule(const QString& path, io::ReportFormat format)
 
 QByteArray MainWindow::figureData(const QString& stem) const
 {
-    const WorkbenchResults& r = m_model->results();
+    const model::WorkbenchResults& r = m_model->results();
     const UnitSystem u = r.settings.units;
     if (!r.inputsValid)
         return {};
@@ -642,6 +642,7 @@ QString MainWindow::exportAll(const QString& dirPath, const QSize& figureSize)
         return tr("Cannot create the folder %1").arg(dirPath);
     m_model->waitForBackground();
     m_designChart->waitForSweep();
+    m_coppsPanel->waitForResults();
     QApplication::processEvents();
     QStringList errors;
     for (const auto& [name, plot] : figures()) {

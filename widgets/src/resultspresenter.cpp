@@ -10,7 +10,7 @@ namespace {
 QString tr(const char* text) { return QCoreApplication::translate("ResultsPresenter", text); }
 } // namespace
 
-ViewPlan ResultsPresenter::planResults(const WorkbenchResults& r, const std::optional<WorkbenchResults>& lastValid)
+ViewPlan ResultsPresenter::planResults(const model::WorkbenchResults& r, const std::optional<model::WorkbenchResults>& lastValid)
 {
     ViewPlan plan;
     const bool ok = r.scheduleOk;
@@ -53,7 +53,7 @@ ViewPlan ResultsPresenter::planResults(const WorkbenchResults& r, const std::opt
     return plan;
 }
 
-ViewPlan ResultsPresenter::planBackground(const WorkbenchResults& r)
+ViewPlan ResultsPresenter::planBackground(const model::WorkbenchResults& r)
 {
     ViewPlan plan;
     plan.trajectory = r.scheduleOk && !r.trajectory.empty();
@@ -72,7 +72,7 @@ ViewPlan ResultsPresenter::planBackground(const WorkbenchResults& r)
     return plan;
 }
 
-void ResultsPresenter::planFamilies(const WorkbenchResults& r, ViewPlan& plan)
+void ResultsPresenter::planFamilies(const model::WorkbenchResults& r, ViewPlan& plan)
 {
     // The scan depends on the problem only: drawn when it arrives, kept while it stays.
     if (r.families && r.families != m_shownFamilies)
@@ -81,18 +81,18 @@ void ResultsPresenter::planFamilies(const WorkbenchResults& r, ViewPlan& plan)
     plan.familiesStale = !r.inputsValid || !r.families;
 }
 
-TradeoffPick pickTradeoffPoint(const WorkbenchSettings& current, int burns, double lambda)
+TradeoffPick pickTradeoffPoint(const io::WorkbenchSettings& current, int burns, double lambda)
 {
     TradeoffPick pick{current, {}};
-    WorkbenchSettings& next = pick.settings;
+    io::WorkbenchSettings& next = pick.settings;
     next.burns = burns;
-    if (next.mode != ScheduleMode::FixedTransferTime) {
-        next.mode = lambda == 0.0 ? ScheduleMode::TimeOpen : ScheduleMode::FixedLambda;
+    if (next.mode != io::ScheduleMode::FixedTransferTime) {
+        next.mode = lambda == 0.0 ? io::ScheduleMode::TimeOpen : io::ScheduleMode::FixedLambda;
         if (lambda != 0.0)
             next.lambda = lambda;
     }
     if (next.mode != current.mode)
-        pick.message = next.mode == ScheduleMode::FixedLambda
+        pick.message = next.mode == io::ScheduleMode::FixedLambda
                            ? tr("Selected N = %1 at \u03BB = %2: fixed-\u03BB mode")
                                  .arg(burns)
                                  .arg(plotstyle::quantity(lambda, next.units, Quantity::Lambda, 0))

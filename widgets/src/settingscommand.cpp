@@ -2,7 +2,7 @@
 
 namespace perigee::widgets {
 
-SettingsCommand::SettingsCommand(WorkbenchModel* model, const WorkbenchSettings& before, const WorkbenchSettings& after,
+SettingsCommand::SettingsCommand(model::WorkbenchModel* model, const io::WorkbenchSettings& before, const io::WorkbenchSettings& after,
                                  int field, const QString& text)
     : QUndoCommand(text), m_model(model), m_before(before), m_after(after), m_field(field)
 {

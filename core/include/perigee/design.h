@@ -43,6 +43,8 @@ struct DesignOptions {
     // problem is rotationally symmetric, so no answer may depend on it.
     double parkingPhase = 0.0;
     bool computeBaselines = true;            // tangent baseline and Singleton's primer verify
+
+    bool operator==(const DesignOptions&) const = default;
 };
 
 // One burn's control: how the shooting problem parametrises it.

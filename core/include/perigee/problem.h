@@ -27,6 +27,8 @@ struct EscapeProblem {
     double escapeSpeed() const;            // VE = sqrt(2) V0, m/s            Singleton (2.2-5)
     double circularPeriod() const;         // T0 = 2 pi sqrt(R^3/mu), s
     double maxBurnTime() const;            // Tb_max = sqrt(R^3/mu), s        Singleton (2.2-3)
+
+    bool operator==(const EscapeProblem&) const = default;
 };
 
 

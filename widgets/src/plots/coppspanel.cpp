@@ -2,7 +2,7 @@
 
 #include "perigee/error.h"
 #include "perigee/widgets/plotstyle.h"
-#include "reasontext.h"
+#include "perigee/model/reasontext.h"
 
 #include <qcustomplot.h>
 
@@ -220,6 +220,7 @@ CoppsPanel::CoppsPanel(QWidget* parent) : PlotBase(parent), m_timer(new QTimer(t
     m_input.bVector = Eigen::Vector3d(0.0, 0.6, 0.0);
     m_input.thrustAcceleration = 1.0;
     m_input.massTimeConstant = 7845.0;
+    m_job.onResult([this](model::CoppsAnswer answer) { onAnswer(std::move(answer)); });
     recompute();
     rebuild();
 }
@@ -270,6 +271,7 @@ void CoppsPanel::clearVehicle()
 {
     if (!m_fromVehicle || !m_hasVehicle)
         return;
+    m_job.cancel();
     m_hasVehicle = false;
     m_schedule = {};
     m_inputError.clear();
@@ -282,19 +284,24 @@ void CoppsPanel::clearVehicle()
 void CoppsPanel::recompute()
 {
     m_inputError.clear();
-    m_estimate = {};
-    m_integrated = {};
-    m_meter.clear();
     try {
         m_input.validate();
-        m_estimate = estimateTimeToGo(m_input);
-        m_integrated = integrateCoppsBurn(m_input);
-        m_meter = deltaVRemainingMeter(m_input, meterSamples);
     } catch (const Error& e) {
-        m_inputError = QString::fromUtf8(e.what());
-        m_meter.clear();
+        m_job.cancel();
+        onAnswer({QString::fromUtf8(e.what()), {}, {}, {}});
+        return;
     }
+    m_job.run([input = m_input](QPromise<model::CoppsAnswer>& promise) { promise.addResult(model::computeCopps(input, meterSamples)); });
+}
+
+void CoppsPanel::onAnswer(model::CoppsAnswer answer)
+{
+    m_inputError = std::move(answer.error);
+    m_estimate = answer.estimate;
+    m_integrated = answer.integrated;
+    m_meter = std::move(answer.meter);
     m_playback = m_meter.empty() ? 0 : std::min(m_playback, static_cast<int>(m_meter.size()) - 1);
+    refresh();
 }
 
 void CoppsPanel::writeSpinBoxes()
@@ -355,8 +362,8 @@ void CoppsPanel::rebuild()
                                                    : QStringLiteral("–"));
         m_integratedLabel->setText(m_integrated.completed
                                        ? tr("%1 s, Δv %2").arg(number(m_integrated.burnTime, 3), quantity(m_integrated.deltaV, u, Quantity::Speed, 2))
-                                       : tr("no burn: %1").arg(reasonText(m_integrated.reason, u)));
-        m_usableLabel->setText(m_estimate.usable ? tr("yes") : tr("no: %1").arg(reasonText(m_estimate.reason, u)));
+                                       : tr("no burn: %1").arg(model::reasonText(m_integrated.reason, u)));
+        m_usableLabel->setText(m_estimate.usable ? tr("yes") : tr("no: %1").arg(model::reasonText(m_estimate.reason, u)));
     }
     m_usableLabel->setStyleSheet(m_inputError.isEmpty() && m_estimate.usable ? QString() : QStringLiteral("color: #8a1c12;"));
 

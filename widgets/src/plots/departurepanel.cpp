@@ -4,7 +4,7 @@
 #include "perigee/error.h"
 #include "perigee/gravity.h"
 #include "perigee/widgets/plotstyle.h"
-#include "reasontext.h"
+#include "perigee/model/reasontext.h"
 
 #include <qcustomplot.h>
 
@@ -18,7 +18,6 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QVBoxLayout>
-#include <QtConcurrent/QtConcurrentRun>
 
 #include <algorithm>
 #include <cmath>
@@ -65,7 +64,7 @@ void addPoints(QCustomPlot* plot, const QString& name, const QVector<double>& ra
 
 } // namespace
 
-DeparturePanel::DeparturePanel(QWidget* parent) : PlotBase(parent), m_watcher(new QFutureWatcher<Job>(this))
+DeparturePanel::DeparturePanel(QWidget* parent) : PlotBase(parent)
 {
     auto* layout = new QHBoxLayout(this);
     layout->setContentsMargins(4, 4, 4, 4);
@@ -181,20 +180,15 @@ DeparturePanel::DeparturePanel(QWidget* parent) : PlotBase(parent), m_watcher(ne
     connect(m_burns, &QSpinBox::valueChanged, this, edited);
     connect(m_j2, &QCheckBox::toggled, this, edited);
     connect(m_schedule, &QComboBox::currentIndexChanged, this, edited);
-    connect(m_watcher, &QFutureWatcher<Job>::finished, this, &DeparturePanel::onFinished);
+    m_job.onResult([this](const model::DepartureAnswer& answer) { onAnswer(answer); });
     refresh();
 }
 
-DeparturePanel::~DeparturePanel()
-{
-    m_watcher->waitForFinished();
-}
+DeparturePanel::~DeparturePanel() = default;
 
 void DeparturePanel::setVehicle(const EscapeProblem& problem, const std::string& bodyKey, UnitSystem units)
 {
-    const bool same = m_hasVehicle && problem.gravitationalParameter == m_problem.gravitationalParameter &&
-                      problem.parkingRadius == m_problem.parkingRadius && problem.thrustToWeight == m_problem.thrustToWeight &&
-                      problem.specificImpulse == m_problem.specificImpulse && bodyKey == m_bodyKey;
+    const bool same = m_hasVehicle && problem == m_problem && bodyKey == m_bodyKey;
     m_problem = problem;
     m_bodyKey = bodyKey;
     m_hasVehicle = true;
@@ -215,7 +209,7 @@ void DeparturePanel::setSettings(const DepartureSettings& settings)
     launch();
 }
 
-bool DeparturePanel::isBusy() const { return m_watcher->isRunning() || m_pending; }
+bool DeparturePanel::isBusy() const { return m_job.isRunning(); }
 
 void DeparturePanel::readControls()
 {
@@ -247,48 +241,16 @@ void DeparturePanel::launch()
 {
     if (!m_hasVehicle)
         return;
-    if (m_watcher->isRunning()) {
-        m_pending = true;
-        return;
-    }
-    m_pending = false;
-    const quint64 generation = ++m_generation;
-    const EscapeProblem problem = m_problem;
-    const DepartureSettings s = m_settings;
-    const Oblateness* model = findOblateness(m_bodyKey);
-    m_watcher->setFuture(QtConcurrent::run([generation, problem, s, model]() {
-        Job job;
-        job.generation = generation;
-        DepartureOptions options;
-        options.schedule = s.schedule;
-        if (s.j2 && model) {
-            options.j2 = model->j2;
-            options.j2ReferenceRadius = model->referenceRadius;
-            job.j2Text = QObject::tr("J2 = %1 (%2)").arg(model->j2, 0, 'g', 9).arg(QString::fromStdString(model->source));
-        } else {
-            job.j2Text = s.j2 ? QObject::tr("this body has no J2 model: point mass") : QObject::tr("J2 off: point mass");
-        }
-        try {
-            job.aim = aimDeparture(problem, s.burns, {s.c3, s.rightAscension, s.declination}, s.inclination, options);
-        } catch (const Error& e) {
-            job.error = QString::fromStdString(e.what());
-        }
-        return job;
-    }));
+    m_job.run([problem = m_problem, bodyKey = m_bodyKey, settings = m_settings](QPromise<model::DepartureAnswer>& promise) {
+        promise.addResult(model::aimForSettings(problem, bodyKey, settings));
+    });
 }
 
-void DeparturePanel::onFinished()
+void DeparturePanel::onAnswer(const model::DepartureAnswer& answer)
 {
-    const Job job = m_watcher->result();
-    if (m_pending) {
-        launch(); // the settings changed meanwhile: this result is stale
-        return;
-    }
-    if (job.generation != m_generation)
-        return;
-    m_aim = job.aim;
-    m_error = job.error;
-    m_j2Text = job.j2Text;
+    m_aim = answer.aim;
+    m_error = answer.error;
+    m_j2Text = answer.j2Text;
     m_hasResult = true;
     refresh();
     emit resultsChanged();
@@ -306,14 +268,14 @@ QString DeparturePanel::statusText() const
                                                      ? tr("the design engine's burns")
                                                      : tr("Singleton's schedule"))};
     if (!m_aim.ok() && m_aim.solutions.empty()) {
-        lines << reasonText(m_aim.reason, m_units);
+        lines << model::reasonText(m_aim.reason, m_units);
         if (m_aim.status == Status::OutOfRange)
             lines << tr("Least inclination: %1°").arg(m_aim.leastInclination / kDegree, 0, 'f', 3);
         return lines.join(QLatin1Char('\n'));
     }
     for (const AimedDeparture& s : m_aim.solutions) {
         if (!s.ok()) {
-            lines << tr("%1: %2").arg(branchName(s.branch), reasonText(s.reason, m_units));
+            lines << tr("%1: %2").arg(branchName(s.branch), model::reasonText(s.reason, m_units));
             continue;
         }
         lines << tr("%1: RAAN %2°, ignition u %3° (no J2: %4°, %5°; miss if J2 ignored %6°), T %7 h")
@@ -326,7 +288,7 @@ QString DeparturePanel::statusText() const
                      .arg(s.flight.totalTime / constants::hour, 0, 'f', 2);
     }
     if (!m_aim.reason.empty())
-        lines << reasonText(m_aim.reason, m_units);
+        lines << model::reasonText(m_aim.reason, m_units);
     return lines.join(QLatin1Char('\n'));
 }
 

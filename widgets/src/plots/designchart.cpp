@@ -4,7 +4,7 @@
 #include "perigee/limits.h"
 #include "perigee/widgets/orbitview.h"
 #include "perigee/widgets/plotstyle.h"
-#include "reasontext.h"
+#include "perigee/model/reasontext.h"
 
 #include <qcustomplot.h>
 
@@ -61,7 +61,7 @@ QString fixed(double value, int decimals) { return std::isfinite(value) ? QStrin
 
 } // namespace
 
-DesignChart::DesignChart(QWidget* parent) : PlotBase(parent), m_sweep(new DesignSweep(this))
+DesignChart::DesignChart(QWidget* parent) : PlotBase(parent), m_sweep(new model::DesignSweep(this))
 {
     setObjectName(QStringLiteral("designChart"));
     m_delay.setSingleShot(true);
@@ -224,11 +224,11 @@ DesignChart::DesignChart(QWidget* parent) : PlotBase(parent), m_sweep(new Design
         refresh();
     });
     connect(m_loss, &QCustomPlot::mousePress, this, [this](QMouseEvent* event) { selectAtPixel(event->position()); });
-    connect(m_sweep, &DesignSweep::pointReady, this, [this] {
+    connect(m_sweep, &model::DesignSweep::pointReady, this, [this] {
         refresh();
         emit designsChanged();
     });
-    connect(m_sweep, &DesignSweep::progress, this, [this, progress](int done, int total, const QString& what) {
+    connect(m_sweep, &model::DesignSweep::progress, this, [this, progress](int done, int total, const QString& what) {
         m_progressText = what;
         progress->setRange(0, total);
         progress->setValue(done);
@@ -236,14 +236,14 @@ DesignChart::DesignChart(QWidget* parent) : PlotBase(parent), m_sweep(new Design
         progress->setToolTip(what);
         m_status->setText(statusText());
     });
-    connect(m_sweep, &DesignSweep::started, progress, [progress] { progress->setVisible(true); });
-    connect(m_sweep, &DesignSweep::finished, this, [this, progress] {
+    connect(m_sweep, &model::DesignSweep::started, progress, [progress] { progress->setVisible(true); });
+    connect(m_sweep, &model::DesignSweep::finished, this, [this, progress] {
         progress->setVisible(false);
         m_progressText.clear();
         refresh();
         emit designsChanged();
     });
-    connect(m_sweep, &DesignSweep::cancelled, progress, [progress] { progress->setVisible(false); });
+    connect(m_sweep, &model::DesignSweep::cancelled, progress, [progress] { progress->setVisible(false); });
     refresh();
 }
 
@@ -270,14 +270,14 @@ int DesignChart::sweptMaxBurns() const
 
 int DesignChart::selectedBurns() const { return std::clamp(m_picked.value_or(m_caseBurns), sweptMinBurns(), sweptMaxBurns()); }
 
-DesignSweepRequest DesignChart::wantedRequest() const
+model::DesignSweepRequest DesignChart::wantedRequest() const
 {
-    DesignSweepRequest r;
+    model::DesignSweepRequest r;
     r.problem = m_problem;
     r.c3 = m_c3;
     r.minBurns = sweptMinBurns();
     r.maxBurns = sweptMaxBurns();
-    r.options = sweepOptions();
+    r.options = model::sweepOptions();
     return r;
 }
 
@@ -286,7 +286,7 @@ bool DesignChart::isCurrent() const
     return m_hasCase && !m_delay.isActive() && m_sweep->hasRequest() && m_sweep->request() == wantedRequest();
 }
 
-const DesignSweepPoint* DesignChart::currentPoint(int burns) const { return isCurrent() ? m_sweep->point(burns) : nullptr; }
+const model::DesignSweepPoint* DesignChart::currentPoint(int burns) const { return isCurrent() ? m_sweep->point(burns) : nullptr; }
 
 void DesignChart::setCase(const EscapeProblem& problem, double c3, int caseBurns)
 {
@@ -407,7 +407,7 @@ QString DesignChart::statusText() const
     else if (!m_progressText.isEmpty())
         lines << m_progressText + QStringLiteral("\u2026");
     const int n = selectedBurns();
-    if (const DesignSweepPoint* p = isCurrent() ? m_sweep->point(n) : nullptr) {
+    if (const model::DesignSweepPoint* p = isCurrent() ? m_sweep->point(n) : nullptr) {
         const DesignResult& d = p->design;
         if (!p->error.isEmpty()) {
             lines << tr("N = %1: %2").arg(n).arg(p->error);
@@ -427,9 +427,9 @@ QString DesignChart::statusText() const
                 text += QStringLiteral(" (") + compare.join(QStringLiteral(", ")) + QLatin1Char(')');
             lines << text + QLatin1Char('.');
             if (!d.ok())
-                lines << reasonText(d.reason, u);
+                lines << model::reasonText(d.reason, u);
         } else {
-            lines << tr("N = %1 %2: %3").arg(n).arg(statusWord(d.status), reasonText(d.reason, u));
+            lines << tr("N = %1 %2: %3").arg(n).arg(statusWord(d.status), model::reasonText(d.reason, u));
         }
     } else if (isCurrent()) {
         lines << tr("N = %1: not designed yet.").arg(n);
@@ -539,7 +539,7 @@ void DesignChart::rebuild()
     m_selectBox->setRange(lo, hi);
     m_selectBox->setValue(n);
     m_updating = false;
-    const DesignSweepPoint* point = m_hasCase && isCurrent() ? m_sweep->point(n) : nullptr;
+    const model::DesignSweepPoint* point = m_hasCase && isCurrent() ? m_sweep->point(n) : nullptr;
     if (!point && m_hasCase)
         point = m_sweep->point(n); // the dimmed previous case's, while the new one waits
     QVector<double> sx, sy;
@@ -575,7 +575,7 @@ void DesignChart::rebuild()
     setStale(m_hasCase && !isCurrent() && !m_sweep->points().empty());
 }
 
-void DesignChart::fillSteering(const DesignSweepPoint* point)
+void DesignChart::fillSteering(const model::DesignSweepPoint* point)
 {
     m_steering->clearGraphs();
     if (!point || point->design.burns.empty()) {
@@ -610,7 +610,7 @@ void DesignChart::fillSteering(const DesignSweepPoint* point)
     m_steering->yAxis->setRange(pMin - pad, pMax + pad);
 }
 
-void DesignChart::fillTable(const DesignSweepPoint* point)
+void DesignChart::fillTable(const model::DesignSweepPoint* point)
 {
     const UnitSystem u = m_units;
     const QString speed = QString::fromLatin1(unitName(u, Quantity::Speed));

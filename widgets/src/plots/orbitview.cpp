@@ -1,7 +1,7 @@
 #include "perigee/widgets/orbitview.h"
 
 #include "perigee/widgets/plotstyle.h"
-#include "perigee/widgets/targettext.h"
+#include "perigee/model/targettext.h"
 
 #include <QKeyEvent>
 #include <QVBoxLayout>
@@ -295,7 +295,7 @@ void OrbitView::fillOrbits()
     // e = 1 - R/a as for the coasts.
     if (const auto final = finalOrbit(m_problem, Target::fromC3(m_schedule.c3))) {
         const double e = 1.0 - radius / final->semiMajorAxis;
-        m_hyperbola->setName(full ? tr("Final orbit, %1").arg(targetTitle(m_problem, m_schedule.c3, u)) : tr("Final orbit"));
+        m_hyperbola->setName(full ? tr("Final orbit, %1").arg(model::targetTitle(m_problem, m_schedule.c3, u)) : tr("Final orbit"));
         fillConic(m_hyperbola, final->semiMajorAxis * (1.0 - e * e), e, 0.0, 2.0 * std::numbers::pi, scale);
         return;
     }

@@ -1,7 +1,7 @@
 #include "perigee/widgets/schedulechart.h"
 
 #include "perigee/widgets/plotstyle.h"
-#include "perigee/widgets/targettext.h"
+#include "perigee/model/targettext.h"
 
 #include <qcustomplot.h>
 
@@ -227,7 +227,7 @@ void ScheduleChart::rebuild()
         const Schedule& s = m_rows.front().schedule;
         m_title = (tr("Burn schedule: N = %1, %2, ΔV_I = %3, ΔV* = %4, T_s = %5 h")
                                         .arg(s.burnCount())
-                                        .arg(targetTitle(m_problem, s.c3, u),
+                                        .arg(model::targetTitle(m_problem, s.c3, u),
                                              plotstyle::quantity(s.totalImpulse, u, Quantity::Speed, 0),
                                              plotstyle::quantity(s.gravityLoss, u, Quantity::Speed, 1),
                                              plotstyle::number(toDisplay(u, Quantity::Hours, s.transferTime), 2)));
@@ -237,7 +237,7 @@ void ScheduleChart::rebuild()
             const Schedule& first = m_rows.front().schedule;
             title = tr("Burn schedules: N = %1, %2, ΔV_I = %3")
                         .arg(first.burnCount())
-                        .arg(targetTitle(m_problem, first.c3, u),
+                        .arg(model::targetTitle(m_problem, first.c3, u),
                              plotstyle::quantity(first.totalImpulse, u, Quantity::Speed, 0));
         }
         m_title = title;

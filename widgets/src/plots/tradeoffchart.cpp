@@ -1,7 +1,7 @@
 #include "perigee/widgets/tradeoffchart.h"
 
 #include "perigee/widgets/plotstyle.h"
-#include "perigee/widgets/targettext.h"
+#include "perigee/model/targettext.h"
 
 #include <qcustomplot.h>
 
@@ -112,7 +112,7 @@ void TradeoffChart::rebuild()
     m_plot->yAxis->setLabel(plotstyle::axisLabel(tr("Transfer time T_s"), u, Quantity::Hours));
     const Target target = Target::fromC3(m_family.c3);
     plotstyle::setTitle(m_plot, tr("T_s vs ΔV*, %1")
-                                    .arg(targetDescription(EscapeProblem{}, target,
+                                    .arg(model::targetDescription(EscapeProblem{}, target,
                                                            target.isBound() ? io::TargetKind::C3 : io::TargetKind::Vinf, u)));
 
     // Lower envelope: the flagged points of every curve, ordered by transfer time.

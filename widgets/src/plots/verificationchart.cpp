@@ -1,7 +1,7 @@
 #include "perigee/widgets/verificationchart.h"
 
 #include "perigee/widgets/plotstyle.h"
-#include "reasontext.h"
+#include "perigee/model/reasontext.h"
 
 #include <qcustomplot.h>
 
@@ -126,7 +126,7 @@ void VerificationChart::rebuild()
             shown.push_back(&r);
             maxBurns = std::max(maxBurns, static_cast<int>(r.burns.size()));
         } else {
-            m_notes += QStringLiteral("%1: %2\n").arg(QString::fromUtf8(steeringLawName(r.steering)), reasonText(r.reason, u));
+            m_notes += QStringLiteral("%1: %2\n").arg(QString::fromUtf8(steeringLawName(r.steering)), model::reasonText(r.reason, u));
         }
     }
     m_notes = m_notes.trimmed();

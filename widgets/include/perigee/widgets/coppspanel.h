@@ -2,6 +2,8 @@
 
 #include "perigee/copps.h"
 #include "perigee/model.h"
+#include "perigee/model/backgroundjob.h"
+#include "perigee/model/coppsjob.h"
 #include "perigee/problem.h"
 #include "perigee/widgets/plotbase.h"
 
@@ -26,7 +28,8 @@ namespace perigee::widgets {
 // typed in or derived from the current vehicle and one burn of the schedule; shows the memo's
 // estimate, the integrated constant-thrust burn (the "actual") and the usable flag; and a
 // Delta-v-remaining meter that plays the burn back (play, pause, scrub) with the estimate's
-// readings beside the truth.
+// readings beside the truth. The estimate, the burn and the meter are computed on a
+// BackgroundJob; an input core refuses is reported at once.
 class CoppsPanel : public PlotBase {
     Q_OBJECT
 public:
@@ -48,8 +51,11 @@ public:
     CoppsInput input() const { return m_input; }
     bool fromVehicle() const { return m_fromVehicle; }
     int burnNumber() const { return m_burnNumber; }
-    // The results for input(); valid when inputValid().
+    // The results for input() once computed (isBusy() false); valid when inputValid().
     bool inputValid() const { return m_inputError.isEmpty(); }
+    bool isBusy() const { return m_job.isRunning(); }
+    // Runs the event loop until the results for input() are shown (or timeoutMs passed).
+    bool waitForResults(int timeoutMs = 30000) { return m_job.waitForFinished(timeoutMs); }
     QString inputError() const { return m_inputError; }
     const CoppsEstimate& estimate() const { return m_estimate; }
     const CoppsIntegrated& integrated() const { return m_integrated; }
@@ -87,6 +93,7 @@ protected:
 
 private:
     void recompute();
+    void onAnswer(model::CoppsAnswer answer);
     void writeSpinBoxes();
     void readSpinBoxes();
     void updateMeterReadout();
@@ -130,6 +137,7 @@ private:
     QPushButton* m_play = nullptr;
     QSlider* m_scrub = nullptr;
     QTimer* m_timer = nullptr;
+    model::BackgroundJob<model::CoppsAnswer> m_job{this};
 };
 
 } // namespace perigee::widgets

@@ -1,10 +1,10 @@
 #pragma once
 
 #include "perigee/departure.h"
+#include "perigee/model/backgroundjob.h"
+#include "perigee/model/departurejob.h"
 #include "perigee/problem.h"
 #include "perigee/widgets/plotbase.h"
-
-#include <QFutureWatcher>
 
 #include <string>
 
@@ -18,23 +18,14 @@ class QSpinBox;
 
 namespace perigee::widgets {
 
-// What the departure panel asks (SI, radians), edited by its controls.
-struct DepartureSettings {
-    double inclination = 28.5 * 3.14159265358979323846 / 180.0;
-    double rightAscension = 40.0 * 3.14159265358979323846 / 180.0; // RLA
-    double declination = 20.0 * 3.14159265358979323846 / 180.0;    // DLA
-    double c3 = 14.06e6;                                             // m^2/s^2
-    int burns = 3;
-    bool j2 = true;                                                  // the body's model, when it has one
-    DepartureSchedule schedule = DepartureSchedule::Singleton;      // which burns are flown
-};
+using model::DepartureSettings;
 
-// Issue 13, item 6: aim the departure at an asymptote (C3, RLA, DLA) from the workbench's
+// Aims the departure at an asymptote (C3, RLA, DLA) from the workbench's
 // vehicle and parking orbit, J2 on or off, flying Singleton's schedule or the design engine's
 // burns (a selector). A sky map (RA against Dec) shows the parking
 // plane's great circle for each branch, the target asymptote, the achieved ones, where the
 // no-J2 plan goes when flown with J2, and the apse line after each burn; the status line gives
-// RAAN and ignition point. aimDeparture runs on a worker thread; edits arriving while it runs
+// RAAN and ignition point. aimDeparture runs on a BackgroundJob; edits arriving while it runs
 // are coalesced into one more run.
 class DeparturePanel : public PlotBase {
     Q_OBJECT
@@ -66,26 +57,16 @@ protected:
     void rebuild() override;
 
 private:
-    struct Job {
-        quint64 generation = 0;
-        DepartureAim aim;
-        QString error;       // a broken precondition, as perigee::Error said it
-        QString j2Text;
-    };
-
     void readControls();
     void writeControls();
     void launch();
-    void onFinished();
+    void onAnswer(const model::DepartureAnswer& answer);
 
     DepartureSettings m_settings;
     EscapeProblem m_problem;
     std::string m_bodyKey;
     bool m_hasVehicle = false;
-    quint64 m_generation = 0;
-    bool m_pending = false;
     bool m_updating = false;
-    QFutureWatcher<Job>* m_watcher = nullptr;
     bool m_hasResult = false;
     DepartureAim m_aim;
     QString m_error;
@@ -103,6 +84,7 @@ private:
     QLabel* m_status = nullptr;
     QCustomPlot* m_plot = nullptr;
     QCustomPlot* m_zoom = nullptr;
+    model::BackgroundJob<model::DepartureAnswer> m_job{this};
 };
 
 } // namespace perigee::widgets

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "perigee/problem.h"
-#include "perigee/widgets/designsweep.h"
+#include "perigee/model/designsweep.h"
 #include "perigee/widgets/plotbase.h"
 
 #include <QTimer>
@@ -52,11 +52,11 @@ public:
     void selectBurns(int burns);
     int selectedBurns() const;
 
-    DesignSweep* sweep() const { return m_sweep; }
+    model::DesignSweep* sweep() const { return m_sweep; }
     // The case's sweep is the one the sweep object holds (no change is waiting to restart it).
     bool isCurrent() const;
     // The designed point for N of the current case, if it has arrived.
-    const DesignSweepPoint* currentPoint(int burns) const;
+    const model::DesignSweepPoint* currentPoint(int burns) const;
     // Starts any pending or cancelled sweep now, then runs the event loop until it is done.
     bool waitForSweep(int timeoutMs = 120000);
     // Resumes a cancelled sweep (the Design button).
@@ -94,14 +94,14 @@ protected:
     QList<QWidget*> dimTargets() const override;
 
 private:
-    DesignSweepRequest wantedRequest() const;
+    model::DesignSweepRequest wantedRequest() const;
     void schedule();
     void startSweep();
     void updateSelection();
-    void fillTable(const DesignSweepPoint* point);
-    void fillSteering(const DesignSweepPoint* point);
+    void fillTable(const model::DesignSweepPoint* point);
+    void fillSteering(const model::DesignSweepPoint* point);
 
-    DesignSweep* m_sweep;
+    model::DesignSweep* m_sweep;
     QTimer m_delay;
     bool m_hasCase = false;
     EscapeProblem m_problem;

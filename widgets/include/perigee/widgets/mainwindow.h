@@ -3,7 +3,7 @@
 #include "perigee/io/report.h"
 #include "perigee/widgets/figureexport.h"
 #include "perigee/widgets/resultspresenter.h"
-#include "perigee/widgets/workbenchmodel.h"
+#include "perigee/model/workbenchmodel.h"
 
 #include <QMainWindow>
 
@@ -49,7 +49,7 @@ public:
     MainWindow(const Options& options, QWidget* parent = nullptr);
     ~MainWindow() override;
 
-    WorkbenchModel* model() const { return m_model; }
+    model::WorkbenchModel* model() const { return m_model; }
     ParameterPanel* parameterPanel() const { return m_panel; }
     QUndoStack* undoStack() const { return m_undo; }
     QLabel* headlineLabel() const { return m_headline; }
@@ -77,7 +77,7 @@ public:
     QList<QPair<QString, QCustomPlot*>> figures() const;
 
     // Applies settings as one undoable step.
-    void applySettings(const WorkbenchSettings& settings, int field, const QString& text);
+    void applySettings(const io::WorkbenchSettings& settings, int field, const QString& text);
 
     // Files. Each returns an empty string on success, otherwise the message shown to the user.
     QString openSession(const QString& path);
@@ -134,7 +134,7 @@ private:
     void showMessage(const QString& text, bool error);
 
     Options m_options;
-    WorkbenchModel* m_model;
+    model::WorkbenchModel* m_model;
     QUndoStack* m_undo;
     ParameterPanel* m_panel = nullptr;
     ScheduleChart* m_scheduleChart = nullptr;
@@ -155,7 +155,7 @@ private:
     QString m_currentFile;
     QString m_presetName;   // the preset the untitled session started from, if any
     QStringList m_recent;
-    WorkbenchSettings m_cleanSettings;   // the settings when the undo stack was last clean
+    io::WorkbenchSettings m_cleanSettings;   // the settings when the undo stack was last clean
     bool m_discarded = false;            // the user chose Discard on the way out
     UnitSystem m_shownUnits = UnitSystem::Thesis;
     ResultsPresenter m_presenter;

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "perigee/widgets/workbenchmodel.h"
+#include "perigee/model/workbenchmodel.h"
 
 #include <memory>
 #include <optional>
@@ -40,13 +40,13 @@ struct ViewPlan {
 class ResultsPresenter {
 public:
     // After WorkbenchModel::resultsChanged.
-    ViewPlan planResults(const WorkbenchResults& current, const std::optional<WorkbenchResults>& lastValid);
+    ViewPlan planResults(const model::WorkbenchResults& current, const std::optional<model::WorkbenchResults>& lastValid);
     // After WorkbenchModel::backgroundResultsChanged: the worker's fine tradeoff family, the
     // integration and the families scan, all for `current`.
-    ViewPlan planBackground(const WorkbenchResults& current);
+    ViewPlan planBackground(const model::WorkbenchResults& current);
 
 private:
-    void planFamilies(const WorkbenchResults& current, ViewPlan& plan);
+    void planFamilies(const model::WorkbenchResults& current, ViewPlan& plan);
 
     std::shared_ptr<const FamiliesData> m_shownFamilies;
     // The generation of the results whose integration the verification chart shows; empty
@@ -58,9 +58,9 @@ private:
 // A click on the tradeoff plot's curve N at lambda: in required-T_s mode it picks N only
 // (T_s stays the requirement); otherwise N and lambda, the time-open mode when lambda is 0.
 struct TradeoffPick {
-    WorkbenchSettings settings;
+    io::WorkbenchSettings settings;
     QString message;  // the status bar's note when the mode changed, else empty
 };
-TradeoffPick pickTradeoffPoint(const WorkbenchSettings& current, int burns, double lambda);
+TradeoffPick pickTradeoffPoint(const io::WorkbenchSettings& current, int burns, double lambda);
 
 } // namespace perigee::widgets

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "perigee/widgets/workbenchmodel.h"
+#include "perigee/model/workbenchmodel.h"
 
 #include <QUndoCommand>
 
@@ -11,7 +11,7 @@ namespace perigee::widgets {
 class SettingsCommand : public QUndoCommand {
 public:
     // field: a ParameterPanel::Field, or -1 for a change that never merges.
-    SettingsCommand(WorkbenchModel* model, const WorkbenchSettings& before, const WorkbenchSettings& after,
+    SettingsCommand(model::WorkbenchModel* model, const io::WorkbenchSettings& before, const io::WorkbenchSettings& after,
                     int field, const QString& text);
 
     void undo() override;
@@ -20,9 +20,9 @@ public:
     bool mergeWith(const QUndoCommand* other) override;
 
 private:
-    WorkbenchModel* m_model;
-    WorkbenchSettings m_before;
-    WorkbenchSettings m_after;
+    model::WorkbenchModel* m_model;
+    io::WorkbenchSettings m_before;
+    io::WorkbenchSettings m_after;
     int m_field;
 };
 

@@ -9,7 +9,7 @@
 
 // The target orbit in the words and units of the workbench (no numerics: the apogee comes
 // from core's finalOrbit).
-namespace perigee::widgets {
+namespace perigee::model {
 
 // "km²/s²" | "ft²/s²"
 QString c3UnitText(UnitSystem units);
@@ -21,4 +21,4 @@ QString targetDescription(const EscapeProblem& problem, const Target& target, io
 // For a schedule or family, which carries C3 only: V∞ for an escape, C3 and apogee when bound.
 QString targetTitle(const EscapeProblem& problem, double c3, UnitSystem units);
 
-} // namespace perigee::widgets
+} // namespace perigee::model

@@ -1,19 +1,15 @@
-#include "perigee/widgets/workbenchmodel.h"
+#include "perigee/model/workbenchmodel.h"
 
 #include "perigee/error.h"
 #include "perigee/units.h"
-#include "perigee/widgets/targettext.h"
-#include "reasontext.h"
+#include "perigee/model/reasontext.h"
+#include "perigee/model/targettext.h"
 
-#include <QCoreApplication>
-#include <QElapsedTimer>
-#include <QPromise>
-#include <QtConcurrent/QtConcurrentRun>
 
 #include <algorithm>
 #include <cmath>
 
-namespace perigee::widgets {
+namespace perigee::model {
 
 namespace {
 
@@ -29,12 +25,6 @@ QString number(double value, int precision = 4)
 QString shown(UnitSystem units, Quantity q, double si, int precision = 4)
 {
     return number(toDisplay(units, q, si), precision) + QLatin1Char(' ') + QString::fromLatin1(unitName(units, q));
-}
-
-bool sameProblem(const EscapeProblem& a, const EscapeProblem& b)
-{
-    return a.gravitationalParameter == b.gravitationalParameter && a.parkingRadius == b.parkingRadius
-        && a.thrustToWeight == b.thrustToWeight && a.specificImpulse == b.specificImpulse;
 }
 
 double modeLambda(const WorkbenchSettings& s)
@@ -129,6 +119,10 @@ WorkbenchModel::WorkbenchModel(QObject* parent) : QObject(parent), m_settings(io
     m_backgroundTimer.setSingleShot(true);
     m_backgroundTimer.setInterval(120);
     connect(&m_backgroundTimer, &QTimer::timeout, this, &WorkbenchModel::startBackground);
+    m_job.onProgress([this](int done, int total, const QString& what) { emit backgroundProgress(done, total, what); });
+    m_job.onResult([this](Background bg) { onBackgroundResult(std::move(bg)); });
+    // A job that stopped without a result (none is added once cancelled) leaves nothing busy.
+    m_job.onFinished([this] { emit busyChanged(busy()); });
     recompute();
 }
 
@@ -165,7 +159,7 @@ void WorkbenchModel::recompute()
         try {
             const double lambda = modeLambda(m_settings);
             const Target target = m_settings.target();
-            if (m_rangesCache.empty() || !sameProblem(m_rangesProblem, r.problem) || m_rangesLambda != lambda) {
+            if (m_rangesCache.empty() || m_rangesProblem != r.problem || m_rangesLambda != lambda) {
                 m_rangesCache.clear();
                 for (int n = 1; n <= maxOfferedBurns; ++n)
                     m_rangesCache.push_back(familyRange(r.problem, n, lambda));
@@ -190,7 +184,7 @@ void WorkbenchModel::recompute()
             if (lambda == 0.0) {
                 m_openRangesCache = m_rangesCache;
                 m_openRangesProblem = r.problem;
-            } else if (m_openRangesCache.empty() || !sameProblem(m_openRangesProblem, r.problem)) {
+            } else if (m_openRangesCache.empty() || m_openRangesProblem != r.problem) {
                 m_openRangesCache.clear();
                 for (int n = 1; n <= maxOfferedBurns; ++n)
                     m_openRangesCache.push_back(familyRange(r.problem, n, 0.0));
@@ -228,7 +222,7 @@ void WorkbenchModel::recompute()
             // Fixed-lambda mode: the lambda at which this N reaches the target, the lambda
             // slider's span. It does not depend on lambda, so a lambda drag reuses it.
             if (m_settings.mode == ScheduleMode::FixedLambda) {
-                if (!m_lambdaDomain || !sameProblem(m_lambdaDomainProblem, r.problem) || m_lambdaDomainC3 != target.c3()
+                if (!m_lambdaDomain || m_lambdaDomainProblem != r.problem || m_lambdaDomainC3 != target.c3()
                     || m_lambdaDomain->burns != m_settings.burns) {
                     m_lambdaDomain = lambdaDomain(r.problem, target, m_settings.burns);
                     m_lambdaDomainProblem = r.problem;
@@ -252,12 +246,12 @@ void WorkbenchModel::recompute()
         }
     }
 
-    if (m_families && sameProblem(m_familiesProblem, r.problem))
+    if (m_families && m_familiesProblem == r.problem)
         r.families = m_families;
     m_results = std::move(r);
     if (m_results.scheduleOk)
         m_lastValid = m_results;
-    else if (m_lastValid && !sameProblem(m_lastValid->problem, m_results.problem))
+    else if (m_lastValid && m_lastValid->problem != m_results.problem)
         m_lastValid.reset(); // never dim one problem's schedule beside another's plots
     emit resultsChanged();
 
@@ -272,23 +266,13 @@ void WorkbenchModel::recompute()
 void WorkbenchModel::cancelBackground()
 {
     m_backgroundTimer.stop();
-    if (m_watcher) {
-        // The worker checks isCanceled() between its steps; whatever it still delivers is
-        // dropped in onBackgroundFinished because its generation is no longer current.
-        m_watcher->cancel();
-        m_watcher->disconnect(this);
-        connect(m_watcher, &QFutureWatcher<Background>::finished, m_watcher, &QObject::deleteLater);
-        if (m_watcher->isFinished())
-            m_watcher->deleteLater();
-        m_watcher = nullptr;
-    }
+    m_job.cancel();
 }
 
 void WorkbenchModel::startBackground()
 {
     if (!m_results.inputsValid)
         return;
-    const quint64 generation = m_generation;
     const EscapeProblem problem = m_results.problem;
     const WorkbenchSettings settings = m_settings;
     std::optional<Schedule> schedule;
@@ -296,14 +280,13 @@ void WorkbenchModel::startBackground()
         schedule = m_results.schedule.schedule;
     const int lo = m_results.tradeoffMinBurns;
     const int hi = m_results.tradeoffMaxBurns;
-    const bool needFamilies = !m_families || !sameProblem(m_familiesProblem, problem);
+    const bool needFamilies = !m_families || m_familiesProblem != problem;
 
-    auto job = [generation, problem, settings, schedule, lo, hi, needFamilies](QPromise<Background>& promise) {
+    auto job = [problem, settings, schedule, lo, hi, needFamilies](QPromise<Background>& promise) {
         const SteeringLaw laws[] = {SteeringLaw::Primer, SteeringLaw::Tangent, SteeringLaw::Inertial};
         const int total = 1 + (schedule ? 3 : 0) + (needFamilies ? 1 : 0);
         promise.setProgressRange(0, total);
         Background out;
-        out.generation = generation;
         int done = 0;
         if (lo > 0 && hi >= lo) {
             promise.setProgressValueAndText(done, QStringLiteral("tradeoff family, %1 points per curve").arg(settings.tradeoffPoints));
@@ -342,29 +325,11 @@ void WorkbenchModel::startBackground()
             promise.addResult(std::move(out));
     };
 
-    auto* watcher = new QFutureWatcher<Background>(this);
-    m_watcher = watcher;
-    connect(watcher, &QFutureWatcher<Background>::progressValueChanged, this, [this, watcher](int value) {
-        if (watcher == m_watcher)
-            emit backgroundProgress(value, watcher->progressMaximum(), watcher->progressText());
-    });
-    connect(watcher, &QFutureWatcher<Background>::finished, this,
-            [this, watcher, generation] { onBackgroundFinished(watcher, generation); });
-    watcher->setFuture(QtConcurrent::run(job));
+    m_job.run(job);
 }
 
-void WorkbenchModel::onBackgroundFinished(QFutureWatcher<Background>* watcher, quint64 generation)
+void WorkbenchModel::onBackgroundResult(Background bg)
 {
-    watcher->deleteLater();
-    if (watcher != m_watcher)
-        return;
-    m_watcher = nullptr;
-    // Never paint a stale result over a newer one.
-    if (generation != m_generation || watcher->isCanceled() || watcher->future().resultCount() == 0) {
-        emit busyChanged(busy());
-        return;
-    }
-    Background bg = watcher->future().takeResult();
     if (!bg.tradeoff.curves.empty()) {
         m_results.tradeoff = std::move(bg.tradeoff);
         m_results.tradeoffFine = true;
@@ -376,12 +341,11 @@ void WorkbenchModel::onBackgroundFinished(QFutureWatcher<Background>* watcher, q
         m_families = bg.families;
         m_familiesProblem = m_results.problem;
     }
-    if (m_families && sameProblem(m_familiesProblem, m_results.problem))
+    if (m_families && m_familiesProblem == m_results.problem)
         m_results.families = m_families;
     if (m_results.scheduleOk)
         m_lastValid = m_results;
     emit backgroundResultsChanged();
-    emit busyChanged(false);
 }
 
 void WorkbenchModel::setBackgroundEnabled(bool enabled)
@@ -397,15 +361,11 @@ bool WorkbenchModel::waitForBackground(int timeoutMs)
 {
     if (!m_backgroundEnabled)
         return true;
-    QElapsedTimer clock;
-    clock.start();
     if (m_backgroundTimer.isActive()) {
         m_backgroundTimer.stop();
         startBackground();
     }
-    while (m_watcher && clock.elapsed() < timeoutMs)
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-    return m_watcher == nullptr;
+    return m_job.waitForFinished(timeoutMs);
 }
 
 QString WorkbenchModel::problemText() const
@@ -484,4 +444,4 @@ std::optional<int> WorkbenchModel::betterBurns() const
     return r.best->burns;
 }
 
-} // namespace perigee::widgets
+} // namespace perigee::model

@@ -1,8 +1,8 @@
-#include "perigee/widgets/targettext.h"
+#include "perigee/model/targettext.h"
 
 #include <cmath>
 
-namespace perigee::widgets {
+namespace perigee::model {
 
 namespace {
 QString number(double value, int precision)
@@ -61,4 +61,4 @@ QString targetTitle(const EscapeProblem& problem, double c3, UnitSystem units)
         + targetDescription(problem, target, io::TargetKind::Apogee, units);
 }
 
-} // namespace perigee::widgets
+} // namespace perigee::model

@@ -1,17 +1,17 @@
 #pragma once
 
 #include "perigee/design.h"
+#include "perigee/model/backgroundjob.h"
 #include "perigee/problem.h"
 #include "perigee/propagation.h"
 
-#include <QFutureWatcher>
 #include <QObject>
 #include <QString>
 
 #include <map>
 #include <vector>
 
-namespace perigee::widgets {
+namespace perigee::model {
 
 // What the loss-against-N sweep designs: one finite-burn optimum (core's designDeparture) per
 // N from minBurns to maxBurns, for one problem and target energy.
@@ -22,7 +22,7 @@ struct DesignSweepRequest {
     int maxBurns = 10;
     DesignOptions options;      // the workbench's: sweepOptions()
 
-    bool operator==(const DesignSweepRequest& other) const;
+    bool operator==(const DesignSweepRequest&) const = default;
 };
 
 // The options the workbench designs N burns with: core's defaults, with a budget of
@@ -47,9 +47,9 @@ struct DesignSweepPoint {
     bool shortBurnBroken() const { return singletonExists && !singletonShortBurnOk; }
 };
 
-// Runs the sweep on a worker thread (QtConcurrent), one N after the other, delivering each
-// point as it is designed. A new request cancels the running one; points of a cancelled
-// request are never delivered (each job is tagged with its generation).
+// Runs the sweep as a BackgroundJob, one N after the other, delivering each point as it is
+// designed. A new request cancels the running one; points of a cancelled request are never
+// delivered.
 class DesignSweep : public QObject {
     Q_OBJECT
 public:
@@ -60,7 +60,7 @@ public:
     // was done (a cancelled request starts again from scratch).
     void start(const DesignSweepRequest& request);
     void cancel();
-    bool isRunning() const { return m_watcher != nullptr; }
+    bool isRunning() const { return m_job.isRunning(); }
     // request() is running or was designed to the end: start(request()) would do nothing.
     bool isLive() const { return m_hasRequest && !m_cancelled; }
     bool hasRequest() const { return m_hasRequest; }
@@ -80,15 +80,12 @@ signals:
     void cancelled();
 
 private:
-    void onResultReady(QFutureWatcher<DesignSweepPoint>* watcher, int index);
-    void onFinished(QFutureWatcher<DesignSweepPoint>* watcher);
-
     DesignSweepRequest m_request;
     bool m_hasRequest = false;
     bool m_cancelled = false;
     quint64 m_generation = 0;
     std::map<int, DesignSweepPoint> m_points;
-    QFutureWatcher<DesignSweepPoint>* m_watcher = nullptr;
+    BackgroundJob<DesignSweepPoint> m_job{this};
 };
 
-} // namespace perigee::widgets
+} // namespace perigee::model

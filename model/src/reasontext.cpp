@@ -1,10 +1,10 @@
-#include "reasontext.h"
+#include "perigee/model/reasontext.h"
 
 #include "perigee/io/reason_text.h"
 
 #include <QCoreApplication>
 
-namespace perigee::widgets {
+namespace perigee::model {
 
 QString reasonText(const Reason& reason, UnitSystem units)
 {
@@ -21,4 +21,4 @@ QString reasonText(const Reason& reason, UnitSystem units)
     return QString::fromStdString(reason.text(units, name));
 }
 
-} // namespace perigee::widgets
+} // namespace perigee::model

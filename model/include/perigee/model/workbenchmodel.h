@@ -1,12 +1,12 @@
 #pragma once
 
+#include "perigee/families.h"
 #include "perigee/io/session.h"
-#include "perigee/widgets/familieschart.h"
+#include "perigee/model/backgroundjob.h"
 #include "perigee/propagation.h"
 #include "perigee/solver.h"
 #include "perigee/tradeoff.h"
 
-#include <QFutureWatcher>
 #include <QObject>
 #include <QString>
 #include <QTimer>
@@ -15,7 +15,7 @@
 #include <optional>
 #include <vector>
 
-namespace perigee::widgets {
+namespace perigee::model {
 
 using io::ScheduleMode;
 using io::WorkbenchSettings;
@@ -92,7 +92,7 @@ public:
     // N the status bar offers to switch to); empty otherwise.
     std::optional<int> betterBurns() const;
 
-    bool busy() const { return m_watcher != nullptr || m_backgroundTimer.isActive(); }
+    bool busy() const { return m_job.isRunning() || m_backgroundTimer.isActive(); }
     // Runs the event loop until the background job for the current settings has delivered
     // (or timeoutMs passed). For headless use and tests.
     bool waitForBackground(int timeoutMs = 60000);
@@ -111,7 +111,6 @@ signals:
 
 private:
     struct Background {
-        quint64 generation = 0;
         TradeoffFamily tradeoff;
         std::vector<VerificationResult> verification;
         std::vector<TrajectorySample> trajectory;
@@ -121,7 +120,7 @@ private:
     void recompute();
     void startBackground();
     void cancelBackground();
-    void onBackgroundFinished(QFutureWatcher<Background>* watcher, quint64 generation);
+    void onBackgroundResult(Background bg);
 
     WorkbenchSettings m_settings;
     WorkbenchResults m_results;
@@ -142,7 +141,7 @@ private:
 
     QTimer m_backgroundTimer;
     bool m_backgroundEnabled = true;
-    QFutureWatcher<Background>* m_watcher = nullptr;
+    BackgroundJob<Background> m_job{this};
 };
 
-} // namespace perigee::widgets
+} // namespace perigee::model

@@ -1,0 +1,22 @@
+#include "perigee/model/coppsjob.h"
+
+#include "perigee/error.h"
+
+namespace perigee::model {
+
+CoppsAnswer computeCopps(const CoppsInput& input, int meterSamples)
+{
+    CoppsAnswer answer;
+    try {
+        input.validate();
+        answer.estimate = estimateTimeToGo(input);
+        answer.integrated = integrateCoppsBurn(input);
+        answer.meter = deltaVRemainingMeter(input, meterSamples);
+    } catch (const Error& e) {
+        answer = CoppsAnswer{};
+        answer.error = QString::fromUtf8(e.what());
+    }
+    return answer;
+}
+
+} // namespace perigee::model

@@ -1,0 +1,114 @@
+// The burns line names the N whose schedule keeps every burn short (3.1-11) for the target as
+// stated. For bound targets, a C3 < 0 and an apogee, that range is checked against core's
+// solver called here for each N: solveForTarget's schedule and its short-burn flag. (Read from
+// V_inf alone, a bound target would be V_inf = 0, the parabola, and name the escape family's
+// short-burn N instead.)
+#include "perigee/model/burnsinfo.h"
+#include "perigee/model/workbenchmodel.h"
+#include "perigee/solver.h"
+
+#include <QtTest>
+
+using namespace perigee;
+using namespace perigee::model;
+using io::TargetKind;
+using io::WorkbenchSettings;
+
+namespace {
+
+// Earth 407 km, F/W 0.11, Isp 900 s: the lunar-transfer vehicle.
+WorkbenchSettings lunarVehicle()
+{
+    WorkbenchSettings s = io::appendixBSettings();
+    s.bodyKey = "earth";
+    s.gravitationalParameter = 3.986004418e14;
+    s.bodyRadius = 6378137.0;
+    s.parkingAltitude = 407.0e3;
+    s.thrustToWeight = 0.11;
+    s.specificImpulse = 900.0;
+    s.units = UnitSystem::SI;
+    s.burns = 4;
+    return s;
+}
+
+struct Expected {
+    int firstSchedule = 0, lastSchedule = 0; // N with a schedule to the target
+    int firstShort = 0, lastShort = 0;       // of those, N with every burn short
+};
+
+Expected fromTheSolver(const WorkbenchSettings& s)
+{
+    Expected e;
+    for (int n = 1; n <= WorkbenchModel::maxOfferedBurns; ++n) {
+        const ScheduleResult r = solveForTarget(s.problem(), s.target(), n, 0.0);
+        if (!r.schedule)
+            continue;
+        e.firstSchedule = e.firstSchedule ? e.firstSchedule : n;
+        e.lastSchedule = n;
+        if (r.schedule->shortBurnOk) {
+            e.firstShort = e.firstShort ? e.firstShort : n;
+            e.lastShort = n;
+        }
+    }
+    return e;
+}
+
+void checkOffer(const WorkbenchSettings& s)
+{
+    WorkbenchModel model;
+    model.setBackgroundEnabled(false);
+    model.setSettings(s);
+    QVERIFY(model.results().inputsValid);
+    const Expected e = fromTheSolver(s);
+    QVERIFY2(e.firstShort > 0, "the case must have short-burn schedules");
+    const BurnsOffer offer = burnsOffer(model.results(), model.settings());
+    QVERIFY(!offer.warning);
+    QCOMPARE(offer.shortMinBurns, e.firstShort);
+    QCOMPARE(offer.shortMaxBurns, e.lastShort);
+    QVERIFY2(offer.text.startsWith(QStringLiteral("Schedules exist for N = %1 to %2").arg(e.firstSchedule).arg(e.lastSchedule)),
+             qPrintable(offer.text));
+    QVERIFY2(offer.text.endsWith(QStringLiteral("every burn is short (< Tb_max) for N = %1 to %2.").arg(e.firstShort).arg(e.lastShort)),
+             qPrintable(offer.text));
+    // The slider offers the N with a schedule, and always the current one.
+    QCOMPARE(offer.minBurns, std::min(e.firstSchedule, s.burns));
+    QCOMPARE(offer.maxBurns, std::max(e.lastSchedule, s.burns));
+}
+
+} // namespace
+
+class TestBurnsOffer : public QObject {
+    Q_OBJECT
+private slots:
+    void boundC3()
+    {
+        WorkbenchSettings s = lunarVehicle();
+        s.targetKind = TargetKind::C3;
+        s.c3 = -1.671e6; // m^2/s^2: an apogee past the Moon
+        s.vinf = 0.0;
+        checkOffer(s);
+    }
+
+    void apogee()
+    {
+        WorkbenchSettings s = lunarVehicle();
+        s.targetKind = TargetKind::Apogee;
+        // Apogee altitude 60000 km with perigee at the parking radius R: a = (R + r_a)/2,
+        // C3 = -mu/a.
+        const double apogeeRadius = s.bodyRadius + 60000.0e3;
+        s.c3 = -s.gravitationalParameter / (0.5 * (s.parkingRadius() + apogeeRadius));
+        s.vinf = 0.0;
+        checkOffer(s);
+    }
+
+    void escapeByVinf()
+    {
+        WorkbenchSettings s = lunarVehicle();
+        s.targetKind = TargetKind::Vinf;
+        s.vinf = 3750.0; // m/s: C3 = 14.06 km^2/s^2, the Mars departure
+        s.c3 = s.vinf * s.vinf;
+        checkOffer(s);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestBurnsOffer)
+#include "test_burns_offer.moc"
