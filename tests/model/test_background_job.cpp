@@ -20,7 +20,8 @@ private slots:
         QObject owner;
         BackgroundJob<int> job(&owner);
         std::vector<int> results;
-        std::vector<int> progress;
+        std::vector<std::pair<int, int>> progress;
+        QString lastText;
         bool onOwnerThread = true;
         int finished = 0;
         job.onResult([&](int value) {
@@ -28,9 +29,8 @@ private slots:
             results.push_back(value);
         });
         job.onProgress([&](int done, int total, const QString& what) {
-            QCOMPARE(total, 3);
-            QCOMPARE(what, QStringLiteral("step"));
-            progress.push_back(done);
+            progress.emplace_back(done, total);
+            lastText = what;
         });
         job.onFinished([&] {
             QVERIFY(!job.isRunning());
@@ -51,7 +51,9 @@ private slots:
         QVERIFY(workerThread);
         QVERIFY(onOwnerThread);
         QCOMPARE(results, (std::vector<int>{10, 20, 30}));
-        QVERIFY(!progress.empty() && progress.back() == 3);
+        QVERIFY(!progress.empty());
+        QCOMPARE(progress.back(), std::make_pair(3, 3));
+        QCOMPARE(lastText, QStringLiteral("step"));
         QCOMPARE(finished, 1);
     }
 

@@ -2,7 +2,8 @@
 // stated. For bound targets, a C3 < 0 and an apogee, that range is checked against core's
 // solver called here for each N: solveForTarget's schedule and its short-burn flag. (Read from
 // V_inf alone, a bound target would be V_inf = 0, the parabola, and name the escape family's
-// short-burn N instead.)
+// short-burn N instead; each case here is chosen deep enough below escape that its short-burn
+// N differ from the parabola's, and the test checks that they do.)
 #include "perigee/model/burnsinfo.h"
 #include "perigee/model/workbenchmodel.h"
 #include "perigee/solver.h"
@@ -53,7 +54,7 @@ Expected fromTheSolver(const WorkbenchSettings& s)
     return e;
 }
 
-void checkOffer(const WorkbenchSettings& s)
+void checkOffer(const WorkbenchSettings& s, bool differsFromTheParabola)
 {
     WorkbenchModel model;
     model.setBackgroundEnabled(false);
@@ -61,6 +62,13 @@ void checkOffer(const WorkbenchSettings& s)
     QVERIFY(model.results().inputsValid);
     const Expected e = fromTheSolver(s);
     QVERIFY2(e.firstShort > 0, "the case must have short-burn schedules");
+    if (differsFromTheParabola) {
+        WorkbenchSettings parabola = s;
+        parabola.targetKind = TargetKind::Vinf;
+        parabola.vinf = parabola.c3 = 0.0;
+        const Expected p = fromTheSolver(parabola);
+        QVERIFY(p.firstShort != e.firstShort || p.lastShort != e.lastShort);
+    }
     const BurnsOffer offer = burnsOffer(model.results(), model.settings());
     QVERIFY(!offer.warning);
     QCOMPARE(offer.shortMinBurns, e.firstShort);
@@ -83,21 +91,21 @@ private slots:
     {
         WorkbenchSettings s = lunarVehicle();
         s.targetKind = TargetKind::C3;
-        s.c3 = -1.671e6; // m^2/s^2: an apogee past the Moon
+        s.c3 = -30.0e6; // m^2/s^2: a = mu/|C3| = 13300 km, an apogee near 13400 km altitude
         s.vinf = 0.0;
-        checkOffer(s);
+        checkOffer(s, true);
     }
 
     void apogee()
     {
         WorkbenchSettings s = lunarVehicle();
         s.targetKind = TargetKind::Apogee;
-        // Apogee altitude 60000 km with perigee at the parking radius R: a = (R + r_a)/2,
-        // C3 = -mu/a.
-        const double apogeeRadius = s.bodyRadius + 60000.0e3;
+        // Apogee altitude 5000 km with perigee at the parking radius R: a = (R + r_a)/2 =
+        // 9082 km, C3 = -mu/a = -43.9 km^2/s^2.
+        const double apogeeRadius = s.bodyRadius + 5000.0e3;
         s.c3 = -s.gravitationalParameter / (0.5 * (s.parkingRadius() + apogeeRadius));
         s.vinf = 0.0;
-        checkOffer(s);
+        checkOffer(s, true);
     }
 
     void escapeByVinf()
@@ -106,7 +114,7 @@ private slots:
         s.targetKind = TargetKind::Vinf;
         s.vinf = 3750.0; // m/s: C3 = 14.06 km^2/s^2, the Mars departure
         s.c3 = s.vinf * s.vinf;
-        checkOffer(s);
+        checkOffer(s, false);
     }
 };
 
