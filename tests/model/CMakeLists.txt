@@ -1,5 +1,5 @@
 # The workbench's application layer without widgets: the settings rules, the burns offer, the
 # background job. Each links perigee::model alone, so no test here can reach a widget.
-perigee_add_test(test_settings_rules SOURCES test_settings_rules.cpp LIBS perigee::model)
-perigee_add_test(test_burns_offer SOURCES test_burns_offer.cpp LIBS perigee::model)
+perigee_add_test(test_settings_rules SOURCES test_settings_rules.cpp model_cases.h LIBS perigee::model)
+perigee_add_test(test_burns_offer SOURCES test_burns_offer.cpp model_cases.h LIBS perigee::model)
 perigee_add_test(test_background_job SOURCES test_background_job.cpp LIBS perigee::model)

@@ -4,6 +4,8 @@
 // V_inf alone, a bound target would be V_inf = 0, the parabola, and name the escape family's
 // short-burn N instead; each case here is chosen deep enough below escape that its short-burn
 // N differ from the parabola's, and the test checks that they do.)
+#include "model_cases.h"
+
 #include "perigee/model/burnsinfo.h"
 #include "perigee/model/workbenchmodel.h"
 #include "perigee/solver.h"
@@ -17,20 +19,7 @@ using io::WorkbenchSettings;
 
 namespace {
 
-// Earth 407 km, F/W 0.11, Isp 900 s: the lunar-transfer vehicle.
-WorkbenchSettings lunarVehicle()
-{
-    WorkbenchSettings s = io::appendixBSettings();
-    s.bodyKey = "earth";
-    s.gravitationalParameter = 3.986004418e14;
-    s.bodyRadius = 6378137.0;
-    s.parkingAltitude = 407.0e3;
-    s.thrustToWeight = 0.11;
-    s.specificImpulse = 900.0;
-    s.units = UnitSystem::SI;
-    s.burns = 4;
-    return s;
-}
+using model_cases::lunarVehicle;
 
 struct Expected {
     int firstSchedule = 0, lastSchedule = 0; // N with a schedule to the target

@@ -3,6 +3,8 @@
 // semi-major axis a = (R + r_a)/2 and C3 = -mu/a (vis-viva at infinity); the display units are
 // the thesis's (1 ft = 0.3048 m, 1 mi = 1609.344 m) or SI with km; Singleton's Earth opens on
 // his Appendix B request (V_inf = 5000 ft/s, N = 5, Figure 4.8).
+#include "model_cases.h"
+
 #include "perigee/model/settingsrules.h"
 #include "perigee/model/workbenchmodel.h"
 #include "perigee/opening.h"
@@ -23,19 +25,7 @@ constexpr double foot = 0.3048;
 constexpr double mile = 1609.344;
 constexpr double km = 1000.0;
 
-// Earth 407 km, F/W 0.11, Isp 900 s: the lunar-transfer vehicle, SI display.
-WorkbenchSettings earthSettings()
-{
-    WorkbenchSettings s = io::appendixBSettings();
-    s.bodyKey = "earth";
-    s.gravitationalParameter = 3.986004418e14;
-    s.bodyRadius = 6378137.0;
-    s.parkingAltitude = 407.0e3;
-    s.thrustToWeight = 0.11;
-    s.specificImpulse = 900.0;
-    s.units = UnitSystem::SI;
-    return s;
-}
+WorkbenchSettings earthSettings() { return model_cases::lunarVehicle(); }
 
 double ellipseC3(const WorkbenchSettings& s, double apogeeRadius)
 {
