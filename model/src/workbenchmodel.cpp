@@ -157,87 +157,7 @@ void WorkbenchModel::recompute()
 
     if (r.inputsValid) {
         try {
-            const double lambda = modeLambda(m_settings);
-            const Target target = m_settings.target();
-            if (m_rangesCache.empty() || m_rangesProblem != r.problem || m_rangesLambda != lambda) {
-                m_rangesCache.clear();
-                for (int n = 1; n <= maxOfferedBurns; ++n)
-                    m_rangesCache.push_back(familyRange(r.problem, n, lambda));
-                m_rangesProblem = r.problem;
-                m_rangesLambda = lambda;
-            }
-            r.ranges = m_rangesCache;
-            for (const auto& fr : r.ranges)
-                if (reachesTarget(fr, target))
-                    r.availableBurns.push_back(fr.burns);
-            if (r.availableBurns.empty())
-                r.burnsReason = noBurnsReason(m_settings, r.ranges);
-
-            if (m_settings.mode == ScheduleMode::FixedTransferTime)
-                r.schedule = solveForTransferTime(r.problem, target, m_settings.burns, m_settings.transferTime);
-            else
-                r.schedule = solveForTarget(r.problem, target, m_settings.burns, lambda);
-            r.scheduleOk = r.schedule.ok() && r.schedule.schedule.has_value();
-            if (r.schedule.schedule)
-                r.solvedLambda = r.schedule.schedule->lambda;
-
-            if (lambda == 0.0) {
-                m_openRangesCache = m_rangesCache;
-                m_openRangesProblem = r.problem;
-            } else if (m_openRangesCache.empty() || m_openRangesProblem != r.problem) {
-                m_openRangesCache.clear();
-                for (int n = 1; n <= maxOfferedBurns; ++n)
-                    m_openRangesCache.push_back(familyRange(r.problem, n, 0.0));
-                m_openRangesProblem = r.problem;
-            }
-            // N = 1 has no coast, so no transfer time to trade.
-            for (const auto& fr : m_openRangesCache)
-                if (fr.burns > 1 && reachesTarget(fr, target))
-                    r.targetBurns.push_back(fr.burns);
-
-            // Every N that reaches the target, narrowed by the settings' range, and always the
-            // current N when it has a curve, so the current point sits on one.
-            if (!r.targetBurns.empty()) {
-                int lo = std::max(m_settings.tradeoffMinBurns, r.targetBurns.front());
-                int hi = std::min(m_settings.tradeoffMaxBurns, r.targetBurns.back());
-                if (lo > hi) {
-                    lo = r.targetBurns.front();
-                    hi = r.targetBurns.back();
-                }
-                if (m_settings.burns >= r.targetBurns.front() && m_settings.burns <= r.targetBurns.back()) {
-                    lo = std::min(lo, m_settings.burns);
-                    hi = std::max(hi, m_settings.burns);
-                }
-                r.tradeoffMinBurns = lo;
-                r.tradeoffMaxBurns = hi;
-                // Synchronously only the coarse curves nearest the current N (a curve costs about
-                // the same however few points it has); the background job traces them all.
-                const int centre = std::clamp(m_settings.burns, lo, hi);
-                const int coarseLo = std::max(lo, std::min(centre - coarseTradeoffCurves / 2, hi - coarseTradeoffCurves + 1));
-                const int coarseHi = std::min(hi, coarseLo + coarseTradeoffCurves - 1);
-                r.tradeoff = traceTradeoff(r.problem, target, coarseLo, coarseHi,
-                                           std::min(coarseTradeoffPoints, m_settings.tradeoffPoints));
-            }
-
-            // Fixed-lambda mode: the lambda at which this N reaches the target, the lambda
-            // slider's span. It does not depend on lambda, so a lambda drag reuses it.
-            if (m_settings.mode == ScheduleMode::FixedLambda) {
-                if (!m_lambdaDomain || m_lambdaDomainProblem != r.problem || m_lambdaDomainC3 != target.c3()
-                    || m_lambdaDomain->burns != m_settings.burns) {
-                    m_lambdaDomain = lambdaDomain(r.problem, target, m_settings.burns);
-                    m_lambdaDomainProblem = r.problem;
-                    m_lambdaDomainC3 = target.c3();
-                }
-                r.lambdaDomain = m_lambdaDomain;
-            }
-
-            if (m_settings.mode == ScheduleMode::FixedTransferTime && !r.targetBurns.empty()) {
-                r.best = bestForTransferTime(r.problem, target, m_settings.transferTime, r.targetBurns.front(),
-                                             r.targetBurns.back());
-                for (const auto& c : r.best->candidates)
-                    if (c.status == Status::Ok)
-                        r.transferTimeBurns.push_back(c.burns);
-            }
+            solveSynchronous(r);
         } catch (const Error& e) {
             // A precondition the validation did not anticipate: show it, never crash.
             r.inputsValid = false;
@@ -261,6 +181,92 @@ void WorkbenchModel::recompute()
     } else {
         emit busyChanged(false);
     }
+}
+
+void WorkbenchModel::solveSynchronous(WorkbenchResults& r)
+{
+    const double lambda = modeLambda(m_settings);
+    const Target target = m_settings.target();
+    r.ranges = familyRanges(r.problem, lambda);
+    for (const auto& fr : r.ranges)
+        if (reachesTarget(fr, target))
+            r.availableBurns.push_back(fr.burns);
+    if (r.availableBurns.empty())
+        r.burnsReason = noBurnsReason(m_settings, r.ranges);
+
+    if (m_settings.mode == ScheduleMode::FixedTransferTime)
+        r.schedule = solveForTransferTime(r.problem, target, m_settings.burns, m_settings.transferTime);
+    else
+        r.schedule = solveForTarget(r.problem, target, m_settings.burns, lambda);
+    r.scheduleOk = r.schedule.ok() && r.schedule.schedule.has_value();
+    if (r.schedule.schedule)
+        r.solvedLambda = r.schedule.schedule->lambda;
+
+    // N = 1 has no coast, so no transfer time to trade.
+    for (const auto& fr : familyRanges(r.problem, 0.0))
+        if (fr.burns > 1 && reachesTarget(fr, target))
+            r.targetBurns.push_back(fr.burns);
+    traceCoarseTradeoff(r);
+
+    // Fixed-lambda mode: the lambda at which this N reaches the target, the lambda slider's
+    // span. It does not depend on lambda, so a lambda drag reuses it.
+    if (m_settings.mode == ScheduleMode::FixedLambda) {
+        if (!m_lambdaDomain || m_lambdaDomainProblem != r.problem || m_lambdaDomainC3 != target.c3()
+            || m_lambdaDomain->burns != m_settings.burns) {
+            m_lambdaDomain = lambdaDomain(r.problem, target, m_settings.burns);
+            m_lambdaDomainProblem = r.problem;
+            m_lambdaDomainC3 = target.c3();
+        }
+        r.lambdaDomain = m_lambdaDomain;
+    }
+
+    if (m_settings.mode == ScheduleMode::FixedTransferTime && !r.targetBurns.empty()) {
+        r.best = bestForTransferTime(r.problem, target, m_settings.transferTime, r.targetBurns.front(), r.targetBurns.back());
+        for (const auto& c : r.best->candidates)
+            if (c.status == Status::Ok)
+                r.transferTimeBurns.push_back(c.burns);
+    }
+}
+
+const std::vector<FamilyRange>& WorkbenchModel::familyRanges(const EscapeProblem& problem, double lambda)
+{
+    // The mode's lambda and the time-open one, each kept while its problem and lambda hold.
+    RangesCache& cache = lambda == 0.0 ? m_openRanges : m_modeRanges;
+    if (cache.ranges.empty() || cache.problem != problem || cache.lambda != lambda) {
+        cache.ranges.clear();
+        for (int n = 1; n <= maxOfferedBurns; ++n)
+            cache.ranges.push_back(familyRange(problem, n, lambda));
+        cache.problem = problem;
+        cache.lambda = lambda;
+    }
+    return cache.ranges;
+}
+
+void WorkbenchModel::traceCoarseTradeoff(WorkbenchResults& r) const
+{
+    if (r.targetBurns.empty())
+        return;
+    // Every N that reaches the target, narrowed by the settings' range, and always the current
+    // N when it has a curve, so the current point sits on one.
+    int lo = std::max(m_settings.tradeoffMinBurns, r.targetBurns.front());
+    int hi = std::min(m_settings.tradeoffMaxBurns, r.targetBurns.back());
+    if (lo > hi) {
+        lo = r.targetBurns.front();
+        hi = r.targetBurns.back();
+    }
+    if (m_settings.burns >= r.targetBurns.front() && m_settings.burns <= r.targetBurns.back()) {
+        lo = std::min(lo, m_settings.burns);
+        hi = std::max(hi, m_settings.burns);
+    }
+    r.tradeoffMinBurns = lo;
+    r.tradeoffMaxBurns = hi;
+    // Synchronously only the coarse curves nearest the current N (a curve costs about the same
+    // however few points it has); the background job traces them all.
+    const int centre = std::clamp(m_settings.burns, lo, hi);
+    const int coarseLo = std::max(lo, std::min(centre - coarseTradeoffCurves / 2, hi - coarseTradeoffCurves + 1));
+    const int coarseHi = std::min(hi, coarseLo + coarseTradeoffCurves - 1);
+    r.tradeoff = traceTradeoff(r.problem, m_settings.target(), coarseLo, coarseHi,
+                               std::min(coarseTradeoffPoints, m_settings.tradeoffPoints));
 }
 
 void WorkbenchModel::cancelBackground()

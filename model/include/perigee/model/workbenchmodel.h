@@ -118,6 +118,12 @@ private:
     };
 
     void recompute();
+    // The schedule, the N ranges, the coarse tradeoff family and the best N: throws
+    // perigee::Error for a precondition io::validate did not anticipate.
+    void solveSynchronous(WorkbenchResults& r);
+    // familyRange for N = 1..maxOfferedBurns, cached: it does not depend on the target.
+    const std::vector<FamilyRange>& familyRanges(const EscapeProblem& problem, double lambda);
+    void traceCoarseTradeoff(WorkbenchResults& r) const;
     void startBackground();
     void cancelBackground();
     void onBackgroundResult(Background bg);
@@ -127,12 +133,13 @@ private:
     std::optional<WorkbenchResults> m_lastValid;
     quint64 m_generation = 0;
 
-    // familyRange does not depend on V_inf: cache it per (problem, lambda).
-    EscapeProblem m_rangesProblem{};
-    double m_rangesLambda = 0.0;
-    std::vector<FamilyRange> m_rangesCache;
-    EscapeProblem m_openRangesProblem{};
-    std::vector<FamilyRange> m_openRangesCache; // lambda = 0
+    struct RangesCache {
+        EscapeProblem problem{};
+        double lambda = 0.0;
+        std::vector<FamilyRange> ranges;
+    };
+    RangesCache m_modeRanges;  // at the mode's lambda when it is not 0
+    RangesCache m_openRanges;  // lambda = 0
     std::shared_ptr<const FamiliesData> m_families;
     EscapeProblem m_familiesProblem{};
     std::optional<LambdaDomain> m_lambdaDomain; // per (problem, target, N)
