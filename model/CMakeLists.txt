@@ -9,6 +9,7 @@ add_library(perigee_model
   include/perigee/model/designsweep.h src/designsweep.cpp
   include/perigee/model/reasontext.h src/reasontext.cpp
   include/perigee/model/settingsrules.h src/settingsrules.cpp
+  include/perigee/model/targetspan.h src/targetspan.cpp
   include/perigee/model/targettext.h src/targettext.cpp
   include/perigee/model/workbenchmodel.h src/workbenchmodel.cpp)
 add_library(perigee::model ALIAS perigee_model)

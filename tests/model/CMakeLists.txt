@@ -1,5 +1,7 @@
-# The workbench's application layer without widgets: the settings rules, the burns offer, the
-# background job. Each links perigee::model alone, so no test here can reach a widget.
+# The workbench's application layer without widgets: the settings rules, the burns offer and
+# target span, the background job. Each links perigee::model alone, so no test here can reach
+# a widget.
 perigee_add_test(test_settings_rules SOURCES test_settings_rules.cpp model_cases.h LIBS perigee::model)
 perigee_add_test(test_burns_offer SOURCES test_burns_offer.cpp model_cases.h LIBS perigee::model)
 perigee_add_test(test_background_job SOURCES test_background_job.cpp LIBS perigee::model)
+perigee_add_test(test_target_span SOURCES test_target_span.cpp model_cases.h LIBS perigee::model)

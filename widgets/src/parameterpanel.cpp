@@ -4,6 +4,7 @@
 #include "perigee/error.h"
 #include "perigee/model/burnsinfo.h"
 #include "perigee/model/settingsrules.h"
+#include "perigee/model/targetspan.h"
 #include "perigee/model/targettext.h"
 #include "perigee/units.h"
 
@@ -29,7 +30,6 @@ namespace {
 constexpr double altitudeMin = 10.0e3, altitudeMax = 1.0e8;     // m
 constexpr double thrustToWeightMin = 1.0e-3, thrustToWeightMax = 10.0;
 constexpr double ispMin = 100.0, ispMax = 1.0e4;                // s
-constexpr double vinfMin = 0.0, vinfMax = 15000.0;              // m/s
 constexpr double lambdaMin = -20000.0, lambdaMax = 20000.0;     // m
 constexpr double transferTimeMin = 0.5 * constants::hour, transferTimeMax = 2000.0 * constants::hour; // s
 } // namespace
@@ -323,73 +323,34 @@ void ParameterPanel::refreshTarget()
 {
     const io::WorkbenchSettings& s = m_model->settings();
     const UnitSystem u = s.units;
-    const EscapeProblem p = s.problem();
-    auto unit = [u](Quantity q) { return QString::fromLatin1(unitName(u, q)); };
-    // The slider spans what the offered N reach (at least to the current value): the target
-    // slider of issue 11 item 4.
-    // The largest C3 any offered N reaches with every burn short (any burns when none does).
-    double reachC3 = -HUGE_VAL, shortC3 = -HUGE_VAL;
-    for (const auto& fr : m_model->results().ranges)
-        if (fr.exists || fr.reachesBound) {
-            reachC3 = std::max(reachC3, fr.maxC3);
-            if (fr.maxC3ShortBurn)
-                shortC3 = std::max(shortC3, *fr.maxC3ShortBurn);
-        }
-    if (shortC3 > -HUGE_VAL)
-        reachC3 = shortC3;
+    const model::TargetSpan span = model::targetSpan(m_model->results().ranges, s);
     switch (s.targetKind) {
-    case io::TargetKind::Vinf: {
-        const double top = reachC3 > 0.0 ? std::min(vinfMax, Target::fromC3(reachC3).vinf().value_or(vinfMax)) : vinfMax;
+    case io::TargetKind::Vinf:
         m_vinf->setLogarithmic(false);
         m_vinf->setLabel(tr("Excess speed V\u221E"));
         m_vinf->setDecimals(1);
-        m_vinf->setRange(toDisplay(u, Quantity::Speed, vinfMin), toDisplay(u, Quantity::Speed, std::max(top, s.vinf)), 0.0,
-                         toDisplay(u, Quantity::Speed, limits::maxVinfOverEscapeSpeed * p.escapeSpeed()));
-        m_vinf->setSuffix(unit(Quantity::Speed));
         m_vinf->setFinePoints({});
-        m_vinf->setValue(toDisplay(u, Quantity::Speed, s.vinf));
         break;
-    }
-    case io::TargetKind::C3: {
-        double lo = 0.0, hi = 0.0;
-        try {
-            lo = 0.999 * minTargetC3(p);
-            hi = reachC3 > -HUGE_VAL ? std::min(reachC3, maxTargetC3(p)) : maxTargetC3(p);
-        } catch (const Error&) {
-        }
+    case io::TargetKind::C3:
         m_vinf->setLogarithmic(false);
         m_vinf->setLabel(tr("Energy C3 (< 0: bound ellipse)"));
         m_vinf->setDecimals(u == UnitSystem::SI ? 3 : 0);
-        double typedHi = hi;
-        try {
-            typedHi = maxTargetC3(p);
-        } catch (const Error&) {
-        }
-        m_vinf->setRange(toDisplay(u, Quantity::C3, std::min(lo, s.c3)), toDisplay(u, Quantity::C3, std::max(hi, s.c3)),
-                         toDisplay(u, Quantity::C3, std::min(lo, s.c3)), toDisplay(u, Quantity::C3, typedHi));
-        m_vinf->setSuffix(model::c3UnitText(u));
-        // Fine at the parabola, C3 = 0, where bound targets turn into escapes (and the lunar
-        // and planetary targets sit either side); the V_inf slider stays linear.
-        m_vinf->setFinePoints({0.0});
-        m_vinf->setValue(toDisplay(u, Quantity::C3, s.c3));
         break;
-    }
-    case io::TargetKind::Apogee: {
-        double altitude = s.parkingAltitude;
-        if (const auto orbit = finalOrbit(p, s.target()))
-            altitude = orbit->apogeeRadius - s.bodyRadius;
-        const double lo = s.parkingAltitude + 1.0e3;
-        const double hi = std::max(1.0e3 * s.parkingRadius(), altitude);
+    case io::TargetKind::Apogee:
         m_vinf->setFinePoints({});
         m_vinf->setLogarithmic(true);
         m_vinf->setLabel(tr("Apogee altitude (bound target)"));
         m_vinf->setDecimals(0);
-        m_vinf->setRange(toDisplay(u, Quantity::Distance, std::min(lo, altitude)), toDisplay(u, Quantity::Distance, hi));
-        m_vinf->setSuffix(unit(Quantity::Distance));
-        m_vinf->setValue(toDisplay(u, Quantity::Distance, altitude));
         break;
     }
-    }
+    auto shown = [u, &span](double si) { return std::isnan(si) ? si : toDisplay(u, span.quantity, si); };
+    m_vinf->setRange(shown(span.sliderMin), shown(span.sliderMax), shown(span.typedMin), shown(span.typedMax));
+    m_vinf->setSuffix(span.quantity == Quantity::C3 ? model::c3UnitText(u) : QString::fromLatin1(unitName(u, span.quantity)));
+    // Fine at the parabola, C3 = 0, where bound targets turn into escapes (and the lunar and
+    // planetary targets sit either side); the V_inf slider stays linear.
+    if (s.targetKind == io::TargetKind::C3)
+        m_vinf->setFinePoints({0.0});
+    m_vinf->setValue(shown(span.value));
 }
 
 void ParameterPanel::refreshResults()
