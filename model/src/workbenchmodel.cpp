@@ -1,10 +1,9 @@
 #include "perigee/model/workbenchmodel.h"
 
 #include "perigee/error.h"
-#include "perigee/units.h"
 #include "perigee/model/reasontext.h"
 #include "perigee/model/targettext.h"
-
+#include "perigee/units.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,8 +1,8 @@
 #include "perigee/widgets/coppspanel.h"
 
 #include "perigee/error.h"
-#include "perigee/widgets/plotstyle.h"
 #include "perigee/model/reasontext.h"
+#include "perigee/widgets/plotstyle.h"
 
 #include <qcustomplot.h>
 

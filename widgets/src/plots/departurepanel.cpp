@@ -3,8 +3,8 @@
 #include "perigee/constants.h"
 #include "perigee/error.h"
 #include "perigee/gravity.h"
-#include "perigee/widgets/plotstyle.h"
 #include "perigee/model/reasontext.h"
+#include "perigee/widgets/plotstyle.h"
 
 #include <qcustomplot.h>
 

@@ -2,9 +2,9 @@
 
 #include "perigee/constants.h"
 #include "perigee/limits.h"
+#include "perigee/model/reasontext.h"
 #include "perigee/widgets/orbitview.h"
 #include "perigee/widgets/plotstyle.h"
-#include "perigee/model/reasontext.h"
 
 #include <qcustomplot.h>
 

@@ -1,7 +1,7 @@
 #include "perigee/widgets/orbitview.h"
 
-#include "perigee/widgets/plotstyle.h"
 #include "perigee/model/targettext.h"
+#include "perigee/widgets/plotstyle.h"
 
 #include <QKeyEvent>
 #include <QVBoxLayout>

@@ -1,7 +1,7 @@
 #include "perigee/widgets/verificationchart.h"
 
-#include "perigee/widgets/plotstyle.h"
 #include "perigee/model/reasontext.h"
+#include "perigee/widgets/plotstyle.h"
 
 #include <qcustomplot.h>
 

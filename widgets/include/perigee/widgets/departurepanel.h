@@ -18,15 +18,16 @@ class QSpinBox;
 
 namespace perigee::widgets {
 
+// What the panel's controls edit: the model's departure request.
 using model::DepartureSettings;
 
-// Aims the departure at an asymptote (C3, RLA, DLA) from the workbench's
-// vehicle and parking orbit, J2 on or off, flying Singleton's schedule or the design engine's
-// burns (a selector). A sky map (RA against Dec) shows the parking
-// plane's great circle for each branch, the target asymptote, the achieved ones, where the
-// no-J2 plan goes when flown with J2, and the apse line after each burn; the status line gives
-// RAAN and ignition point. aimDeparture runs on a BackgroundJob; edits arriving while it runs
-// are coalesced into one more run.
+// Aims the departure at an asymptote (C3, RLA, DLA) from the workbench's vehicle and parking
+// orbit, J2 on or off, flying Singleton's schedule or the design engine's burns (a selector). A
+// sky map (RA against Dec) shows the parking plane's great circle for each branch, the target
+// asymptote, the achieved ones, where the no-J2 plan goes when flown with J2, and the apse line
+// after each burn; the status line gives RAAN and ignition point. aimDeparture runs on a
+// BackgroundJob (model::aimForSettings); edits arriving while it runs are coalesced into one
+// more run.
 class DeparturePanel : public PlotBase {
     Q_OBJECT
 public:

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "perigee/problem.h"
 #include "perigee/model/designsweep.h"
+#include "perigee/problem.h"
 #include "perigee/widgets/plotbase.h"
 
 #include <QTimer>

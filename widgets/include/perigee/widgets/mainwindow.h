@@ -1,9 +1,9 @@
 #pragma once
 
 #include "perigee/io/report.h"
+#include "perigee/model/workbenchmodel.h"
 #include "perigee/widgets/figureexport.h"
 #include "perigee/widgets/resultspresenter.h"
-#include "perigee/model/workbenchmodel.h"
 
 #include <QMainWindow>
 
