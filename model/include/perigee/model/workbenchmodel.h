@@ -1,12 +1,12 @@
 #pragma once
 
 #include "perigee/io/session.h"
+#include "perigee/model/backgroundjob.h"
+#include "perigee/singleton/families.h"
 #include "perigee/singleton/solver.h"
 #include "perigee/singleton/tradeoff.h"
 #include "perigee/singleton/verify.h"
-#include "perigee/widgets/familieschart.h"
 
-#include <QFutureWatcher>
 #include <QObject>
 #include <QString>
 #include <QTimer>
@@ -15,7 +15,7 @@
 #include <optional>
 #include <vector>
 
-namespace perigee::widgets {
+namespace perigee::model {
 
 using io::ScheduleMode;
 using io::WorkbenchSettings;
@@ -92,7 +92,7 @@ public:
     // N the status bar offers to switch to); empty otherwise.
     std::optional<int> betterBurns() const;
 
-    bool busy() const { return m_watcher != nullptr || m_backgroundTimer.isActive(); }
+    bool busy() const { return m_job.isRunning() || m_backgroundTimer.isActive(); }
     // Runs the event loop until the background job for the current settings has delivered
     // (or timeoutMs passed). For headless use and tests.
     bool waitForBackground(int timeoutMs = 60000);
@@ -111,7 +111,6 @@ signals:
 
 private:
     struct Background {
-        quint64 generation = 0;
         TradeoffFamily tradeoff;
         std::vector<VerificationResult> verification;
         std::vector<TrajectorySample> trajectory;
@@ -119,21 +118,28 @@ private:
     };
 
     void recompute();
+    // The schedule, the N ranges, the coarse tradeoff family and the best N: throws
+    // perigee::Error for a precondition io::validate did not anticipate.
+    void solveSynchronous(WorkbenchResults& r);
+    // familyRange for N = 1..maxOfferedBurns, cached: it does not depend on the target.
+    const std::vector<FamilyRange>& familyRanges(const EscapeProblem& problem, double lambda);
+    void traceCoarseTradeoff(WorkbenchResults& r) const;
     void startBackground();
     void cancelBackground();
-    void onBackgroundFinished(QFutureWatcher<Background>* watcher, quint64 generation);
+    void onBackgroundResult(Background bg);
 
     WorkbenchSettings m_settings;
     WorkbenchResults m_results;
     std::optional<WorkbenchResults> m_lastValid;
     quint64 m_generation = 0;
 
-    // familyRange does not depend on V_inf: cache it per (problem, lambda).
-    EscapeProblem m_rangesProblem{};
-    double m_rangesLambda = 0.0;
-    std::vector<FamilyRange> m_rangesCache;
-    EscapeProblem m_openRangesProblem{};
-    std::vector<FamilyRange> m_openRangesCache; // lambda = 0
+    struct RangesCache {
+        EscapeProblem problem{};
+        double lambda = 0.0;
+        std::vector<FamilyRange> ranges;
+    };
+    RangesCache m_modeRanges;  // at the mode's lambda when it is not 0
+    RangesCache m_openRanges;  // lambda = 0
     std::shared_ptr<const FamiliesData> m_families;
     EscapeProblem m_familiesProblem{};
     std::optional<LambdaDomain> m_lambdaDomain; // per (problem, target, N)
@@ -142,7 +148,7 @@ private:
 
     QTimer m_backgroundTimer;
     bool m_backgroundEnabled = true;
-    QFutureWatcher<Background>* m_watcher = nullptr;
+    BackgroundJob<Background> m_job{this};
 };
 
-} // namespace perigee::widgets
+} // namespace perigee::model
