@@ -16,6 +16,11 @@
 #include "perigee/widgets/plotbase.h"
 #include "perigee/widgets/plotstyle.h"
 #include "perigee/widgets/resultspresenter.h"
+#include "perigee/widgets/schedulechart.h"
+#include "perigee/widgets/scheduletable.h"
+#include "perigee/widgets/settingscommand.h"
+#include "perigee/widgets/tradeoffchart.h"
+#include "perigee/widgets/verificationchart.h"
 
 #include <qcustomplot.h>
 
@@ -123,9 +128,11 @@ MainWindow::MainWindow(const Options& options, QWidget* parent)
     connect(m_panel, &ParameterPanel::edited, this, [this](const io::WorkbenchSettings& next, int field) {
         applySettings(next, field, tr("Change parameter"));
     });
-    for (QLineEdit* line : m_panel->findChildren<QLineEdit*>())
+    // Every text field of the window (the parameter dock's and the tabs'): their ShortcutOverride
+    // goes through eventFilter, so that the window's shortcuts win over a field's own keys.
+    for (QLineEdit* line : findChildren<QLineEdit*>())
         line->installEventFilter(this);
-    for (QAbstractSpinBox* spin : m_panel->findChildren<QAbstractSpinBox*>())
+    for (QAbstractSpinBox* spin : findChildren<QAbstractSpinBox*>())
         spin->installEventFilter(this);
     if (m_options.useSettings)
         restoreFromSettings();
@@ -738,15 +745,28 @@ bool MainWindow::maybeDiscard()
 
 bool MainWindow::eventFilter(QObject* watched, QEvent* event)
 {
-    if (event->type() == QEvent::ShortcutOverride) {
-        auto* key = static_cast<QKeyEvent*>(event);
-        if (key->matches(QKeySequence::Undo) || key->matches(QKeySequence::Redo)) {
-            // Left unaccepted, the key goes to the window's Undo/Redo actions.
-            event->ignore();
-            return true;
-        }
+    if (event->type() == QEvent::ShortcutOverride && isWindowShortcut(*static_cast<QKeyEvent*>(event))) {
+        // Left unaccepted, the key goes to the window's action rather than to the field (a line
+        // edit takes Ctrl+U as "delete the line", Ctrl+E as "end of line", Ctrl+Z as its own undo).
+        event->ignore();
+        return true;
     }
     return QMainWindow::eventFilter(watched, event);
+}
+
+bool MainWindow::isWindowShortcut(const QKeyEvent& key) const
+{
+    // Copy, cut, paste and select-all stay the field's: with a field focused they edit its text.
+    for (QKeySequence::StandardKey editing : {QKeySequence::Copy, QKeySequence::Cut, QKeySequence::Paste, QKeySequence::SelectAll})
+        if (key.matches(editing))
+            return false;
+    if (key.matches(QKeySequence::Undo) || key.matches(QKeySequence::Redo))
+        return true; // every binding of undo and redo, not only the action's first
+    const QKeySequence pressed(key.keyCombination());
+    for (const QAction* action : findChildren<QAction*>())
+        if (action->isEnabled() && action->shortcuts().contains(pressed))
+            return true;
+    return false;
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)

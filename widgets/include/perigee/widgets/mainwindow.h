@@ -18,6 +18,8 @@ class QToolButton;
 class QUndoStack;
 class QCustomPlot;
 
+class QKeyEvent;
+
 namespace perigee::widgets {
 
 class ParameterPanel;
@@ -105,10 +107,13 @@ public:
 
 protected:
     void closeEvent(QCloseEvent* event) override;
-    // Ctrl+Z / Ctrl+Shift+Z in a parameter's text field undo the workbench, not the text.
+    // The window's shortcuts (undo, units, export, tabs ...) work with a text field focused:
+    // Ctrl+Z in a parameter's field undoes the workbench, Ctrl+U switches units, not the
+    // field's own editing. Copy, cut, paste and select-all stay the field's.
     bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
+    bool isWindowShortcut(const QKeyEvent& key) const;
     void buildUi();
     void buildActions();
     void onSettingsChanged();
