@@ -30,6 +30,11 @@ void requireAbove(const char* parameter, double value, double lo, double hi, con
         throw Error(rangeMessage(parameter, value, lo, hi, unit, true));
 }
 
+void requirePositive(const char* parameter, double value, double hi, const char* unit)
+{
+    requireAbove(parameter, value, 0.0, hi, unit);
+}
+
 const char* statusName(Status status)
 {
     switch (status) {

@@ -25,13 +25,12 @@ namespace perigee {
 void CoppsInput::validate() const
 {
     using namespace limits;
-    const double big = std::numeric_limits<double>::max();
     for (int i = 0; i < 3; ++i) {
-        requireInRange("velocity to be gained (V_g) component", velocityToBeGained[i], -big, big, "m/s");
-        requireInRange("b vector component", bVector[i], -big, big, "m/s^2");
+        requireInRange("velocity to be gained (V_g) component", velocityToBeGained[i], -maxFinite, maxFinite, "m/s");
+        requireInRange("b vector component", bVector[i], -maxFinite, maxFinite, "m/s^2");
     }
     requireInRange("|V_g| (velocity to be gained)", velocityToBeGained.norm(), minCoppsSpeed, maxCoppsSpeed, "m/s");
-    requireInRange("|b| (b vector)", bVector.norm(), 0.0, maxCoppsB, "m/s^2");
+    requireInRange("|b| (b vector)", bVector.norm(), minCoppsB, maxCoppsB, "m/s^2");
     requireInRange("tau (mass time constant)", massTimeConstant, minMassTimeConstant, maxMassTimeConstant, "s");
     requireInRange("a_T (thrust acceleration)", thrustAcceleration, minThrustAcceleration, maxThrustAcceleration, "m/s^2");
 }
@@ -212,7 +211,7 @@ CoppsIntegrated integrateCoppsBurn(const CoppsInput& input)
 std::vector<MeterSample> deltaVRemainingMeter(const CoppsInput& input, int samples)
 {
     input.validate();
-    requireInRange("samples", samples, 2, 100000);
+    requireInRange("samples", samples, limits::minCurvePoints, limits::maxCurvePoints);
     const CoppsIntegrated truth = runCopps(input, {}).result;
     if (!truth.completed)
         return {};

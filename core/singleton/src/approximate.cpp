@@ -17,7 +17,7 @@ Schedule approximateSchedule(const EscapeProblem& problem, const Target& target,
 {
     problem.validate();
     validateTarget(problem, target);
-    requireInRange("number of burns", burns, 1, limits::maxBurns);
+    requireInRange("number of burns", burns, limits::minBurns, limits::maxBurns);
     const double total = requiredImpulse(problem, target);
     const double each = total / burns; // Singleton (3.1-22)
     const std::vector<double> impulses(static_cast<std::size_t>(burns), each);

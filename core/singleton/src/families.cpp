@@ -81,12 +81,13 @@ BurnCountPoint fromSchedule(const Schedule& s, Status status)
 FamiliesData computeFamiliesData(const EscapeProblem& problem, const FamiliesRequest& request, const std::function<bool()>& cancelled)
 {
     problem.validate();
-    requireInRange("maximum number of burns", request.maxBurns, 1, limits::maxBurns);
-    requireInRange("scan points", request.scanPoints, 10, 20000);
+    requireInRange("maximum number of burns", request.maxBurns, limits::minBurns, limits::maxBurns);
+    requireInRange("scan points", request.scanPoints, limits::minFamilyScanPoints, limits::maxFamilyScanPoints);
     if (request.firstImpulseMax != 0.0)
-        requireInRange("largest first impulse", request.firstImpulseMax, 1e-3, 10.0 * problem.escapeSpeed(), "m/s");
+        requireInRange("largest first impulse", request.firstImpulseMax, limits::minFirstImpulseScan,
+                       limits::maxFirstImpulseOverEscapeSpeed * problem.escapeSpeed(), "m/s");
     for (double vinf : request.vinfs)
-        requireInRange("V_inf", vinf, 0.0, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), "m/s");
+        requireInRange("V_inf", vinf, limits::minVinf, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), "m/s");
     auto stop = [&]() { return cancelled && cancelled(); };
 
     FamiliesData data;

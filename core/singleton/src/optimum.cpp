@@ -460,17 +460,17 @@ void requireInputs(const EscapeProblem& problem, const Target& target, int burns
 {
     problem.validate();
     validateTarget(problem, target);
-    if (burns < 1 || burns > limits::maxBurns)
+    if (burns < limits::minBurns || burns > limits::maxBurns)
         throw Error("burns = " + std::to_string(burns) + " is out of range: it must be >= 1 and <= " + std::to_string(limits::maxBurns));
     if (transferTime)
-        requireAbove("transfer time", *transferTime, 0.0, 1.0e12, "s");
+        requirePositive("transfer time", *transferTime, limits::maxOptimumTransferTime, "s");
 }
 
 } // namespace
 
 void requireVinf(const EscapeProblem& problem, double vinf)
 {
-    requireInRange("vinf", vinf, 0.0, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), "m/s");
+    requireInRange("vinf", vinf, limits::minVinf, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), "m/s");
 }
 
 OptimumReport solveOptimumFrom(const EscapeProblem& problem, double vinf, const Schedule& recursion, std::optional<double> transferTime)
@@ -490,7 +490,7 @@ OptimumReport solveOptimumFrom(const EscapeProblem& problem, const Target& targe
     for (const Burn& b : recursion.burns)
         if (!(std::isfinite(b.impulse) && b.impulse > 0.0))
             throw Error("recursion schedule impulse " + std::to_string(b.index) + " = " + fmt(b.impulse) + " m/s: it must be finite and > 0");
-    requireInRange("recursion lambda", recursion.lambda, -1.0e12, 1.0e12, "m");
+    requireInRange("recursion lambda", recursion.lambda, -limits::maxLambdaMagnitude, limits::maxLambdaMagnitude, "m");
 
     OptimumReport report;
     report.recursion.status = Status::Ok;

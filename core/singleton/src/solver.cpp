@@ -41,15 +41,15 @@ double maxVinf(const EscapeProblem& p) { return limits::maxVinfOverEscapeSpeed *
 void validateVinfBurns(const EscapeProblem& p, double vinf, int burns)
 {
     p.validate();
-    requireInRange("V_inf", vinf, 0.0, maxVinf(p), "m/s");
-    requireInRange("number of burns", burns, 1, limits::maxBurns);
+    requireInRange("V_inf", vinf, limits::minVinf, maxVinf(p), "m/s");
+    requireInRange("number of burns", burns, limits::minBurns, limits::maxBurns);
 }
 
 void validateTargetBurns(const EscapeProblem& p, const Target& target, int burns)
 {
     p.validate();
     validateTarget(p, target);
-    requireInRange("number of burns", burns, 1, limits::maxBurns);
+    requireInRange("number of burns", burns, limits::minBurns, limits::maxBurns);
 }
 
 void validateLambda(double lambda)
@@ -536,7 +536,7 @@ void addBoundReach(const EscapeProblem& problem, const Kernel& k, int burns, dou
 FamilyRange familyRange(const EscapeProblem& problem, int burns, double lambda)
 {
     problem.validate();
-    requireInRange("number of burns", burns, 1, limits::maxBurns);
+    requireInRange("number of burns", burns, limits::minBurns, limits::maxBurns);
     validateLambda(lambda);
     const Kernel k(problem);
     FamilyRange out = escapeRange(problem, k, burns, lambda);
@@ -642,7 +642,7 @@ std::optional<double> lambdaForFirstImpulse(const EscapeProblem& problem, double
 std::optional<double> lambdaForFirstImpulse(const EscapeProblem& problem, const Target& goal, int burns, double firstImpulse)
 {
     validateTargetBurns(problem, goal, burns);
-    requireAbove("first impulse", firstImpulse, 0.0, problem.escapeSpeed(), "m/s");
+    requirePositive("first impulse", firstImpulse, problem.escapeSpeed(), "m/s");
     if (burns == 1)
         return std::abs(firstImpulse - requiredImpulse(problem, goal)) <= 1e-9 * firstImpulse ? std::optional<double>(0.0)
                                                                                                : std::nullopt;
@@ -829,7 +829,7 @@ ScheduleResult solveForTransferTime(const EscapeProblem& problem, double vinf, i
 ScheduleResult solveForTransferTime(const EscapeProblem& problem, const Target& goal, int burns, double transferTime)
 {
     validateTargetBurns(problem, goal, burns);
-    requireAbove("transfer time", transferTime, 0.0, limits::maxTransferTime, "s");
+    requirePositive("transfer time", transferTime, limits::maxTransferTime, "s");
     ScheduleResult out;
     if (burns == 1) {
         out.status = Status::OutOfRange;

@@ -146,9 +146,9 @@ TradeoffFamily traceTradeoff(const EscapeProblem& problem, const Target& goal, i
 {
     problem.validate();
     validateTarget(problem, goal);
-    requireInRange("minimum number of burns", minBurns, 1, limits::maxBurns);
+    requireInRange("minimum number of burns", minBurns, limits::minBurns, limits::maxBurns);
     requireInRange("maximum number of burns", maxBurns, minBurns, limits::maxBurns);
-    requireInRange("points per curve", pointsPerCurve, 2, 100000);
+    requireInRange("points per curve", pointsPerCurve, limits::minCurvePoints, limits::maxCurvePoints);
     TradeoffFamily family;
     family.vinf = goal.vinf().value_or(0.0);
     family.c3 = goal.c3();
@@ -183,8 +183,8 @@ BestResult bestForTransferTime(const EscapeProblem& problem, const Target& goal,
 {
     problem.validate();
     validateTarget(problem, goal);
-    requireAbove("transfer time", transferTime, 0.0, limits::maxTransferTime, "s");
-    requireInRange("minimum number of burns", minBurns, 1, limits::maxBurns);
+    requirePositive("transfer time", transferTime, limits::maxTransferTime, "s");
+    requireInRange("minimum number of burns", minBurns, limits::minBurns, limits::maxBurns);
     requireInRange("maximum number of burns", maxBurns, minBurns, limits::maxBurns);
     BestResult out;
     int best = -1;

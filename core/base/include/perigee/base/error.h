@@ -18,5 +18,7 @@ public:
 void requireInRange(const char* parameter, double value, double lo, double hi, const char* unit = "");
 // Same, with an open lower bound: lo < value <= hi.
 void requireAbove(const char* parameter, double value, double lo, double hi, const char* unit = "");
+// Same with lo = 0: 0 < value <= hi.
+void requirePositive(const char* parameter, double value, double hi, const char* unit = "");
 
 } // namespace perigee

@@ -1,9 +1,17 @@
 #pragma once
 
+#include "perigee/base/constants.h"
+
+#include <limits>
+
 // Every valid input range of Perigee, in one place (SI). core's entry points throw
 // perigee::Error naming the parameter and its range outside them; the CLI, the session reader
-// and the workbench quote these same numbers in their messages.
+// and the workbench quote these same numbers in their messages. A bound that depends on the
+// problem (a multiple of the escape speed, the parking radius) is the factor here times it.
 namespace perigee::limits {
+
+// Any finite double: a component whose own size is bounded elsewhere (by its norm).
+inline constexpr double maxFinite = std::numeric_limits<double>::max();
 
 // The problem (EscapeProblem::validate).
 inline constexpr double minGravitationalParameter = 1.0e6;   // m^3/s^2 (a small asteroid)
@@ -14,21 +22,61 @@ inline constexpr double minThrustToWeight = 1.0e-5;
 inline constexpr double maxThrustToWeight = 100.0;
 inline constexpr double minSpecificImpulse = 1.0;            // s
 inline constexpr double maxSpecificImpulse = 1.0e5;          // s
-inline constexpr double maxVinfOverEscapeSpeed = 10.0;       // V_inf <= 10 VE
+
+// The burn count N of every solver, search and design.
+inline constexpr int minBurns = 1;
 inline constexpr int maxBurns = 200;
 // The N a search or a plot offers when the user names none: 1 .. defaultMaxBurns (the thesis's
 // figures need fewer than 10; 40 covers F/W down to about 0.01). bestForTransferTime, openingCase,
 // the CLI's best and limits, and the workbench's N choices and tradeoff range all start from it.
 inline constexpr int defaultMaxBurns = 40;
 
-// The target (validateTarget): C3 up to (maxVinfOverEscapeSpeed VE)^2; an apogee up to this.
-inline constexpr double maxApogeeRadius = 1.0e12; // m (about 6700 au: far past any bound target)
+// The target (validateTarget): V_inf from 0 to maxVinfOverEscapeSpeed VE, C3 up to
+// (maxVinfOverEscapeSpeed VE)^2; an apogee from the parking radius up to maxApogeeRadius.
+inline constexpr double minVinf = 0.0;                 // m/s (a parabolic escape)
+inline constexpr double maxVinfOverEscapeSpeed = 10.0; // V_inf <= 10 VE
+inline constexpr double maxApogeeRadius = 1.0e12;      // m (about 6700 au: far past any bound target)
 
-// The solvers.
+// The solvers and their scans.
 inline constexpr double maxLambdaMagnitude = 1.0e12; // m (the thesis's curves need |lambda| < 1e6 ft)
 inline constexpr double maxTransferTime = 1.0e9;     // s (about 32 years)
+// The optimum's transfer-time constraint: wider than maxTransferTime, since it only checks a
+// schedule the recursion already found.
+inline constexpr double maxOptimumTransferTime = 1.0e12; // s
+// The families scan (FamiliesRequest): its grid of first impulses, and the largest first impulse
+// it may be asked to scan to.
+inline constexpr int minFamilyScanPoints = 10;
+inline constexpr int maxFamilyScanPoints = 20000;
+inline constexpr double minFirstImpulseScan = 1e-3;             // m/s
+inline constexpr double maxFirstImpulseOverEscapeSpeed = 10.0;  // first impulse <= 10 VE
 
-// The integrated trajectory (PropagationOptions).
+// Sampled curves and tables: two points make a curve; past 1e5 a plot or table resolves nothing
+// more and the memory grows with it.
+inline constexpr int minCurvePoints = 2;        // a tradeoff curve, a meter, a trajectory's coasts
+inline constexpr int maxCurvePoints = 100000;
+inline constexpr int minSamplesPerArc = 0;      // PropagationOptions samples per coast or burn (0: ends only)
+inline constexpr int maxSamplesPerArc = 100000;
+inline constexpr int maxDesignSamplesPerBurn = 10000; // DesignOptions::samplesPerBurn, from minCurvePoints
+inline constexpr int maxTrackPoints = 1000000;  // a plane's ground track (planeTrack)
+inline constexpr int minWindows = 1;            // departure windows listed
+inline constexpr int maxWindows = 100000;
+
+// Durations: a burn, a flight, a coast before departure, a window. 1e9 s is about 32 years.
+inline constexpr double maxDuration = 1.0e9;          // s
+inline constexpr double maxTimingOffset = 1.0e5;      // s, |PropagationOptions::timingOffset| (about a day)
+inline constexpr double maxPropagationSpan = 1.0e12;  // s, |dt| of a zonal propagation
+inline constexpr double maxPositionRadius = 1.0e15;   // m, |r| of a propagated state
+inline constexpr double maxMassFraction = 1.0;        // a burn's start mass over the initial mass
+
+// Angles. An angle the caller may give unreduced (a RAAN, an RLA, an argument of latitude) may
+// be any number of turns up to about 1600; inclination and declination are the sphere's own.
+inline constexpr double maxUnreducedAngle = 1.0e4;                  // rad
+inline constexpr double minInclination = 0.0;                       // rad (prograde equatorial)
+inline constexpr double maxInclination = constants::pi;             // rad (retrograde equatorial)
+inline constexpr double maxDeclination = constants::pi / 2.0;       // rad, |DLA|
+inline constexpr double maxParkingPhase = 2.0 * constants::pi;      // rad, |DesignOptions::parkingPhase|
+
+// The integrated trajectory (PropagationOptions) and the zonal propagation's tolerance.
 inline constexpr double minRelativeTolerance = 1e-14; // PropagationOptions tolerances
 inline constexpr double maxRelativeTolerance = 1e-3;
 inline constexpr long minFunctionEvaluations = 100;              // PropagationOptions::maxFunctionEvaluations
@@ -36,11 +84,18 @@ inline constexpr long maxFunctionEvaluations = 10'000'000'000;
 
 // The finite-burn design (designDeparture, DesignOptions).
 inline constexpr int maxDesignBurns = 24;          // more burns: Status::OutOfRange (the NLP grows as 4N)
-inline constexpr int maxSteeringOrder = 6;         // DesignOptions::steeringOrder 0 .. 6
+inline constexpr int minSteeringOrder = 0;         // DesignOptions::steeringOrder 0 .. 6 (0: constant pitch)
+inline constexpr int maxSteeringOrder = 6;
 inline constexpr int minStepsPerUnit = 4;          // DesignOptions::stepsPerUnit
 inline constexpr int maxStepsPerUnit = 1000;
 inline constexpr double minDesignEvaluations = 1e3; // DesignOptions::maxFunctionEvaluations (--max-evaluations)
 inline constexpr double maxDesignEvaluations = 1e10;
+inline constexpr double minOptimizerTolerance = 1e-14; // DesignOptions::optimizerTolerance
+inline constexpr double maxOptimizerTolerance = 1e-2;
+inline constexpr int minOptimizerIterations = 1;       // DesignOptions::maxIterations
+inline constexpr int maxOptimizerIterations = 100000;
+inline constexpr double minPerigeeFloorAltitude = 0.0; // m; at most the parking altitude
+inline constexpr double maxPitchCoefficient = 1.0e3;   // rad, |a design's pitch polynomial coefficient|
 
 // The central body's oblateness (validateOblateness).
 inline constexpr double maxAbsJ2 = 0.1;             // |J2| (Jupiter's is 0.0147)
@@ -63,6 +118,7 @@ inline constexpr double departureAimTolerance = 1e-5; // rad (2.1 arcsec)
 // rho = v_g/a_T <= 1e17 s.
 inline constexpr double minCoppsSpeed = 1e-6;         // m/s, |V_g|
 inline constexpr double maxCoppsSpeed = 1e8;          // m/s, |V_g|
+inline constexpr double minCoppsB = 0.0;              // m/s^2, |b| (0: no gravity gradient)
 inline constexpr double maxCoppsB = 1e6;              // m/s^2, |b|
 inline constexpr double minMassTimeConstant = 1e-6;   // s, tau
 inline constexpr double maxMassTimeConstant = 1e12;   // s, tau
