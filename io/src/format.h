@@ -78,10 +78,14 @@ inline std::string cliSettingName(Setting setting)
     return settingFieldName(setting);
 }
 
-// Every reason a report prints: its amounts in the report's units, its settings as CLI options.
+// A symbol as the CLI spells it: ASCII, as core does ("V_inf", "lambda").
+inline std::string cliSymbolName(Symbol symbol) { return symbolName(symbol); }
+
+// Every reason a report prints: its amounts in the report's units, its settings as CLI options,
+// its symbols in ASCII.
 inline QString reasonText(const Reason& reason, UnitSystem units)
 {
-    return QString::fromStdString(reason.text(units, cliSettingName));
+    return QString::fromStdString(reason.text(units, cliSettingName, cliSymbolName));
 }
 
 // An aligned text table: a header row, a rule, right-aligned cells.

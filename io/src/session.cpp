@@ -202,13 +202,13 @@ void validate(const WorkbenchSettings& s)
     requireAbove("body radius", s.bodyRadius, 0.0, maxBodyRadius, "m");
     requireInRange("parking altitude", s.parkingAltitude, 0.0, limits::maxParkingRadius - s.bodyRadius, "m");
     s.problem().validate();
-    requireInRange("V_inf", s.vinf, 0.0, limits::maxVinfOverEscapeSpeed * s.problem().escapeSpeed(), "m/s");
+    requireInRange(Symbol::Vinf, s.vinf, 0.0, limits::maxVinfOverEscapeSpeed * s.problem().escapeSpeed(), "m/s");
     if (s.targetKind != TargetKind::Vinf)
         validateTarget(s.problem(), s.target());
     if (s.targetKind == TargetKind::Apogee && !s.target().isBound())
         throw Error("apogee target: C3 = " + std::to_string(s.c3) + " m^2/s^2 is not a bound ellipse (C3 < 0)");
     requireInRange("N (burns)", s.burns, 1, limits::maxBurns);
-    requireInRange("lambda", s.lambda, -limits::maxLambdaMagnitude, limits::maxLambdaMagnitude, "m");
+    requireInRange(Symbol::Lambda, s.lambda, -limits::maxLambdaMagnitude, limits::maxLambdaMagnitude, "m");
     requireAbove("transfer time", s.transferTime, 0.0, limits::maxTransferTime, "s");
     requireInRange("tradeoff minimum N", s.tradeoffMinBurns, 1, limits::maxBurns);
     requireInRange("tradeoff maximum N", s.tradeoffMaxBurns, s.tradeoffMinBurns, limits::maxBurns);

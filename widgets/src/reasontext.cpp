@@ -6,19 +6,34 @@
 
 namespace perigee::widgets {
 
+namespace {
+
+std::string settingName(Setting setting)
+{
+    switch (setting) {
+    case Setting::DesignSchedule:
+        return QCoreApplication::translate("perigee::widgets::DeparturePanel", "Schedule: Design engine").toStdString();
+    case Setting::MaxEvaluations:
+    case Setting::SteeringOrder:
+        break;
+    }
+    return io::reasonText(Reason(setting), UnitSystem::SI).toStdString();
+}
+
+std::string symbolText(Symbol symbol)
+{
+    switch (symbol) {
+    case Symbol::Vinf: return "V\u221E";
+    case Symbol::Lambda: return "\u03BB";
+    }
+    return symbolName(symbol);
+}
+
+} // namespace
+
 QString reasonText(const Reason& reason, UnitSystem units)
 {
-    auto name = [](Setting setting) -> std::string {
-        switch (setting) {
-        case Setting::DesignSchedule:
-            return QCoreApplication::translate("perigee::widgets::DeparturePanel", "Schedule: Design engine").toStdString();
-        case Setting::MaxEvaluations:
-        case Setting::SteeringOrder:
-            break;
-        }
-        return io::reasonText(Reason(setting), UnitSystem::SI).toStdString();
-    };
-    return QString::fromStdString(reason.text(units, name));
+    return QString::fromStdString(reason.text(units, settingName, symbolText));
 }
 
 } // namespace perigee::widgets

@@ -7,9 +7,10 @@
 
 namespace perigee::widgets {
 
-// A core reason as the workbench shows it: amounts in the user's units, each setting by the
-// control that sets it; a setting the workbench has no control for (the evaluation budget, the
-// design's steering order) keeps its CLI option name, which is where the user can set it.
+// A core reason as the workbench shows it: amounts in the user's units, symbols in Unicode
+// (V∞, λ), each setting by the control that sets it; a setting the workbench has no control for
+// (the evaluation budget, the design's steering order) keeps its CLI option name, which is where
+// the user can set it.
 QString reasonText(const Reason& reason, UnitSystem units);
 
 } // namespace perigee::widgets

@@ -159,6 +159,7 @@ void WorkbenchModel::recompute()
         r.inputsValid = true;
     } catch (const Error& e) {
         r.inputError = QString::fromStdString(e.what());
+        r.inputErrorMessage = e.message();
     }
 
     if (r.inputsValid) {
@@ -248,6 +249,7 @@ void WorkbenchModel::recompute()
             // A precondition the validation did not anticipate: show it, never crash.
             r.inputsValid = false;
             r.inputError = QString::fromStdString(e.what());
+            r.inputErrorMessage = e.message();
             r.scheduleOk = false;
         }
     }
@@ -412,12 +414,8 @@ QString WorkbenchModel::problemText() const
 {
     const WorkbenchResults& r = m_results;
     const WorkbenchSettings& s = m_settings;
-    if (!r.inputsValid) {
-        // io's and core's messages name parameters as the CLI does; the workbench uses symbols.
-        QString text = r.inputError;
-        text.replace(QStringLiteral("V_inf"), QStringLiteral("V\u221E")).replace(QStringLiteral("lambda"), QStringLiteral("\u03BB"));
-        return text;
-    }
+    if (!r.inputsValid)
+        return reasonText(r.inputErrorMessage, s.units);
     if (r.scheduleOk)
         return {};
     const int n = s.burns;

@@ -7,26 +7,44 @@
 namespace perigee {
 
 namespace {
-std::string rangeMessage(const char* parameter, double value, double lo, double hi, const char* unit, bool openLow)
+Reason rangeMessage(const Reason& parameter, double value, double lo, double hi, const char* unit, bool openLow)
 {
     std::ostringstream os;
     os.precision(6);
-    os << parameter << " = " << value << (*unit ? " " : "") << unit << " is out of range: it must be "
+    os << " = " << value << (*unit ? " " : "") << unit << " is out of range: it must be "
        << (std::isfinite(value) ? "" : "a finite number ") << (openLow ? "> " : ">= ") << lo << " and <= " << hi
        << (*unit ? " " : "") << unit;
-    return os.str();
+    return parameter + os.str();
+}
+
+bool inRange(double value, double lo, double hi, bool openLow)
+{
+    return std::isfinite(value) && (openLow ? value > lo : value >= lo) && value <= hi;
 }
 } // namespace
 
+void requireInRange(const Reason& parameter, double value, double lo, double hi, const char* unit)
+{
+    if (!inRange(value, lo, hi, false))
+        throw Error(rangeMessage(parameter, value, lo, hi, unit, false));
+}
+
+void requireAbove(const Reason& parameter, double value, double lo, double hi, const char* unit)
+{
+    if (!inRange(value, lo, hi, true))
+        throw Error(rangeMessage(parameter, value, lo, hi, unit, true));
+}
+
+// The text-named checks build the parameter's Reason only when they throw.
 void requireInRange(const char* parameter, double value, double lo, double hi, const char* unit)
 {
-    if (!std::isfinite(value) || value < lo || value > hi)
+    if (!inRange(value, lo, hi, false))
         throw Error(rangeMessage(parameter, value, lo, hi, unit, false));
 }
 
 void requireAbove(const char* parameter, double value, double lo, double hi, const char* unit)
 {
-    if (!std::isfinite(value) || value <= lo || value > hi)
+    if (!inRange(value, lo, hi, true))
         throw Error(rangeMessage(parameter, value, lo, hi, unit, true));
 }
 

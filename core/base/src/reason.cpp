@@ -15,6 +15,15 @@ const char* settingFieldName(Setting setting)
     return "";
 }
 
+const char* symbolName(Symbol symbol)
+{
+    switch (symbol) {
+    case Symbol::Vinf: return "V_inf";
+    case Symbol::Lambda: return "lambda";
+    }
+    return "";
+}
+
 Reason::Reason(std::string text)
 {
     if (!text.empty())
@@ -26,6 +35,8 @@ Reason::Reason(const char* text) : Reason(std::string(text)) {}
 Reason::Reason(Amount amount) { m_parts.emplace_back(amount); }
 
 Reason::Reason(Setting setting) { m_parts.emplace_back(setting); }
+
+Reason::Reason(Symbol symbol) { m_parts.emplace_back(symbol); }
 
 Reason& Reason::operator+=(const Reason& other)
 {
@@ -45,12 +56,12 @@ std::string amountText(const Amount& amount, UnitSystem units)
     char buf[64];
     std::snprintf(buf, sizeof buf, amount.notation == Amount::Notation::Decimals ? "%.*f" : "%.*g", amount.digits, shown);
     std::string text = buf;
-    if (amount.withUnit)
-        text += std::string(" ") + unitName(units, amount.quantity);
+    if (const char* unit = unitName(units, amount.quantity); amount.withUnit && *unit)
+        text += std::string(" ") + unit;
     return text;
 }
 
-std::string Reason::text(UnitSystem units, const SettingNames& names) const
+std::string Reason::text(UnitSystem units, const SettingNames& names, const SymbolNames& symbols) const
 {
     std::string out;
     for (const Part& part : m_parts) {
@@ -58,8 +69,10 @@ std::string Reason::text(UnitSystem units, const SettingNames& names) const
             out += *s;
         else if (const auto* a = std::get_if<Amount>(&part))
             out += amountText(*a, units);
+        else if (const auto* setting = std::get_if<Setting>(&part))
+            out += names(*setting);
         else
-            out += names(std::get<Setting>(part));
+            out += symbols ? symbols(std::get<Symbol>(part)) : symbolName(std::get<Symbol>(part));
     }
     return out;
 }
@@ -67,6 +80,14 @@ std::string Reason::text(UnitSystem units, const SettingNames& names) const
 std::string Reason::text(UnitSystem units) const
 {
     return text(units, [](Setting s) { return std::string(settingFieldName(s)); });
+}
+
+Reason evaluationBudgetReason(const char* spender, long long maxEvaluations, bool namesSetting)
+{
+    Reason reason = spender + Reason(" used its budget of ") + count(maxEvaluations) + " right-hand-side evaluations";
+    if (namesSetting)
+        reason += " (" + Reason(Setting::MaxEvaluations) + ")";
+    return reason;
 }
 
 } // namespace perigee

@@ -38,7 +38,7 @@ void validateTarget(const EscapeProblem& problem, const Target& target)
 Target vinfTarget(const EscapeProblem& problem, double vinf)
 {
     problem.validate();
-    requireInRange("V_inf", vinf, limits::minVinf, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), "m/s");
+    requireInRange(Symbol::Vinf, vinf, limits::minVinf, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), "m/s");
     return Target::fromVinf(vinf);
 }
 

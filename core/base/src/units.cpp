@@ -18,6 +18,7 @@ double unitFactor(UnitSystem system, Quantity quantity)
     case Quantity::Time: return 1.0;
     case Quantity::Hours: return hour;
     case Quantity::C3: return si ? kilometre * kilometre : foot * foot;
+    case Quantity::Dimensionless: return 1.0;
     }
     return 1.0;
 }
@@ -34,6 +35,7 @@ const char* unitName(UnitSystem system, Quantity quantity)
     case Quantity::Time: return "s";
     case Quantity::Hours: return "h";
     case Quantity::C3: return si ? "km^2/s^2" : "ft^2/s^2";
+    case Quantity::Dimensionless: return "";
     }
     return "";
 }

@@ -87,7 +87,7 @@ FamiliesData computeFamiliesData(const EscapeProblem& problem, const FamiliesReq
         requireInRange("largest first impulse", request.firstImpulseMax, limits::minFirstImpulseScan,
                        limits::maxFirstImpulseOverEscapeSpeed * problem.escapeSpeed(), "m/s");
     for (double vinf : request.vinfs)
-        requireInRange("V_inf", vinf, limits::minVinf, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), "m/s");
+        requireInRange(Symbol::Vinf, vinf, limits::minVinf, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), "m/s");
     auto stop = [&]() { return cancelled && cancelled(); };
 
     FamiliesData data;

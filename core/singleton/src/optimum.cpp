@@ -263,7 +263,7 @@ struct SolveOutcome {
     double stationarity = 0.0;
     double constraint = 0.0;
     int iterations = 0;
-    std::string solverNote;
+    Reason solverNote;
     double stallMeasure = 1e300; // sigma_min(J) |y| / |F| at the end: < 1 when no root is near
 };
 
@@ -329,7 +329,7 @@ SolveOutcome solveSystem(const System& sys, Eigen::VectorXd y)
         lm.parameters.maxfev = 400 * (y.size() + 1);
         const auto lmStatus = lm.minimize(y);
         out.iterations += static_cast<int>(lm.njev);
-        out.solverNote += std::string(", then Levenberg-Marquardt: status ") + std::to_string(static_cast<int>(lmStatus));
+        out.solverNote += ", then Levenberg-Marquardt: status " + Reason(count(static_cast<int>(lmStatus)));
         polish(sys, y, out);
     }
     out.y = y;
@@ -397,6 +397,7 @@ bool secondOrder(const EscapeProblem& problem, const Eigen::VectorXd& x, double 
     return eig.eigenvalues().minCoeff() > 0.0;
 }
 
+// Numbers in an Error message (reasons carry Amounts instead): "%.4g".
 std::string fmt(double v)
 {
     std::ostringstream os;
@@ -434,19 +435,20 @@ void finish(const EscapeProblem& problem, const System& sys, const SolveOutcome&
         // no root near the start; with this lambda the exact N-burn family folds before V_inf.
         sol.status = Status::NoSolution;
         sol.reason = "the equations have no root near the recursion's schedule: the residual has a nonzero minimum " +
-                     fmt(sol.residualNorm) + " there (sigma_min |y|/|F| = " + fmt(outcome.stallMeasure) + "); with lambda = " +
-                     Reason(significant(sol.multiplier, Quantity::Lambda, 4)) + " the N-burn family folds before this V_inf";
+                     Reason(ratio(sol.residualNorm, 4)) + " there (sigma_min |y|/|F| = " + ratio(outcome.stallMeasure, 4) +
+                     "); with " + Symbol::Lambda + " = " + significant(sol.multiplier, Quantity::Lambda, 4) +
+                     " the N-burn family folds before this " + Symbol::Vinf;
     } else if (!(sol.residualNorm <= kResidualTolerance)) {
         sol.status = Status::NotConverged;
-        sol.reason = "residual " + fmt(sol.residualNorm) + " above tolerance " + fmt(kResidualTolerance) + " (" + outcome.solverNote +
-                     "; sigma_min |y|/|F| = " + fmt(outcome.stallMeasure) + ")";
+        sol.reason = "residual " + Reason(ratio(sol.residualNorm, 4)) + " above tolerance " + ratio(kResidualTolerance, 4) + " (" +
+                     outcome.solverNote + "; sigma_min |y|/|F| = " + ratio(outcome.stallMeasure, 4) + ")";
     } else if (!sol.schedule.escapeConstraintOk) {
         sol.status = Status::Infeasible;
-        sol.reason = "burn " + std::to_string(sys.burns - 1) + " already reaches escape speed (3.1-12)";
+        sol.reason = "burn " + Reason(count(sys.burns - 1)) + " already reaches escape speed (3.1-12)";
     } else if (!sol.schedule.shortBurnOk) {
         sol.status = Status::Infeasible;
-        sol.reason = "a burn lasts " + fmt(sol.schedule.longestBurnTime) + " s, over Tb_max = " + fmt(sol.schedule.maxBurnTime) +
-                     " s (3.1-11)";
+        sol.reason = "a burn lasts " + Reason(significant(sol.schedule.longestBurnTime, Quantity::Time, 4)) + ", over Tb_max = " +
+                     significant(sol.schedule.maxBurnTime, Quantity::Time, 4) + " (3.1-11)";
     } else if (sys.mode == System::Mode::TrueOptimum && !sol.secondOrderOk) {
         sol.status = Status::NotConverged;
         sol.reason = "stationary point is not a minimum (reduced Hessian not positive definite)";
@@ -490,7 +492,7 @@ OptimumReport solveOptimumFrom(const EscapeProblem& problem, const Target& targe
     for (const Burn& b : recursion.burns)
         if (!(std::isfinite(b.impulse) && b.impulse > 0.0))
             throw Error("recursion schedule impulse " + std::to_string(b.index) + " = " + fmt(b.impulse) + " m/s: it must be finite and > 0");
-    requireInRange("recursion lambda", recursion.lambda, -limits::maxLambdaMagnitude, limits::maxLambdaMagnitude, "m");
+    requireInRange("recursion " + Reason(Symbol::Lambda), recursion.lambda, -limits::maxLambdaMagnitude, limits::maxLambdaMagnitude, "m");
 
     OptimumReport report;
     report.recursion.status = Status::Ok;
@@ -530,7 +532,8 @@ OptimumReport solveOptimumFrom(const EscapeProblem& problem, const Target& targe
         sys.lambda = 0.0;
         if (transferTime && burns < 2) {
             report.trueOptimum.status = Status::Infeasible;
-            report.trueOptimum.reason = "a 1-burn escape has no coast: T_s is 0, not the requested " + fmt(*transferTime) + " s";
+            report.trueOptimum.reason = "a 1-burn escape has no coast: T_s is 0, not the requested " +
+                                        Reason(significant(*transferTime, Quantity::Time, 4));
         } else {
             Eigen::VectorXd y0(sys.unknowns());
             for (int j = 0; j < burns - 1; ++j)

@@ -10,8 +10,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdarg>
-#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -41,7 +39,7 @@ double maxVinf(const EscapeProblem& p) { return limits::maxVinfOverEscapeSpeed *
 void validateVinfBurns(const EscapeProblem& p, double vinf, int burns)
 {
     p.validate();
-    requireInRange("V_inf", vinf, limits::minVinf, maxVinf(p), "m/s");
+    requireInRange(Symbol::Vinf, vinf, limits::minVinf, maxVinf(p), "m/s");
     requireInRange("number of burns", burns, limits::minBurns, limits::maxBurns);
 }
 
@@ -54,17 +52,7 @@ void validateTargetBurns(const EscapeProblem& p, const Target& target, int burns
 
 void validateLambda(double lambda)
 {
-    requireInRange("lambda", lambda, -limits::maxLambdaMagnitude, limits::maxLambdaMagnitude, "m");
-}
-
-[[gnu::format(printf, 1, 2)]] std::string format(const char* fmt, ...)
-{
-    char buf[128];
-    va_list args;
-    va_start(args, fmt);
-    std::vsnprintf(buf, sizeof buf, fmt, args);
-    va_end(args);
-    return buf;
+    requireInRange(Symbol::Lambda, lambda, -limits::maxLambdaMagnitude, limits::maxLambdaMagnitude, "m");
 }
 
 // "1524.0 m/s" | "5000.0 ft/s"
@@ -74,7 +62,7 @@ Amount speedAmount(double v) { return decimals(v, Quantity::Speed, 1); }
 Reason targetText(const Target& target)
 {
     if (const auto v = target.vinf(); v && !target.isBound())
-        return "V_inf = " + Reason(speedAmount(*v));
+        return Reason(Symbol::Vinf) + " = " + speedAmount(*v);
     return "C3 = " + Reason(significant(target.c3(), Quantity::C3, 4));
 }
 
@@ -82,7 +70,7 @@ Reason lambdaText(double lambda) { return significant(lambda, Quantity::Lambda, 
 
 Reason hoursText(double seconds) { return decimals(seconds, Quantity::Hours, 3); }
 
-std::string burnsText(int burns) { return std::to_string(burns) + "-burn"; }
+Reason burnsText(int burns) { return Reason(count(burns)) + "-burn"; }
 
 
 
@@ -112,8 +100,8 @@ Reason shortBurnReason(const Schedule& s)
     if (worst == 0)
         return {};
     const Burn& b = s.burns[static_cast<std::size_t>(worst - 1)];
-    return "burn " + std::to_string(worst) + " would last " + format("%.0f s", b.burnTime) + ", over Tb_max = " +
-           format("%.1f s", s.maxBurnTime) + " (the short-burn limit, Singleton 3.1-11)";
+    return "burn " + Reason(count(worst)) + " would last " + decimals(b.burnTime, Quantity::Time, 0) + ", over Tb_max = " +
+           decimals(s.maxBurnTime, Quantity::Time, 1) + " (the short-burn limit, Singleton 3.1-11)";
 }
 
 // Marks the chosen candidate (least loss among short-burn-respecting ones, else least loss)
@@ -147,9 +135,9 @@ void choose(ScheduleResult& out)
             c.note = "the only solution; " + loss;
         } else if (c.chosen) {
             c.note = feasible && shortCount < static_cast<int>(n)
-                         ? "least gravity loss of the " + std::to_string(shortCount) + " of " + std::to_string(n) +
+                         ? "least gravity loss of the " + Reason(count(shortCount)) + " of " + count(static_cast<long long>(n)) +
                                " solutions that respect the short-burn limit; " + loss
-                         : "least gravity loss of " + std::to_string(n) + " solutions; " + loss;
+                         : "least gravity loss of " + Reason(count(static_cast<long long>(n))) + " solutions; " + loss;
         } else {
             c.note = Reason(feasible && !c.schedule.shortBurnOk ? "breaks the short-burn limit; " : "more gravity loss; ") + loss;
         }
@@ -590,12 +578,12 @@ Reason describeTargetRange(const FamilyRange& range, const Target& target)
 Reason describeVinfRange(const FamilyRange& range)
 {
     if (range.beyondVinfLimit)
-        return "V_inf from " + Reason(speedAmount(range.minVinf)) + " up, all above the V_inf input limit";
+        return Reason(Symbol::Vinf) + " from " + speedAmount(range.minVinf) + " up, all above the " + Symbol::Vinf + " input limit";
     if (!range.exists)
-        return "no first impulse gives exactly " + std::to_string(range.burns) + " burns";
-    Reason text = "V_inf from " + Reason(bare(speedAmount(range.minVinf))) + " to " + speedAmount(range.maxVinf);
+        return "no first impulse gives exactly " + Reason(count(range.burns)) + " burns";
+    Reason text = Reason(Symbol::Vinf) + " from " + bare(speedAmount(range.minVinf)) + " to " + speedAmount(range.maxVinf);
     if (range.maxVinfCapped)
-        text += ", and beyond to the V_inf input limit";
+        text += ", and beyond to the " + Reason(Symbol::Vinf) + " input limit";
     if (range.minVinfShortBurn && range.maxVinfShortBurn)
         text += "; every burn is short from " + Reason(bare(speedAmount(*range.minVinfShortBurn))) + " to " +
                 speedAmount(*range.maxVinfShortBurn);
@@ -625,7 +613,7 @@ ScheduleResult solveForTarget(const EscapeProblem& problem, const Target& goal, 
     if (out.candidates.empty()) {
         const FamilyRange range = familyRange(problem, burns, lambda);
         out.status = Status::OutOfRange;
-        out.reason = "no " + burnsText(burns) + " schedule with lambda = " + lambdaText(lambda) + " reaches " +
+        out.reason = "no " + burnsText(burns) + " schedule with " + Symbol::Lambda + " = " + lambdaText(lambda) + " reaches " +
                      targetText(goal) + ": the " + burnsText(burns) + " family reaches " + describeTargetRange(range, goal);
         return out;
     }
@@ -870,7 +858,7 @@ ScheduleResult solveForTransferTime(const EscapeProblem& problem, const Target& 
         out.status = Status::OutOfRange;
         if (!(flo < 50.0)) {
             out.reason = "no " + burnsText(burns) + " schedule reaches " + targetText(goal) +
-                         " for any lambda from a small first impulse";
+                         " for any " + Symbol::Lambda + " from a small first impulse";
         } else {
             // T_s grows with d_1 from the d_1 -> 0 end to infinity: only too short a T_s misses.
             const CurvePoint p = t.at(lo);
@@ -879,7 +867,7 @@ ScheduleResult solveForTransferTime(const EscapeProblem& problem, const Target& 
                          hoursText(p.summary.transferTime) + " (first impulse -> 0) upward";
             if (const auto orbit = finalOrbit(problem, goal))
                 // Every coast is an ellipse below the target's, so T_s < (N - 1) P_target.
-                out.reason += ", below " + hoursText((burns - 1) * orbit->period) + " = " + std::to_string(burns - 1) +
+                out.reason += ", below " + hoursText((burns - 1) * orbit->period) + " = " + count(burns - 1) +
                               " periods of the target orbit";
         }
         return out;

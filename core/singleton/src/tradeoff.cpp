@@ -6,20 +6,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <string>
 
 namespace perigee {
 
 namespace {
-
-std::string hours(double seconds)
-{
-    char buf[48];
-    std::snprintf(buf, sizeof buf, "%.3f h", seconds / constants::hour);
-    return buf;
-}
 
 // Loss of a curve at transfer time t by linear interpolation between its short-burn points
 // (ordered by T_s); empty outside the span they cover or across a gap of long burns.
@@ -124,13 +116,13 @@ TradeoffCurve traceCurve(const EscapeProblem& problem, const Target& goal, int b
     }
     if (curve.points.empty()) {
         curve.status = Status::NoSolution;
-        curve.reason = "no point of the " + std::to_string(burns) + "-burn curve could be solved";
+        curve.reason = "no point of the " + Reason(count(burns)) + "-burn curve could be solved";
         return curve;
     }
     curve.status = Status::Ok;
     if (std::none_of(curve.points.begin(), curve.points.end(), [](const auto& p) { return p.shortBurnOk; })) {
         curve.status = Status::Infeasible;
-        curve.reason = "every schedule of the " + std::to_string(burns) + "-burn curve has a burn over Tb_max";
+        curve.reason = "every schedule of the " + Reason(count(burns)) + "-burn curve has a burn over Tb_max";
     }
     return curve;
 }
@@ -212,9 +204,9 @@ BestResult bestForTransferTime(const EscapeProblem& problem, const Target& goal,
         return out;
     }
     out.status = anyInfeasible ? Status::Infeasible : Status::OutOfRange;
-    out.reason = "no N from " + std::to_string(minBurns) + " to " + std::to_string(maxBurns) +
-                 " reaches the target with T_s = " + hours(transferTime) +
-                 (anyInfeasible ? " and every burn short" : std::string()) + "; see each candidate's reason";
+    out.reason = "no N from " + Reason(count(minBurns)) + " to " + count(maxBurns) + " reaches the target with T_s = " +
+                 decimals(transferTime, Quantity::Hours, 3) + (anyInfeasible ? " and every burn short" : "") +
+                 "; see each candidate's reason";
     return out;
 }
 

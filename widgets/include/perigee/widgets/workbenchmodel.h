@@ -30,6 +30,7 @@ struct WorkbenchResults {
     EscapeProblem problem;
     bool inputsValid = false;
     QString inputError;                  // why the settings are not a problem at all
+    Reason inputErrorMessage;            // the same in pieces, for the workbench's own symbols
 
     ScheduleResult schedule;             // for settings.burns in settings.mode
     bool scheduleOk = false;             // schedule.ok(): drawn; otherwise the plots are dimmed

@@ -1,5 +1,8 @@
 #pragma once
 
+#include "perigee/base/reason.h"
+
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -10,7 +13,18 @@ namespace perigee {
 // exceptions; they come back as a result with a Status and a reason (see outcome.h).
 class Error : public std::invalid_argument {
 public:
-    explicit Error(const std::string& what) : std::invalid_argument(what) {}
+    explicit Error(const std::string& what) : Error(Reason(what)) {}
+    explicit Error(const char* what) : Error(Reason(what)) {}
+    // what() is the message as core spells it (Reason::text); message() keeps its pieces, so an
+    // edge can write its symbols its own way.
+    explicit Error(const Reason& message)
+        : std::invalid_argument(message.text()), m_message(std::make_shared<const Reason>(message))
+    {
+    }
+    const Reason& message() const { return *m_message; }
+
+private:
+    std::shared_ptr<const Reason> m_message; // shared: copying an exception must not throw
 };
 
 // Throws perigee::Error naming `parameter` and its valid range unless lo <= value <= hi
@@ -20,5 +34,8 @@ void requireInRange(const char* parameter, double value, double lo, double hi, c
 void requireAbove(const char* parameter, double value, double lo, double hi, const char* unit = "");
 // Same with lo = 0: 0 < value <= hi.
 void requirePositive(const char* parameter, double value, double hi, const char* unit = "");
+// The same checks for a parameter named with a symbol (Symbol::Vinf, "recursion " + Symbol::Lambda).
+void requireInRange(const Reason& parameter, double value, double lo, double hi, const char* unit = "");
+void requireAbove(const Reason& parameter, double value, double lo, double hi, const char* unit = "");
 
 } // namespace perigee

@@ -20,6 +20,16 @@ enum class Setting {
 // Core's own name of a setting: its options field, e.g. "maxFunctionEvaluations".
 const char* settingFieldName(Setting setting);
 
+// A quantity's symbol quoted in a reason or a range message. Core spells it in ASCII; each edge
+// writes it its own way (the CLI as core does, the GUI in Unicode: V∞, λ).
+enum class Symbol {
+    Vinf,   // the hyperbolic excess speed V_inf
+    Lambda, // Singleton's time multiplier lambda (3.2-19)
+};
+
+// Core's ASCII spelling: "V_inf", "lambda".
+const char* symbolName(Symbol symbol);
+
 // A physical amount quoted in a reason: its SI value, what it measures, and its precision in
 // either unit system (the same count, so the two systems show the same resolution relative to
 // the value).
@@ -40,6 +50,13 @@ inline Amount significant(double si, Quantity quantity, int digits)
 {
     return {si, quantity, Amount::Notation::Significant, digits};
 }
+// A count or a ratio, no unit: "%.0f" of a whole number is the number.
+inline Amount count(long long n) { return {static_cast<double>(n), Quantity::Dimensionless, Amount::Notation::Decimals, 0, false}; }
+// "%.*g" of a pure number (a residual, a ratio).
+inline Amount ratio(double value, int digits)
+{
+    return {value, Quantity::Dimensionless, Amount::Notation::Significant, digits, false};
+}
 // The amount's number alone.
 inline Amount bare(Amount amount)
 {
@@ -54,14 +71,16 @@ inline Amount bare(Amount amount)
 // composes by concatenation and keeps the other's amounts.
 class Reason {
 public:
-    using Part = std::variant<std::string, Amount, Setting>;
+    using Part = std::variant<std::string, Amount, Setting, Symbol>;
     using SettingNames = std::function<std::string(Setting)>;
+    using SymbolNames = std::function<std::string(Symbol)>;
 
     Reason() = default;
     Reason(std::string text); // NOLINT(google-explicit-constructor): most reasons are plain text
     Reason(const char* text); // NOLINT(google-explicit-constructor)
     Reason(Amount amount);    // NOLINT(google-explicit-constructor)
     Reason(Setting setting);  // NOLINT(google-explicit-constructor)
+    Reason(Symbol symbol);    // NOLINT(google-explicit-constructor)
 
     bool empty() const { return m_parts.empty(); }
     void clear() { m_parts.clear(); }
@@ -75,8 +94,9 @@ public:
     }
     bool operator==(const Reason&) const = default;
 
-    // The text with each amount in `units` and each setting as `names` calls it.
-    std::string text(UnitSystem units, const SettingNames& names) const;
+    // The text with each amount in `units`, each setting as `names` calls it and each symbol as
+    // `symbols` writes it (core's ASCII, symbolName, when none is given).
+    std::string text(UnitSystem units, const SettingNames& names, const SymbolNames& symbols = {}) const;
     // Settings by their core field names (settingFieldName): for core's own use and tests.
     std::string text(UnitSystem units = UnitSystem::SI) const;
 
@@ -84,7 +104,12 @@ private:
     std::vector<Part> m_parts;
 };
 
-// An amount as text in `units`, with its unit name unless it is bare.
+// An amount as text in `units`, with its unit name unless it is bare or has none.
 std::string amountText(const Amount& amount, UnitSystem units);
+
+// The one reason for a run stopped by its evaluation budget: "<spender> used its budget of
+// <maxEvaluations> right-hand-side evaluations (<Setting::MaxEvaluations>)", where spender is
+// "the integration" or "the design"; without the setting when the caller names it itself.
+Reason evaluationBudgetReason(const char* spender, long long maxEvaluations, bool namesSetting = true);
 
 } // namespace perigee

@@ -17,6 +17,7 @@ enum class Quantity {
     Time,                  // s (both)
     Hours,                 // h (both)
     C3,                    // km^2/s^2 | ft^2/s^2 (the field's own unit for C3, not m^2/s^2)
+    Dimensionless,         // no unit (a count, a ratio, a residual)
 };
 
 double unitFactor(UnitSystem system, Quantity quantity);
