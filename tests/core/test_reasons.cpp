@@ -3,6 +3,7 @@
 // Yard and Pound Agreement 1959) and the statute mile (1609.344 m), and from Singleton's
 // 5000 ft/s target (Table 3.1), not from the code under test.
 
+#include "perigee/base/error.h"
 #include "perigee/base/problem.h"
 #include "perigee/base/reason.h"
 #include "perigee/singleton/solver.h"
@@ -53,6 +54,51 @@ private slots:
         QCOMPARE(Reason("a") + "b" + "c", Reason("abc"));
     }
 
+    // Counts and ratios have no unit and read the same in either system; a symbol is core's
+    // ASCII unless the edge writes it its own way.
+    void countsRatiosAndSymbols()
+    {
+        const Reason r = "burn " + Reason(count(12)) + " of " + count(10'000'000'000LL) + ", residual " + ratio(1.2345e-9, 3) +
+                         " at " + Symbol::Lambda + " for " + Symbol::Vinf;
+        const std::string ascii = "burn 12 of 10000000000, residual 1.23e-09 at lambda for V_inf";
+        QCOMPARE(r.text(UnitSystem::SI), ascii);
+        QCOMPARE(r.text(UnitSystem::Thesis), ascii);
+        auto noSettings = [](Setting) { return std::string(); };
+        auto greek = [](Symbol s) { return std::string(s == Symbol::Lambda ? "L" : "V8"); };
+        QCOMPARE(r.text(UnitSystem::SI, noSettings, greek), std::string("burn 12 of 10000000000, residual 1.23e-09 at L for V8"));
+    }
+
+    // The budget reason names the setting as a piece, so each edge names its own option.
+    void oneEvaluationBudgetReason()
+    {
+        const Reason r = evaluationBudgetReason("the integration", 5'000'000);
+        QCOMPARE(r.text(UnitSystem::Thesis),
+                 std::string("the integration used its budget of 5000000 right-hand-side evaluations (maxFunctionEvaluations)"));
+        auto cli = [](Setting) { return std::string("--max-evaluations"); };
+        QCOMPARE(r.text(UnitSystem::SI, cli),
+                 std::string("the integration used its budget of 5000000 right-hand-side evaluations (--max-evaluations)"));
+        QCOMPARE(evaluationBudgetReason("the design", 1000, false).text(),
+                 std::string("the design used its budget of 1000 right-hand-side evaluations"));
+    }
+
+    // A range error keeps its parameter's symbol as a piece; what() is core's ASCII. The numbers
+    // are a stream's default (6 significant digits) rendering of the arguments.
+    void rangeErrorKeepsItsSymbol()
+    {
+        try {
+            requireInRange("recursion " + Reason(Symbol::Lambda), 2.0e12, -1.0e12, 1.0e12, "m");
+            QFAIL("no error thrown");
+        } catch (const Error& e) {
+            QCOMPARE(std::string(e.what()), std::string("recursion lambda = 2e+12 m is out of range: it must be >= -1e+12 and <= 1e+12 m"));
+            auto noSettings = [](Setting) { return std::string(); };
+            auto greek = [](Symbol) { return std::string("L"); };
+            QCOMPARE(e.message().text(UnitSystem::SI, noSettings, greek),
+                     std::string("recursion L = 2e+12 m is out of range: it must be >= -1e+12 and <= 1e+12 m"));
+        }
+        QVERIFY_THROWS_EXCEPTION(Error, requirePositive("transfer time", 0.0, 1.0, "s"));
+        requirePositive("transfer time", 1.0, 1.0, "s");
+    }
+
     // Core's own reason: no 5-burn schedule with lambda = -6200 ft reaches 5000 ft/s
     // (test_solver_properties shows the family's reach falls below it). -6200 ft = -1889.76 m.
     void scheduleReasonInTheUnitsAsked()
@@ -64,6 +110,11 @@ private slots:
         QVERIFY2(has(si, "lambda = -1889.76 m reaches V_inf = 1524.0 m/s"), si.c_str());
         QVERIFY2(has(si, "m/s") && !has(si, "ft"), si.c_str());
         QVERIFY2(has(thesis, "lambda = -6200 ft reaches V_inf = 5000.0 ft/s"), thesis.c_str());
+        // The symbols are pieces an edge may write its own way.
+        auto noSettings = [](Setting) { return std::string(); };
+        auto greek = [](Symbol s) { return std::string(s == Symbol::Lambda ? "L" : "V8"); };
+        const std::string own = r.reason.text(UnitSystem::Thesis, noSettings, greek);
+        QVERIFY2(has(own, "L = -6200 ft reaches V8 = 5000.0 ft/s"), own.c_str());
         QVERIFY2(has(thesis, "ft/s") && !has(thesis, "m/s"), thesis.c_str());
         // The family's reach is quoted in the same unit: its upper end is below the target.
         QVERIFY2(has(thesis, "V_inf from ") && has(thesis, " ft/s; "), thesis.c_str());

@@ -88,6 +88,42 @@ private slots:
         QVERIFY(text.isEmpty()); // no box opened
         QVERIFY(w->statusBar()->currentMessage().startsWith(nothingToCopy));
     }
+
+    // An input outside its range: the problem line names it with the workbench's symbols, while
+    // the error itself keeps core's ASCII (the CLI prints it so). Appendix B's escape speed is
+    // sqrt(2 mu / r) = 34 140 ft/s, so 1e7 ft/s is far past V_inf <= 10 VE; 1e13 m is past
+    // |lambda| <= 1e12 m.
+    void anInputErrorNamesItsSymbolsInUnicode_data()
+    {
+        QTest::addColumn<bool>("lambda");
+        QTest::addColumn<QString>("ascii");
+        QTest::addColumn<QString>("shown");
+        QTest::newRow("V_inf") << false << QStringLiteral("V_inf = ") << QStringLiteral("V\u221E = ");
+        QTest::newRow("lambda") << true << QStringLiteral("lambda = ") << QStringLiteral("\u03BB = ");
+    }
+
+    void anInputErrorNamesItsSymbolsInUnicode()
+    {
+        QFETCH(bool, lambda);
+        QFETCH(QString, ascii);
+        QFETCH(QString, shown);
+        auto w = windowWithoutSchedule(false, false);
+        WorkbenchSettings s = w->model()->settings();
+        if (lambda) {
+            s.mode = ScheduleMode::FixedLambda;
+            s.lambda = 1.0e13;
+        } else {
+            s.targetKind = io::TargetKind::Vinf;
+            s.vinf = 1.0e7 * 0.3048;
+        }
+        w->model()->setSettings(s);
+        const WorkbenchResults& r = w->model()->results();
+        QVERIFY(!r.inputsValid);
+        QVERIFY2(r.inputError.startsWith(ascii), qPrintable(r.inputError));
+        const QString problem = w->model()->problemText();
+        QVERIFY2(problem.startsWith(shown), qPrintable(problem));
+        QCOMPARE(problem.mid(shown.size()), r.inputError.mid(ascii.size()));
+    }
 };
 
 QTEST_MAIN(TestWorkbenchMessages)
