@@ -10,6 +10,7 @@
 
 #include <QtTest>
 
+#include <cmath>
 #include <string>
 
 using namespace perigee;
@@ -66,6 +67,14 @@ private slots:
         auto noSettings = [](Setting) { return std::string(); };
         auto greek = [](Symbol s) { return std::string(s == Symbol::Lambda ? "L" : "V8"); };
         QCOMPARE(r.text(UnitSystem::SI, noSettings, greek), std::string("burn 12 of 10000000000, residual 1.23e-09 at L for V8"));
+    }
+
+    // An angle is SI in rad and shown in degrees in either system: pi/4 rad is 45 deg exactly.
+    void anglesInDegrees()
+    {
+        const Reason r = "DLA = " + Reason(decimals(std::atan(1.0), Quantity::Angle, 4));
+        QCOMPARE(r.text(UnitSystem::SI), std::string("DLA = 45.0000 deg"));
+        QCOMPARE(r.text(UnitSystem::Thesis), std::string("DLA = 45.0000 deg"));
     }
 
     // The budget reason names the setting as a piece, so each edge names its own option.

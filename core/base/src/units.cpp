@@ -19,6 +19,7 @@ double unitFactor(UnitSystem system, Quantity quantity)
     case Quantity::Hours: return hour;
     case Quantity::C3: return si ? kilometre * kilometre : foot * foot;
     case Quantity::Dimensionless: return 1.0;
+    case Quantity::Angle: return pi / 180.0;
     }
     return 1.0;
 }
@@ -36,6 +37,7 @@ const char* unitName(UnitSystem system, Quantity quantity)
     case Quantity::Hours: return "h";
     case Quantity::C3: return si ? "km^2/s^2" : "ft^2/s^2";
     case Quantity::Dimensionless: return "";
+    case Quantity::Angle: return "deg";
     }
     return "";
 }

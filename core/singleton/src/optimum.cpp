@@ -463,7 +463,8 @@ void requireInputs(const EscapeProblem& problem, const Target& target, int burns
     problem.validate();
     validateTarget(problem, target);
     if (burns < limits::minBurns || burns > limits::maxBurns)
-        throw Error("burns = " + std::to_string(burns) + " is out of range: it must be >= 1 and <= " + std::to_string(limits::maxBurns));
+        throw Error("burns = " + std::to_string(burns) + " is out of range: it must be >= " + std::to_string(limits::minBurns) +
+                    " and <= " + std::to_string(limits::maxBurns));
     if (transferTime)
         requirePositive("transfer time", *transferTime, limits::maxOptimumTransferTime, "s");
 }

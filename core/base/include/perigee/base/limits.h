@@ -63,6 +63,7 @@ inline constexpr int maxWindows = 100000;
 
 // Durations: a burn, a flight, a coast before departure, a window. 1e9 s is about 32 years.
 inline constexpr double maxDuration = 1.0e9;          // s
+inline constexpr double minDepartureTime = 0.0;       // s, PropagationOptions::departureTime (up to maxDuration)
 inline constexpr double maxTimingOffset = 1.0e5;      // s, |PropagationOptions::timingOffset| (about a day)
 inline constexpr double maxPropagationSpan = 1.0e12;  // s, |dt| of a zonal propagation
 inline constexpr double maxPositionRadius = 1.0e15;   // m, |r| of a propagated state

@@ -18,6 +18,7 @@ enum class Quantity {
     Hours,                 // h (both)
     C3,                    // km^2/s^2 | ft^2/s^2 (the field's own unit for C3, not m^2/s^2)
     Dimensionless,         // no unit (a count, a ratio, a residual)
+    Angle,                 // deg (both; SI values in rad)
 };
 
 double unitFactor(UnitSystem system, Quantity quantity);
