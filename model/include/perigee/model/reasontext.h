@@ -5,7 +5,7 @@
 
 #include <QString>
 
-namespace perigee::widgets {
+namespace perigee::model {
 
 // A core reason as the workbench shows it: amounts in the user's units, symbols in Unicode
 // (V∞, λ), each setting by the control that sets it; a setting the workbench has no control for
@@ -13,4 +13,4 @@ namespace perigee::widgets {
 // the user can set it.
 QString reasonText(const Reason& reason, UnitSystem units);
 
-} // namespace perigee::widgets
+} // namespace perigee::model
