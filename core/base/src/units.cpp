@@ -18,6 +18,8 @@ double unitFactor(UnitSystem system, Quantity quantity)
     case Quantity::Time: return 1.0;
     case Quantity::Hours: return hour;
     case Quantity::C3: return si ? kilometre * kilometre : foot * foot;
+    case Quantity::Dimensionless: return 1.0;
+    case Quantity::Angle: return pi / 180.0;
     }
     return 1.0;
 }
@@ -34,6 +36,8 @@ const char* unitName(UnitSystem system, Quantity quantity)
     case Quantity::Time: return "s";
     case Quantity::Hours: return "h";
     case Quantity::C3: return si ? "km^2/s^2" : "ft^2/s^2";
+    case Quantity::Dimensionless: return "";
+    case Quantity::Angle: return "deg";
     }
     return "";
 }
