@@ -2,6 +2,8 @@
 
 #include "perigee/base/error.h"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <limits>
 #include <string>
