@@ -1,0 +1,354 @@
+#include "shooting.h"
+
+#include "perigee/astro/kepler.h"
+#include "perigee/flight/dynamics.h"
+#include "perigee/flight/integrate.h"
+
+#include <Eigen/Core>
+#include <boost/math/tools/roots.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta_fehlberg78.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace odeint = boost::numeric::odeint;
+
+namespace perigee::design {
+
+namespace {
+
+// Flight-path angle: the velocity's angle above the local horizontal.
+double flightPathAngle(const State& s)
+{
+    const double r = std::hypot(s[0], s[1]);
+    const double radial = (s[0] * s[2] + s[1] * s[3]) / r;
+    const double horizontal = (s[0] * s[3] - s[1] * s[2]) / r;
+    return std::atan2(radial, horizontal);
+}
+
+// Time to the perigee passage at least half a period after (r, v), elliptic only (the one
+// verifySchedule places a burn's centroid on).
+double timeToNextPerigee(const State& s)
+{
+    return kepler::timeToNextPerigee(1.0, energyOf(s), std::hypot(s[0], s[1]), s[0] * s[2] + s[1] * s[3]);
+}
+
+// r' = v, v' = -r/|r|^3 + (a0/m) u, m' = -a0/c (scaled, mu = 1), u at the programme's pitch
+// above the local horizontal (prograde), or along v for tangent steering.
+struct BurnRhs {
+    double a0 = 0.0;
+    double c = 1.0;
+    const PitchProgramme* pitch = nullptr; // null: tangent
+
+    void operator()(const State& x, State& dxdt, double t) const
+    {
+        const double r2 = x[0] * x[0] + x[1] * x[1];
+        const double r = std::sqrt(r2);
+        const double g = -1.0 / (r2 * r);
+        double ux = 0.0;
+        double uy = 0.0;
+        if (pitch) {
+            const double theta = pitch->pitchAt(t);
+            const double cs = std::cos(theta);
+            const double sn = std::sin(theta);
+            const double rx = x[0] / r;
+            const double ry = x[1] / r;
+            ux = cs * -ry + sn * rx;
+            uy = cs * rx + sn * ry;
+        } else {
+            const double v = std::hypot(x[2], x[3]);
+            ux = x[2] / v;
+            uy = x[3] / v;
+        }
+        const double acc = a0 / x[4];
+        dxdt[0] = x[2];
+        dxdt[1] = x[3];
+        dxdt[2] = g * x[0] + acc * ux;
+        dxdt[3] = g * x[1] + acc * uy;
+        dxdt[4] = -a0 / c;
+    }
+};
+
+using Stepper = odeint::runge_kutta_fehlberg78<State>;
+
+// One burn on its fixed grid: the stepper, the counted system, the trace it fills and the
+// budget it draws on.
+class FixedGridBurn {
+public:
+    FixedGridBurn(Context& ctx, const BurnRhs& rhs, BurnTrace& trace, bool recordPath)
+        : m_ctx(ctx), m_system(detail::counted(rhs, ctx.evaluations)), m_trace(trace), m_recordPath(recordPath)
+    {
+    }
+
+    // A fixed duration: n = ceil(max(L, T) steps/unit) steps. The thrust acceleration grows
+    // as 1/m, so the grid is uniform in ln m (each step spends the same fraction of the mass;
+    // nearly uniform in time for small mass ratios), with at least stepsPerUnit steps per unit
+    // of time and 8 per unit of ln(m_s/m_e).
+    void forDuration(double scale, double duration)
+    {
+        State x = m_trace.start;
+        start(x);
+        const double massRate = m_ctx.a0 / m_ctx.c;
+        const double ms = x[4];
+        const double me = ms - massRate * duration;
+        const double logRatio = std::log(ms / me);
+        const long n = std::max({4L, static_cast<long>(std::ceil(std::max(scale, duration) * m_ctx.stepsPerUnit)),
+                                 static_cast<long>(std::ceil(8.0 * logRatio))});
+        double previous = m_trace.ignition;
+        for (long i = 1; i <= n; ++i) {
+            charge();
+            const double next = i == n ? m_trace.ignition + duration
+                                       : m_trace.ignition - std::expm1(-logRatio * static_cast<double>(i) / static_cast<double>(n)) * ms / massRate;
+            m_stepper.do_step(m_system, x, previous, next - previous);
+            previous = next;
+            record(next, x);
+        }
+        m_trace.end = x;
+        m_trace.endTime = previous;
+    }
+
+    // To the target energy: steps of L/n until the energy passes the target, then the last
+    // step's length is the root of E(step(dt)) = E_t (TOMS 748), smooth in the controls too.
+    // An empty string when it got there, else why not.
+    std::string toTargetEnergy(double scale)
+    {
+        State x = m_trace.start;
+        double t = m_trace.ignition;
+        start(x);
+        const double massRate = m_ctx.a0 / m_ctx.c;
+        const long n = std::max(4L, static_cast<long>(std::ceil(scale * m_ctx.stepsPerUnit)));
+        const double uniform = scale / static_cast<double>(n);
+        // The mass would reach zero at m_s c/a0; stop at 99.9 % of that.
+        const double burnout = m_trace.ignition + 0.999 * x[4] * m_ctx.c / m_ctx.a0;
+        double gap = energyOf(x) - m_ctx.targetEnergy;
+        if (gap >= 0.0)
+            return "the orbit is already at the target energy";
+        while (true) {
+            charge();
+            // At most an eighth of the current mass time m c/a0 per step.
+            const double step = std::min({uniform, 0.125 * x[4] / massRate, burnout - t});
+            if (!(step > 0.0))
+                return "the target energy was not reached before the propellant ran out";
+            State next = x;
+            m_stepper.do_step(m_system, next, t, step);
+            const double nextGap = energyOf(next) - m_ctx.targetEnergy;
+            if (nextGap >= 0.0) {
+                const double dt = lastStep(x, t, step, gap, nextGap);
+                m_stepper.do_step(m_system, x, t, dt);
+                t += dt;
+                record(t, x);
+                m_trace.end = x;
+                m_trace.endTime = t;
+                return {};
+            }
+            x = next;
+            t += step;
+            record(t, x);
+            gap = nextGap;
+        }
+    }
+
+private:
+    // The root in (0, step) of E(step(x, t, dt)) = E_t, the gaps at both ends given.
+    double lastStep(const State& x, double t, double step, double gap, double nextGap)
+    {
+        auto f = [&](double dt) {
+            charge();
+            State probe = x;
+            m_stepper.do_step(m_system, probe, t, dt);
+            return energyOf(probe) - m_ctx.targetEnergy;
+        };
+        std::uintmax_t iterations = 60;
+        const auto root = boost::math::tools::toms748_solve(f, 0.0, step, gap, nextGap,
+                                                            boost::math::tools::eps_tolerance<double>(52), iterations);
+        return 0.5 * (root.first + root.second);
+    }
+
+    // The lowest osculating perigee over the step points after ignition (the perigee at
+    // ignition is the previous burn's, or R on the circle, constrained already).
+    void start(const State& x)
+    {
+        m_trace.minPerigee = std::numeric_limits<double>::infinity();
+        if (m_recordPath)
+            m_trace.flightPath.emplace_back(0.0, flightPathAngle(x));
+        if (m_ctx.path)
+            m_ctx.path->emplace_back(m_trace.ignition, x, true);
+    }
+
+    void record(double time, const State& s)
+    {
+        m_trace.minPerigee = std::min(m_trace.minPerigee, osculate(s).perigee);
+        if (m_recordPath)
+            m_trace.flightPath.emplace_back(time - m_trace.ignition, flightPathAngle(s));
+        if (m_ctx.path)
+            m_ctx.path->emplace_back(time, s, true);
+    }
+
+    void charge() const
+    {
+        if (m_ctx.evaluations > m_ctx.budget)
+            throw BudgetExceeded{};
+    }
+
+    Context& m_ctx;
+    Stepper m_stepper;
+    decltype(detail::counted(std::declval<const BurnRhs&>(), std::declval<long&>())) m_system;
+    BurnTrace& m_trace;
+    bool m_recordPath = false;
+};
+
+// The coast from the end of the burn before to burn k's ignition: the perigee passage, the
+// coast time and the state at ignition (a negative coast is integrated backward by Kepler:
+// the trajectory stays defined, and smooth, while the constraint coastTime >= 0 pulls it back).
+void coastToIgnition(Context& ctx, const State& x, double t, const BurnControl& control, BurnTrace& trace, Shot& shot)
+{
+    trace.perigeePassage = t + timeToNextPerigee(x);
+    trace.ignition = trace.perigeePassage + control.ignitionOffset;
+    shot.coastTimes.push_back(trace.ignition - t);
+    if (ctx.path)
+        for (int i = 0; i < ctx.coastSamples; ++i) {
+            const double dt = (trace.ignition - t) * i / ctx.coastSamples;
+            ctx.path->emplace_back(t + dt, coast(x, dt), false);
+        }
+    trace.start = coast(x, trace.ignition - t);
+}
+
+// The first `fromBurn` burns of `base` (fromBurn >= 1), and the state and time after them.
+void copyBurns(const Shot& base, std::size_t fromBurn, Shot& shot, State& x, double& t)
+{
+    const auto from = static_cast<std::ptrdiff_t>(fromBurn);
+    shot.burns.assign(base.burns.begin(), base.burns.begin() + from);
+    shot.floorMargins.assign(base.floorMargins.begin(), base.floorMargins.begin() + from);
+    shot.energyMargins.assign(base.energyMargins.begin(), base.energyMargins.begin() + from);
+    shot.coastTimes.assign(base.coastTimes.begin(), base.coastTimes.begin() + (from - 1));
+    x = shot.burns.back().end;
+    t = shot.burns.back().endTime;
+}
+
+} // namespace
+
+Osculating2 osculate(const State& s)
+{
+    const double r = std::hypot(s[0], s[1]);
+    const double h = s[0] * s[3] - s[1] * s[2];
+    Osculating2 o;
+    o.energy = 0.5 * (s[2] * s[2] + s[3] * s[3]) - 1.0 / r;
+    const double e = std::sqrt(std::max(0.0, 1.0 + 2.0 * o.energy * h * h));
+    o.perigee = h * h / (1.0 + e); // p/(1+e), every conic
+    if (o.energy < 0.0)
+        o.apogee = h * h / (1.0 - e);
+    return o;
+}
+
+double energyOf(const State& s) { return 0.5 * (s[2] * s[2] + s[3] * s[3]) - 1.0 / std::hypot(s[0], s[1]); }
+
+State coast(const State& s, double dt)
+{
+    const OrbitState to = keplerPropagate(1.0, {Eigen::Vector3d(s[0], s[1], 0.0), Eigen::Vector3d(s[2], s[3], 0.0)}, dt);
+    return {to.position.x(), to.position.y(), to.velocity.x(), to.velocity.y(), s[4]};
+}
+
+Shot shoot(Context& ctx, const std::vector<BurnControl>& controls, bool tangent, bool recordPaths, const Shot* base,
+           std::size_t fromBurn)
+{
+    ++ctx.shots;
+    Shot shot;
+    const std::size_t count = controls.size();
+    State x{std::cos(ctx.phase), std::sin(ctx.phase), -std::sin(ctx.phase), std::cos(ctx.phase), 1.0};
+    double t = 0.0;
+    if (!base)
+        fromBurn = 0;
+    if (fromBurn > 0)
+        copyBurns(*base, fromBurn, shot, x, t);
+    for (std::size_t k = fromBurn; k < count; ++k) {
+        const BurnControl& control = controls[k];
+        const bool last = k + 1 == count;
+        BurnTrace trace;
+        if (k == 0) {
+            trace.ignition = 0.0;
+            trace.start = x;
+        } else {
+            if (!(energyOf(x) < 0.0)) {
+                shot.reason = "the orbit escaped after burn " + std::to_string(k);
+                return shot;
+            }
+            coastToIgnition(ctx, x, t, control, trace, shot);
+        }
+        if (!last && !(control.burnTime > 0.0 && control.burnTime * ctx.a0 / (trace.start[4] * ctx.c) < 0.999)) {
+            shot.reason = "burn " + std::to_string(k + 1) + " would spend the whole mass";
+            return shot;
+        }
+        const PitchProgramme programme{control.pitch, trace.ignition, control.pitchTimeScale};
+        const BurnRhs rhs{ctx.a0, ctx.c, tangent ? nullptr : &programme};
+        FixedGridBurn burn(ctx, rhs, trace, recordPaths);
+        const double scale = tangent ? control.burnTime : control.pitchTimeScale;
+        if (!last) {
+            burn.forDuration(scale, control.burnTime);
+        } else if (const std::string why = burn.toTargetEnergy(scale); !why.empty()) {
+            shot.reason = "burn " + std::to_string(k + 1) + ": " + why;
+            return shot;
+        }
+        shot.floorMargins.push_back(ctx.floorRadius - trace.minPerigee);
+        if (!last)
+            shot.energyMargins.push_back(energyOf(trace.end) - std::min(ctx.targetEnergy, 0.0));
+        x = trace.end;
+        t = trace.endTime;
+        shot.burns.push_back(std::move(trace));
+    }
+    shot.finalEnergy = energyOf(x);
+    shot.totalTime = t;
+    // c ln(m0/mf) - Delta-V_I, Delta-V_I = sqrt(2 + C3) - 1 in units of V0.
+    shot.loss = -ctx.c * std::log(x[4]) - (std::sqrt(2.0 + 2.0 * ctx.targetEnergy) - 1.0);
+    shot.ok = std::isfinite(shot.loss);
+    if (!shot.ok)
+        shot.reason = "the integration produced a non-finite state";
+    return shot;
+}
+
+Shot placeAtPerigee(Context& ctx, std::vector<BurnControl>& controls, bool tangent, bool recordPaths)
+{
+    Shot shot;
+    // Masses before each burn follow from the fixed durations: m_k = m_{k-1} - (a0/c) T_k.
+    double mass = 1.0;
+    for (std::size_t k = 0; k < controls.size(); ++k) {
+        BurnControl& control = controls[k];
+        if (k > 0)
+            control.ignitionOffset = -thrustCentroidOffset(control.burnTime, ctx.a0 / mass, ctx.c);
+        if (k + 1 < controls.size())
+            mass -= ctx.a0 / ctx.c * control.burnTime;
+    }
+    for (int iteration = 0; iteration < 20; ++iteration) {
+        shot = shoot(ctx, controls, tangent, recordPaths);
+        if (!shot.ok || controls.size() == 1)
+            return shot;
+        BurnControl& last = controls.back();
+        const double duration = shot.burns.back().endTime - shot.burns.back().ignition;
+        const double offset = -thrustCentroidOffset(duration, ctx.a0 / shot.burns.back().start[4], ctx.c);
+        const double change = std::abs(offset - last.ignitionOffset);
+        last.ignitionOffset = offset;
+        last.burnTime = duration;
+        if (change < 1e-12)
+            return shoot(ctx, controls, tangent, recordPaths);
+    }
+    return shot;
+}
+
+void flyOpenCoast(Context& ctx, const State& s0, double t0, double step, int count, double reach,
+                  std::vector<std::tuple<double, State, bool>>& out)
+{
+    Stepper stepper;
+    const BurnRhs thrustFree{0.0, ctx.c, nullptr};
+    const auto freeFlight = detail::counted(thrustFree, ctx.evaluations);
+    State s = s0;
+    double t = t0;
+    for (int i = 1; i <= count; ++i) {
+        for (int j = 0; j < 4; ++j, t += 0.25 * step)
+            stepper.do_step(freeFlight, s, t, 0.25 * step);
+        out.emplace_back(t, s, false);
+        if (std::hypot(s[0], s[1]) > reach)
+            break;
+    }
+}
+
+} // namespace perigee::design

@@ -1,0 +1,110 @@
+#include "warmstart.h"
+
+#include "perigee/base/target.h"
+#include "perigee/flight/dynamics.h"
+#include "perigee/singleton/model.h"
+#include "perigee/singleton/solver.h"
+#include "perigee/singleton/verify.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace perigee::design {
+
+namespace {
+
+// Singleton's schedule as pitch programmes: the primer turns from the perigee horizontal toward
+// the centre at |lambda-dot| (2.3-5, 2.3-7) while the local horizontal turns at V/R: pitch =
+// (V/R - |lambda-dot|)(t - t_c), V the mid-burn perigee speed.
+std::vector<BurnControl> primerControls(const Context& ctx, const Schedule& schedule, int burns, double lamdot, int order,
+                                        const ScaledUnits& units)
+{
+    std::vector<BurnControl> primer(static_cast<std::size_t>(burns));
+    for (std::size_t k = 0; k < primer.size(); ++k) {
+        const Burn& b = schedule.burns[k];
+        BurnControl& c = primer[k];
+        c.burnTime = b.burnTime / units.time;
+        c.pitchTimeScale = c.burnTime;
+        const double speed = 1.0 + (b.impulseBefore + 0.5 * b.impulse) / units.speed;
+        const double centroid = thrustCentroidOffset(c.burnTime, ctx.a0 / b.startMassFraction, ctx.c);
+        const double rate = speed - lamdot;
+        const double half = 0.5 * c.burnTime;
+        c.pitch.assign(static_cast<std::size_t>(order + 1), 0.0);
+        c.pitch[0] = rate * (half - centroid);
+        if (order >= 1)
+            c.pitch[1] = rate * half;
+    }
+    return primer;
+}
+
+} // namespace
+
+WarmStart tangentStart(Context& ctx, int burns, int order, double rocketTime, double impulse, const ScaledUnits& units,
+                       DesignResult& result)
+{
+    WarmStart out;
+    std::vector<BurnControl> tangent(static_cast<std::size_t>(burns));
+    for (int k = 0; k < burns; ++k)
+        tangent[static_cast<std::size_t>(k)].burnTime = rocketTime / burns;
+    Shot tangentShot = placeAtPerigee(ctx, tangent, true, true);
+    result.start = "tangent";
+    if (tangentShot.ok) {
+        result.tangentLoss = tangentShot.loss * units.speed;
+        result.tangentRespectsFloor =
+            std::all_of(tangentShot.floorMargins.begin(), tangentShot.floorMargins.end(), [](double m) { return m <= 0.0; });
+    } else {
+        // Far above escape, (N-1)/N of Delta-V_I already escapes: the baseline does not
+        // exist (null). Start instead from tangent burns whose cumulative impulses
+        // x_k = (k/N) min(Delta-V_I, 0.9 (sqrt 2 - 1) V0) keep burns 1..N-1 bound; the
+        // rocket equation gives their times, (c/a0)(e^(-x_{k-1}/c) - e^(-x_k/c)).
+        const double reach = std::min(impulse, 0.9 * (std::sqrt(2.0) - 1.0));
+        for (int k = 0; k < burns; ++k)
+            tangent[static_cast<std::size_t>(k)].burnTime =
+                ctx.c / ctx.a0 * (std::exp(-reach * k / burns / ctx.c) - std::exp(-reach * (k + 1) / burns / ctx.c));
+        const std::string baselineReason = tangentShot.reason;
+        tangentShot = placeAtPerigee(ctx, tangent, true, true);
+        if (!tangentShot.ok) {
+            out.failure = "no tangent-steered start reaches the target: " + baselineReason +
+                          (baselineReason == tangentShot.reason ? "" : "; " + tangentShot.reason);
+            return out;
+        }
+        result.start = "tangent-bound";
+    }
+    out.controls = tangent;
+    for (std::size_t k = 0; k < out.controls.size(); ++k) {
+        const BurnTrace& b = tangentShot.burns[k];
+        out.controls[k].pitchTimeScale = b.endTime - b.ignition;
+        out.controls[k].pitch = fitPitch(b.flightPath, out.controls[k].pitchTimeScale, order);
+        out.scales.push_back(out.controls[k].pitchTimeScale);
+    }
+    out.shot = shoot(ctx, out.controls, false);
+    return out;
+}
+
+void trySingletonStart(Context& ctx, const EscapeProblem& problem, double c3, int burns, int order,
+                       const ScaledUnits& units, DesignResult& result, WarmStart& start)
+{
+    const Target target = Target::fromC3(c3);
+    const ScheduleResult singleton = solveForTarget(problem, target, burns, 0.0);
+    if (singleton.status != Status::Ok || !singleton.schedule || !singleton.schedule->shortBurnOk)
+        return;
+    result.robbinsLoss = singleton.schedule->gravityLoss;
+    const VerificationResult verified = verifySchedule(problem, *singleton.schedule);
+    if (verified.ok())
+        result.verifyLoss = verified.integratedLoss;
+    const double lamdot = primerRate(problem, target) * units.time;
+    std::vector<BurnControl> primer = primerControls(ctx, *singleton.schedule, burns, lamdot, order, units);
+    const Shot primerShot = placeAtPerigee(ctx, primer, false, false);
+    if (!primerShot.ok || (start.shot.ok && !(primerShot.loss < start.shot.loss)))
+        return;
+    for (BurnControl& c : primer)
+        c.pitchTimeScale = c.burnTime;
+    start.controls = primer;
+    start.shot = shoot(ctx, start.controls, false);
+    start.scales.clear();
+    for (const BurnControl& c : start.controls)
+        start.scales.push_back(c.pitchTimeScale);
+    result.start = "singleton";
+}
+
+} // namespace perigee::design
