@@ -34,8 +34,21 @@ double timeToNextPerigee(const State& s)
     return kepler::timeToNextPerigee(1.0, energyOf(s), std::hypot(s[0], s[1]), s[0] * s[2] + s[1] * s[3]);
 }
 
-// r' = v, v' = -r/|r|^3 + (a0/m) u, m' = -a0/c (scaled, mu = 1), u at the programme's pitch
-// above the local horizontal (prograde), or along v for tangent steering.
+// The design's steering in the plane: its pitch programme, or along v for the tangent baseline
+// (normalised by hypot: the optimiser's finite differences carry any last-bit change of the
+// flight into the answer at ~1e-6).
+struct ProgrammeOrTangent {
+    const PitchProgramme* pitch = nullptr; // null: tangent
+
+    Eigen::Vector2d direction(double t, const Eigen::Vector2d& r, const Eigen::Vector2d& v) const
+    {
+        if (pitch)
+            return pitch->direction(t, r, v);
+        return v / std::hypot(v.x(), v.y());
+    }
+};
+
+// A planar burn in scaled units (mu = 1): flight's equation of motion with the design's steering.
 struct BurnRhs {
     double a0 = 0.0;
     double c = 1.0;
@@ -43,30 +56,7 @@ struct BurnRhs {
 
     void operator()(const State& x, State& dxdt, double t) const
     {
-        const double r2 = x[0] * x[0] + x[1] * x[1];
-        const double r = std::sqrt(r2);
-        const double g = -1.0 / (r2 * r);
-        double ux = 0.0;
-        double uy = 0.0;
-        if (pitch) {
-            const double theta = pitch->pitchAt(t);
-            const double cs = std::cos(theta);
-            const double sn = std::sin(theta);
-            const double rx = x[0] / r;
-            const double ry = x[1] / r;
-            ux = cs * -ry + sn * rx;
-            uy = cs * rx + sn * ry;
-        } else {
-            const double v = std::hypot(x[2], x[3]);
-            ux = x[2] / v;
-            uy = x[3] / v;
-        }
-        const double acc = a0 / x[4];
-        dxdt[0] = x[2];
-        dxdt[1] = x[3];
-        dxdt[2] = g * x[0] + acc * ux;
-        dxdt[3] = g * x[1] + acc * uy;
-        dxdt[4] = -a0 / c;
+        poweredRates<2>(PointMass{1.0}, ProgrammeOrTangent{pitch}, a0, c, x, dxdt, t);
     }
 };
 

@@ -4,6 +4,7 @@
 // constraint margins the NLP sees. Burns are integrated on a fixed Runge-Kutta-Fehlberg 7(8)
 // grid so that the map is smooth in the controls (finite-difference gradients).
 #include "perigee/design/design.h"
+#include "perigee/flight/dynamics.h"
 
 #include <array>
 #include <limits>
@@ -14,7 +15,7 @@
 namespace perigee::design {
 
 // x, y, vx, vy, m/m0.
-using State = std::array<double, 5>;
+using State = PoweredStateOf<2>;
 
 // Thrown when the right-hand-side evaluations pass Context::budget.
 struct BudgetExceeded {};

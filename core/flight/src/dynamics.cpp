@@ -12,22 +12,35 @@ namespace perigee {
 
 using Eigen::Vector3d;
 
+namespace {
+
+// A steering law's thrust projected onto the instantaneous orbit plane when J2 turns it, or a
+// pitch programme's.
+struct InPlane {
+    const ThrustSteering& steering;
+    const PitchProgramme* pitch;
+    bool projected;
+
+    Vector3d direction(double t, const Vector3d& r, const Vector3d& v) const
+    {
+        if (pitch)
+            return pitch->direction(t, r, v);
+        Vector3d u = steering.direction(t, r, v);
+        if (projected) {
+            const Vector3d normal = r.cross(v).normalized();
+            u = (u - u.dot(normal) * normal).normalized();
+        }
+        return u;
+    }
+};
+
+} // namespace
+
 void PoweredTwoBody::operator()(const PoweredState& x, PoweredState& dxdt, double t) const
 {
-    const Vector3d r(x[0], x[1], x[2]);
-    const Vector3d v(x[3], x[4], x[5]);
-    const double r2 = r.squaredNorm();
-    const double gravity = -mu / (r2 * std::sqrt(r2));
-    const Vector3d u = steering.direction(t, r, v);
-    const double thrust = initialAcceleration / x[6]; // F/m = (F/m0)/(m/m0)
-    dxdt[0] = v.x();
-    dxdt[1] = v.y();
-    dxdt[2] = v.z();
-    dxdt[3] = gravity * r.x() + thrust * u.x();
-    dxdt[4] = gravity * r.y() + thrust * u.y();
-    dxdt[5] = gravity * r.z() + thrust * u.z();
-    dxdt[6] = -initialAcceleration / exhaustVelocity; // d(m/m0)/dt = -(F/c)/m0
+    poweredRates<3>(PointMass{mu}, steering, initialAcceleration, exhaustVelocity, x, dxdt, t);
 }
+
 double thrustCentroidOffset(double burnTime, double startAcceleration, double exhaustVelocity)
 {
     requireAbove("burnTime", burnTime, 0.0, std::numeric_limits<double>::max(), "s");
@@ -51,27 +64,6 @@ double thrustCentroidOffset(double burnTime, double startAcceleration, double ex
 }
 void PoweredZonal::operator()(const PoweredState& x, PoweredState& dxdt, double t) const
 {
-    const Vector3d r(x[0], x[1], x[2]);
-    const Vector3d v(x[3], x[4], x[5]);
-    Vector3d u;
-    if (pitch) {
-        const Vector3d radial = r.normalized();
-        const double theta = pitch->pitchAt(t);
-        u = std::cos(theta) * r.cross(v).normalized().cross(radial) + std::sin(theta) * radial;
-    } else {
-        u = steering.direction(t, r, v);
-    }
-    if (field.hasJ2() && !pitch) {
-        const Vector3d normal = r.cross(v).normalized();
-        u = (u - u.dot(normal) * normal).normalized();
-    }
-    const Vector3d a = field.acceleration(r) + (initialAcceleration / x[6]) * u;
-    dxdt[0] = v.x();
-    dxdt[1] = v.y();
-    dxdt[2] = v.z();
-    dxdt[3] = a.x();
-    dxdt[4] = a.y();
-    dxdt[5] = a.z();
-    dxdt[6] = -initialAcceleration / exhaustVelocity;
+    poweredRates<3>(field, InPlane{steering, pitch, field.hasJ2() && !pitch}, initialAcceleration, exhaustVelocity, x, dxdt, t);
 }
 } // namespace perigee

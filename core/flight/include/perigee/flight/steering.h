@@ -2,7 +2,9 @@
 // Where the thrust points during a burn: a steering law referred to the burn's centroid, or a
 // pitch programme. Any consistent units.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -37,6 +39,28 @@ struct PitchProgramme {
     double ignition = 0.0;
     double timeScale = 1.0;
     double pitchAt(double t) const;
+
+    // cos(pitch) h + sin(pitch) r^, h the prograde local horizontal n x r^ (n = r x v/|r x v|;
+    // in the plane, n = +-e_z by the sense of motion), in 2 or 3 dimensions.
+    template <class Vector>
+    Vector direction(double t, const Vector& position, const Vector& velocity) const
+    {
+        const Vector radial = position.normalized();
+        const double theta = pitchAt(t);
+        return std::cos(theta) * horizontal(radial, position, velocity) + std::sin(theta) * radial;
+    }
+
+private:
+    template <class Vector>
+    static Vector horizontal(const Vector& radial, const Vector& position, const Vector& velocity)
+    {
+        if constexpr (Vector::RowsAtCompileTime == 2) {
+            const double sense = position.x() * velocity.y() - position.y() * velocity.x() < 0.0 ? -1.0 : 1.0;
+            return Vector(-sense * radial.y(), sense * radial.x());
+        } else {
+            return position.cross(velocity).normalized().cross(radial);
+        }
+    }
 };
 
 } // namespace perigee
