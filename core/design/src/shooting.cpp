@@ -5,12 +5,10 @@
 #include "perigee/flight/integrate.h"
 
 #include <Eigen/Core>
-#include <boost/math/tools/roots.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta_fehlberg78.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 
 namespace odeint = boost::numeric::odeint;
 
@@ -85,76 +83,45 @@ public:
         const double logRatio = std::log(ms / me);
         const long n = std::max({4L, static_cast<long>(std::ceil(std::max(scale, duration) * m_ctx.stepsPerUnit)),
                                  static_cast<long>(std::ceil(8.0 * logRatio))});
-        double previous = m_trace.ignition;
-        for (long i = 1; i <= n; ++i) {
-            charge();
-            const double next = i == n ? m_trace.ignition + duration
-                                       : m_trace.ignition - std::expm1(-logRatio * static_cast<double>(i) / static_cast<double>(n)) * ms / massRate;
-            m_stepper.do_step(m_system, x, previous, next - previous);
-            previous = next;
-            record(next, x);
-        }
+        const double ignition = m_trace.ignition;
+        auto timeAt = [&](long i) {
+            return i == n ? ignition + duration
+                          : ignition - std::expm1(-logRatio * static_cast<double>(i) / static_cast<double>(n)) * ms / massRate;
+        };
+        m_trace.endTime = detail::integrateOnGrid(m_stepper, m_system, x, ignition, n, timeAt, [this](double time, const State& s) { record(time, s); },
+                                                  [this] { charge(); });
         m_trace.end = x;
-        m_trace.endTime = previous;
     }
 
-    // To the target energy: steps of L/n until the energy passes the target, then the last
-    // step's length is the root of E(step(dt)) = E_t (TOMS 748), smooth in the controls too.
-    // An empty string when it got there, else why not.
+    // To the target energy: steps of L/n (at most an eighth of the mass time m c/a0) until the
+    // energy passes the target, the last step's length its root. An empty string when it got
+    // there, else why not.
     std::string toTargetEnergy(double scale)
     {
         State x = m_trace.start;
-        double t = m_trace.ignition;
         start(x);
         const double massRate = m_ctx.a0 / m_ctx.c;
         const long n = std::max(4L, static_cast<long>(std::ceil(scale * m_ctx.stepsPerUnit)));
         const double uniform = scale / static_cast<double>(n);
         // The mass would reach zero at m_s c/a0; stop at 99.9 % of that.
         const double burnout = m_trace.ignition + 0.999 * x[4] * m_ctx.c / m_ctx.a0;
-        double gap = energyOf(x) - m_ctx.targetEnergy;
+        const double targetEnergy = m_ctx.targetEnergy;
+        auto gapOf = [targetEnergy](const State& s) { return energyOf(s) - targetEnergy; };
+        const double gap = gapOf(x);
         if (gap >= 0.0)
             return "the orbit is already at the target energy";
-        while (true) {
-            charge();
-            // At most an eighth of the current mass time m c/a0 per step.
-            const double step = std::min({uniform, 0.125 * x[4] / massRate, burnout - t});
-            if (!(step > 0.0))
-                return "the target energy was not reached before the propellant ran out";
-            State next = x;
-            m_stepper.do_step(m_system, next, t, step);
-            const double nextGap = energyOf(next) - m_ctx.targetEnergy;
-            if (nextGap >= 0.0) {
-                const double dt = lastStep(x, t, step, gap, nextGap);
-                m_stepper.do_step(m_system, x, t, dt);
-                t += dt;
-                record(t, x);
-                m_trace.end = x;
-                m_trace.endTime = t;
-                return {};
-            }
-            x = next;
-            t += step;
-            record(t, x);
-            gap = nextGap;
-        }
+        auto stepFor = [&](const State& s, double t) { return std::min({uniform, 0.125 * s[4] / massRate, burnout - t}); };
+        const detail::UntilEvent run = detail::integrateOnGridUntilEvent(m_stepper, m_system, x, m_trace.ignition, gap, stepFor,
+                                                                         gapOf, [this](double time, const State& s) { record(time, s); },
+                                                  [this] { charge(); });
+        if (run.stop != detail::Stop::Event)
+            return "the target energy was not reached before the propellant ran out";
+        m_trace.end = x;
+        m_trace.endTime = run.time;
+        return {};
     }
 
 private:
-    // The root in (0, step) of E(step(x, t, dt)) = E_t, the gaps at both ends given.
-    double lastStep(const State& x, double t, double step, double gap, double nextGap)
-    {
-        auto f = [&](double dt) {
-            charge();
-            State probe = x;
-            m_stepper.do_step(m_system, probe, t, dt);
-            return energyOf(probe) - m_ctx.targetEnergy;
-        };
-        std::uintmax_t iterations = 60;
-        const auto root = boost::math::tools::toms748_solve(f, 0.0, step, gap, nextGap,
-                                                            boost::math::tools::eps_tolerance<double>(52), iterations);
-        return 0.5 * (root.first + root.second);
-    }
-
     // The lowest osculating perigee over the step points after ignition (the perigee at
     // ignition is the previous burn's, or R on the circle, constrained already).
     void start(const State& x)

@@ -46,12 +46,4 @@ Vector3d ThrustSteering::direction(double t, const Vector3d& /*position*/, const
     }
     return horizontal;
 }
-double PitchProgramme::pitchAt(double t) const
-{
-    const double s = 2.0 * (t - ignition) / timeScale - 1.0;
-    double p = 0.0;
-    for (auto it = coefficients.rbegin(); it != coefficients.rend(); ++it)
-        p = p * s + *it;
-    return p;
-}
 } // namespace perigee

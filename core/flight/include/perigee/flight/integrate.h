@@ -98,3 +98,68 @@ UntilEvent integrateUntilEvent(Stepper& stepper, System&& system, double limit, 
 }
 
 } // namespace perigee::detail
+
+namespace perigee::detail {
+
+// Fixed-grid counterparts of integrateUntilEvent, for an explicit stepper in odeint's shape
+// (do_step(system, x, t, dt)) whose steps do not adapt: the flight is then a smooth map of its
+// inputs, which finite-difference gradients need. charge() is called before every step
+// (probes included) and stops the flight by throwing.
+
+// Steps x from t0 through the grid times timeAt(1..n) (timeAt(n) the end); observe(t, x)
+// after each step. Returns the end time.
+template <class Stepper, class System, class State, class TimeAt, class Observe, class Charge>
+double integrateOnGrid(Stepper& stepper, System&& system, State& x, double t0, long n, TimeAt&& timeAt, Observe&& observe,
+                       Charge&& charge)
+{
+    double previous = t0;
+    for (long i = 1; i <= n; ++i) {
+        charge();
+        const double next = timeAt(i);
+        stepper.do_step(system, x, previous, next - previous);
+        previous = next;
+        observe(next, x);
+    }
+    return previous;
+}
+
+// Steps x from t of stepFor(x, t) each until event(x) >= 0; the last step's length is the root
+// of event(step(x, dt)) = 0 (TOMS 748), smooth in the inputs too. Stops at the limit when
+// stepFor returns no positive step. `gap` is event(x) at the start (< 0). observe(t, x) after
+// each step.
+template <class Stepper, class System, class State, class StepFor, class Event, class Observe, class Charge>
+UntilEvent integrateOnGridUntilEvent(Stepper& stepper, System&& system, State& x, double t, double gap, StepFor&& stepFor,
+                                     Event&& event, Observe&& observe, Charge&& charge)
+{
+    while (true) {
+        charge();
+        const double step = stepFor(x, t);
+        if (!(step > 0.0))
+            return {Stop::Limit, t};
+        State next = x;
+        stepper.do_step(system, next, t, step);
+        const double nextGap = event(next);
+        if (nextGap >= 0.0) {
+            auto f = [&](double dt) {
+                charge();
+                State probe = x;
+                stepper.do_step(system, probe, t, dt);
+                return event(probe);
+            };
+            std::uintmax_t iterations = 60;
+            const auto root = boost::math::tools::toms748_solve(f, 0.0, step, gap, nextGap,
+                                                                boost::math::tools::eps_tolerance<double>(52), iterations);
+            const double dt = 0.5 * (root.first + root.second);
+            stepper.do_step(system, x, t, dt);
+            t += dt;
+            observe(t, x);
+            return {Stop::Event, t};
+        }
+        x = next;
+        t += step;
+        observe(t, x);
+        gap = nextGap;
+    }
+}
+
+} // namespace perigee::detail

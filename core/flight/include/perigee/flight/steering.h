@@ -38,7 +38,14 @@ struct PitchProgramme {
     std::vector<double> coefficients; // rad
     double ignition = 0.0;
     double timeScale = 1.0;
-    double pitchAt(double t) const;
+    double pitchAt(double t) const
+    {
+        const double s = 2.0 * (t - ignition) / timeScale - 1.0;
+        double p = 0.0;
+        for (auto it = coefficients.rbegin(); it != coefficients.rend(); ++it)
+            p = p * s + *it;
+        return p;
+    }
 
     // cos(pitch) h + sin(pitch) r^, h the prograde local horizontal n x r^ (n = r x v/|r x v|;
     // in the plane, n = +-e_z by the sense of motion), in 2 or 3 dimensions.
