@@ -134,18 +134,15 @@ public:
 
     VerificationResult fly()
     {
-        const int count = m_schedule.burnCount();
-        for (int k = 0; k < count; ++k) {
-            const flight::Outcome outcome = flyBurn(k, count);
-            if (!outcome.ok())
-                return fail(m_result, outcome.status, outcome.reason, m_integration.evaluations);
-        }
+        const flight::Outcome outcome = flight::flyBurns(m_schedule.burnCount(), m_at, *this);
+        if (!outcome.ok())
+            return fail(m_result, outcome.status, outcome.reason, m_integration.evaluations);
         sampleDeparture();
-        const double finalEnergy = kepler::specificEnergy(1.0, positionOf(m_previous), velocityOf(m_previous));
+        const double finalEnergy = kepler::specificEnergy(1.0, positionOf(m_at.state), velocityOf(m_at.state));
         m_result.finalVinf = std::sqrt(std::max(0.0, 2.0 * finalEnergy)) * m_speedUnit;
         m_result.finalC3 = 2.0 * finalEnergy * m_speedUnit * m_speedUnit;
-        m_result.propellantFraction = 1.0 - m_previous[6];
-        m_result.totalTime = m_previousTime * m_timeUnit;
+        m_result.propellantFraction = 1.0 - m_at.state[6];
+        m_result.totalTime = m_at.time * m_timeUnit;
         for (const BurnVerification& b : m_result.burns) {
             m_result.integratedLoss += b.integratedLoss;
             m_result.predictedLoss += b.predictedLoss;
@@ -155,54 +152,62 @@ public:
         return std::move(m_result);
     }
 
-private:
-    // Burn k + 1 from the coast after burn k: placed, measured and sampled.
-    flight::Outcome flyBurn(int k, int count)
+    // flight::flyBurns's steps. The coast from burn k to burn k + 1: the first duration (the
+    // last burn's from the impulse still owed), the centroid on the coast's perigee passage and
+    // the frame there.
+    flight::Outcome coastToPlacement(int k, bool last, const flight::FlightPoint& from, flight::Placement& placement)
     {
-        const Burn& scheduled = m_schedule.burns[static_cast<std::size_t>(k)];
-        const bool last = k == count - 1;
-        const double startMass = m_previous[6];
-        const double startAcceleration = m_initialAcceleration / startMass;
-        const Vector3d rPrev = positionOf(m_previous);
-        const Vector3d vPrev = velocityOf(m_previous);
-        const kepler::Osculating before = kepler::osculate(1.0, rPrev, vPrev);
-        if (k > 0 && !(before.energy < 0.0))
+        const int count = m_schedule.burnCount();
+        BurnContext& c = m_burn;
+        c.scheduled = &m_schedule.burns[static_cast<std::size_t>(k)];
+        c.startMass = from.state[6];
+        c.startAcceleration = m_initialAcceleration / c.startMass;
+        c.rPrev = positionOf(from.state);
+        c.vPrev = velocityOf(from.state);
+        c.before = kepler::osculate(1.0, c.rPrev, c.vPrev);
+        if (k > 0 && !(c.before.energy < 0.0))
             return {Status::NoSolution, "the orbit escaped after burn " + std::to_string(k) + " of " + std::to_string(count)};
-        if (k > 0 && !(before.energy < m_targetEnergy))
+        if (k > 0 && !(c.before.energy < m_targetEnergy))
             return {Status::NoSolution, "the orbit reached the target energy after burn " + std::to_string(k) + " of " +
                                             std::to_string(count)};
-        flight::Placement placement;
-        placement.duration = scheduled.burnTime / m_timeUnit;
+        placement.duration = c.scheduled->burnTime / m_timeUnit;
         if (last && k > 0) {
             // First guess for the last burn: the impulse still owed plus Robbins' loss for it.
-            const double owed = flight::costToGo(m_targetEnergy, before.energy, before.perigeeRadius) +
-                                predictBurn(m_problem, scheduled, m_target, m_options.steering).loss / m_speedUnit;
-            placement.duration = flight::burnTimeFor(owed, m_exhaust, startAcceleration);
+            const double owed = flight::costToGo(m_targetEnergy, c.before.energy, c.before.perigeeRadius) +
+                                predictBurn(m_problem, *c.scheduled, m_target, m_options.steering).loss / m_speedUnit;
+            placement.duration = flight::burnTimeFor(owed, m_exhaust, c.startAcceleration);
         }
-        if (!(placement.duration * startAcceleration / m_exhaust < 1.0))
+        if (!(placement.duration * c.startAcceleration / m_exhaust < 1.0))
                 return {Status::NoSolution, "burn " + std::to_string(k + 1) + " would spend the whole mass"};
-        const Vector3d normal = before.angularMomentum.normalized();
+        c.normal = c.before.angularMomentum.normalized();
         if (k == 0) {
             // From the circle every instant is a perigee: burn 1 starts at t = 0.
-            placement.centroidTime = thrustCentroidOffset(placement.duration, startAcceleration, m_exhaust);
-            placement.radial = std::cos(placement.centroidTime) * rPrev + std::sin(placement.centroidTime) * vPrev;
+            placement.centroidTime = thrustCentroidOffset(placement.duration, c.startAcceleration, m_exhaust);
+            placement.radial = std::cos(placement.centroidTime) * c.rPrev + std::sin(placement.centroidTime) * c.vPrev;
         } else {
             placement.centroidTime =
-                m_previousTime + kepler::timeToNextPerigee(1.0, rPrev, vPrev) + m_options.timingOffset / m_timeUnit;
-            placement.radial = keplerPropagate(1.0, {rPrev, vPrev}, placement.centroidTime - m_previousTime).position;
+                from.time + kepler::timeToNextPerigee(1.0, c.rPrev, c.vPrev) + m_options.timingOffset / m_timeUnit;
+            placement.radial = keplerPropagate(1.0, {c.rPrev, c.vPrev}, placement.centroidTime - from.time).position;
         }
         placement.radial.normalize();
-        placement.horizontal = normal.cross(placement.radial);
+        placement.horizontal = c.normal.cross(placement.radial);
+        return {};
+    }
 
-        BurnPlan plan;
+    // Burn k + 1, integrated until its centroid settles at perigee.
+    flight::Outcome burn(int k, bool last, const flight::FlightPoint& from, flight::Placement& placement)
+    {
+        BurnContext& c = m_burn;
+        BurnPlan& plan = c.plan;
+        plan = {};
         plan.toTargetEnergy = last;
         plan.targetEnergy = m_targetEnergy;
         plan.sampleSpacing = m_observer && m_options.samplesPerBurn > 0 ? placement.duration / m_options.samplesPerBurn : 0.0;
         auto fly = [&](const flight::Placement& p) {
             plan.startTime = p.startTime;
-            const OrbitState start = k == 0 ? OrbitState{rPrev, vPrev}
-                                            : keplerPropagate(1.0, {rPrev, vPrev}, plan.startTime - m_previousTime);
-            plan.start = flight::powered(start.position, start.velocity, startMass);
+            const OrbitState start = k == 0 ? OrbitState{c.rPrev, c.vPrev}
+                                            : keplerPropagate(1.0, {c.rPrev, c.vPrev}, plan.startTime - from.time);
+            plan.start = flight::powered(start.position, start.velocity, c.startMass);
             plan.duration = p.duration;
             plan.steering = ThrustSteering{m_options.steering, p.horizontal, p.radial, p.centroidTime, m_primer};
             return integrateBurn(plan);
@@ -217,30 +222,30 @@ private:
             const Vector3d rc = positionOf(p.run.centroid);
             const Vector3d vc = velocityOf(p.run.centroid);
             const double radialSpeed = rc.dot(vc);
-            double slope = 2.0 * before.energy + 1.0 / rc.norm();
+            double slope = 2.0 * c.before.energy + 1.0 / rc.norm();
             if (p.placements > 1 && p.centroidTime != previousCentroid && radialSpeed != previousRadialSpeed)
                 slope = (radialSpeed - previousRadialSpeed) / (p.centroidTime - previousCentroid);
             previousCentroid = p.centroidTime;
             previousRadialSpeed = radialSpeed;
             return -radialSpeed / slope;
         };
-        const flight::Outcome placed =
-            flight::placeBurn(k, last, m_previousTime, startAcceleration, m_exhaust, placement, fly, shift);
-        if (!placed.ok())
-            return placed;
+        return flight::placeBurn(k, last, from.time, c.startAcceleration, m_exhaust, placement, fly, shift);
+    }
 
-        m_result.burns.push_back(measureBurn(k, scheduled, before, startMass, normal, plan, placement));
+    // Burn k + 1 measured, and the coast before it and the burn sampled.
+    void record(int k, const flight::FlightPoint& from, const flight::Placement& placement)
+    {
+        const BurnContext& c = m_burn;
+        m_result.burns.push_back(measureBurn(k, *c.scheduled, c.before, c.startMass, c.normal, c.plan, placement));
         if (m_observer) {
             if (k > 0)
-                sampleCoast({rPrev, vPrev}, plan.startTime, startMass);
+                sampleCoast({c.rPrev, c.vPrev}, from.time, c.plan.startTime, c.startMass);
             for (const auto& [t, x] : placement.run.samples)
                 emit(t, x, true);
         }
-        m_previous = placement.run.end;
-        m_previousTime = plan.startTime + placement.run.duration;
-        return {};
     }
 
+private:
     // The burn is integrated in its own time tau = t - startTime, so that its end is resolved to
     // the precision of its duration, however late in the flight it starts.
     flight::BurnRun integrateBurn(const BurnPlan& plan)
@@ -300,28 +305,29 @@ private:
         return bv;
     }
 
-    // The Kepler coast from `from` (at the previous burn's end) to `until`, to the observer.
-    void sampleCoast(const OrbitState& from, double until, double mass) const
+    // The Kepler coast from `from` (at the previous burn's end, `fromTime`) to `until`, to the
+    // observer.
+    void sampleCoast(const OrbitState& from, double fromTime, double until, double mass) const
     {
         if (!m_options.sampleCoasts || m_options.samplesPerCoast <= 0)
             return;
         // Uniform in eccentric anomaly (dense near perigee, where the orbit curves most);
         // the time of each sample follows from Kepler's equation without solving it.
         const kepler::EllipseGeometry g = kepler::ellipseOf(1.0, from);
-        const double sweep = kepler::anomalyChange(g, until - m_previousTime);
+        const double sweep = kepler::anomalyChange(g, until - fromTime);
         for (int i = 0; i < m_options.samplesPerCoast; ++i) {
             const double dE = sweep * i / m_options.samplesPerCoast;
             const double dt = kepler::anomalyTime(g, dE);
             const OrbitState s = kepler::ellipseAt(1.0, from, g, dE, dt);
-            emit(m_previousTime + dt, flight::powered(s.position, s.velocity, mass), false);
+            emit(fromTime + dt, flight::powered(s.position, s.velocity, mass), false);
         }
     }
 
     // The departure hyperbola after the last burn, for options.departureTime, to the observer.
     void sampleDeparture() const
     {
-        const Vector3d rFinal = positionOf(m_previous);
-        const Vector3d vFinal = velocityOf(m_previous);
+        const Vector3d rFinal = positionOf(m_at.state);
+        const Vector3d vFinal = velocityOf(m_at.state);
         if (!m_observer || !m_options.sampleCoasts || m_options.samplesPerCoast <= 0 || !(m_options.departureTime > 0.0) ||
             !(kepler::osculate(1.0, rFinal, vFinal).eccentricity.norm() > 1.0))
             return;
@@ -329,7 +335,7 @@ private:
         for (int i = 1; i <= m_options.samplesPerCoast; ++i) {
             const double dt = span * i / m_options.samplesPerCoast;
             const OrbitState s = kepler::hyperbolaPropagate(1.0, rFinal, vFinal, dt);
-            emit(m_previousTime + dt, flight::powered(s.position, s.velocity, m_previous[6]), false);
+            emit(m_at.time + dt, flight::powered(s.position, s.velocity, m_at.state[6]), false);
         }
     }
 
@@ -358,8 +364,19 @@ private:
     double m_primer = 0.0;              // scaled |lambda-dot|
     double m_targetEnergy = 0.0;
     flight::Integration m_integration;
-    PoweredState m_previous{1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0}; // the parking circle at t = 0
-    double m_previousTime = 0.0;
+    flight::FlightPoint m_at{{1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0}, 0.0}; // the parking circle at t = 0
+    // The burn being flown, from its coast to its record.
+    struct BurnContext {
+        const Burn* scheduled = nullptr;
+        double startMass = 1.0;
+        double startAcceleration = 0.0;
+        Vector3d rPrev;
+        Vector3d vPrev;
+        kepler::Osculating before;
+        Vector3d normal;
+        BurnPlan plan;
+    };
+    BurnContext m_burn;
 };
 
 } // namespace

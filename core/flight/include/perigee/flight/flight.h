@@ -216,4 +216,35 @@ Outcome placeBurn(int k, bool last, double previousTime, double startAcceleratio
                                       std::to_string(maxPlacements) + " placements"};
 }
 
+// Where a flight is between burns: the state after the last burn (the parking orbit before
+// burn 1) and its flight time.
+struct FlightPoint {
+    PoweredState state{};
+    double time = 0.0;
+};
+
+// The one loop of an integrated flight, from its named steps, `steps` an object with
+//   Outcome coastToPlacement(int k, bool last, const FlightPoint& from, Placement& p):
+//       the coast after the burn before to burn k (0-based): its first duration, centroid and
+//       reference frame in p;
+//   Outcome burn(int k, bool last, const FlightPoint& from, Placement& p): burn k to its cut-off
+//       or event, placed (p.startTime, p.centroidTime, p.run);
+//   void record(int k, const FlightPoint& from, const Placement& p): measure and sample it.
+// After each burn the flight is at its end, p.startTime + p.run.duration.
+template <class Steps>
+Outcome flyBurns(int count, FlightPoint& at, Steps& steps)
+{
+    for (int k = 0; k < count; ++k) {
+        const bool last = k + 1 == count;
+        Placement p;
+        if (Outcome coasted = steps.coastToPlacement(k, last, at, p); !coasted.ok())
+            return coasted;
+        if (Outcome burned = steps.burn(k, last, at, p); !burned.ok())
+            return burned;
+        steps.record(k, at, p);
+        at = {p.run.end, p.startTime + p.run.duration};
+    }
+    return {};
+}
+
 } // namespace perigee::flight
