@@ -5,6 +5,7 @@
 #include "perigee/singleton/solver.h"
 
 #include "perigee/astro/kepler.h"
+#include "perigee/astro/scaled.h"
 #include "perigee/flight/flight.h"
 #include "perigee/flight/integrate.h"
 
@@ -331,160 +332,110 @@ DepartureFlight flyDesignedDeparture(const EscapeProblem& problem, const DesignR
 }
 
 namespace {
-DepartureFlight flyChecked(const EscapeProblem& problem, const FlightPlan& plan, const ParkingOrientation& orientation,
-                           const DepartureOptions& options)
-{
-    const OrbitState parking = parkingState(problem, orientation);
-
-    DepartureFlight flight;
-    // Scales: R, 1/omega_s = sqrt(R^3/mu), V0 (Singleton 2.2-2); mu = 1.
-    const double lengthUnit = problem.parkingRadius;
-    const double timeUnit = problem.maxBurnTime();
-    const double speedUnit = lengthUnit / timeUnit;
-    const double exhaust = problem.exhaustVelocity() / speedUnit;
-    const double a0 = problem.initialAcceleration() * timeUnit / speedUnit;
-    const ZonalField field{1.0, options.j2, options.j2ReferenceRadius / lengthUnit};
-    const bool j2 = field.hasJ2();
-    const double tol = options.relativeTolerance;
-    flight::Integration integration{tol, tol, options.maxFunctionEvaluations};
-    long& evaluations = integration.evaluations;
-    const ZonalCoast coastRhs{field};
-    const double primer = primerRate(problem, plan.vinf) * timeUnit;
-    const double targetEnergy = 0.5 * std::pow(plan.vinf / speedUnit, 2);
-    auto stop = [&](Status status, Reason reason) {
-        flight.status = status;
-        flight.reason = std::move(reason);
-        flight.functionEvaluations = evaluations;
-        return flight;
-    };
-
-    PoweredState previous = powered(parking.position / lengthUnit, parking.velocity / speedUnit, 1.0);
+// A departure flown in scaled units (R, 1/omega_s = sqrt(R^3/mu), V0; Singleton 2.2-2; mu = 1)
+// in the zonal field, through flight::flyBurns: each burn placed on the perigee passage of the
+// coast before (Kepler without J2, the integrated coast with it), flown with the schedule's
+// steering law or the design's pitch programme, and recorded; then the asymptote read out.
+class DepartureRun {
+public:
+    DepartureRun(const EscapeProblem& problem, const FlightPlan& plan, const ParkingOrientation& orientation,
+                 const DepartureOptions& options)
+        : m_problem(problem), m_plan(plan), m_orientation(orientation), m_options(options),
+          m_units(ScaledUnits::of(problem.gravitationalParameter, problem.parkingRadius)),
+          m_exhaust(problem.exhaustVelocity() / m_units.speed),
+          m_a0(problem.initialAcceleration() * m_units.time / m_units.speed),
+          m_field{1.0, options.j2, options.j2ReferenceRadius / m_units.length},
+          m_integration{options.relativeTolerance, options.relativeTolerance, options.maxFunctionEvaluations},
+          m_coastRhs{m_field}, m_primer(primerRate(problem, plan.vinf) * m_units.time),
+          m_targetEnergy(0.5 * std::pow(plan.vinf / m_units.speed, 2))
     {
-        const double parkingEnergy = field.energy(positionOf(previous), velocityOf(previous));
+    }
+
+    DepartureFlight fly()
+    {
+        const OrbitState parking = parkingState(m_problem, m_orientation);
+        flight::FlightPoint at{powered(parking.position / m_units.length, parking.velocity / m_units.speed, 1.0), 0.0};
+        const double parkingEnergy = m_field.energy(positionOf(at.state), velocityOf(at.state));
         if (!(parkingEnergy < 0.0)) {
             std::ostringstream os;
             os << "the parking circle is not bound in this field: its J2 energy v^2/2 + U is " << parkingEnergy
-               << " mu/R (J2 (Re/R)^2 = " << field.j2 * field.referenceRadius * field.referenceRadius
+               << " mu/R (J2 (Re/R)^2 = " << m_field.j2 * m_field.referenceRadius * m_field.referenceRadius
                << "; the field is far from a point mass)";
             return stop(Status::NoSolution, os.str());
         }
+        const flight::Outcome outcome = flight::flyBurns(m_plan.burnCount(), at, *this);
+        if (!outcome.ok())
+            return stop(outcome.status, outcome.reason);
+        return finish(at);
     }
-    double previousTime = 0.0;
-    const int count = plan.burnCount();
-    for (int k = 0; k < count; ++k) {
-        const bool last = k == count - 1;
-        const double startMass = previous[6];
-        const double startAcceleration = a0 / startMass;
-        const Vector3d rPrev = positionOf(previous);
-        const Vector3d vPrev = velocityOf(previous);
-        const kepler::Osculating before = conicOf(rPrev, vPrev);
-        const double energyBefore = field.energy(rPrev, vPrev);
-        if (k > 0 && !(energyBefore < 0.0 && before.energy < 0.0))
-            return stop(Status::NoSolution, "the orbit escaped after burn " + std::to_string(k) + " of " + std::to_string(count));
 
-        const DesignedBurn* designed = plan.design ? &plan.design->burns[static_cast<std::size_t>(k)] : nullptr;
-        double duration = 0.0;
-        if (designed) {
-            duration = (last ? designed->burnTime : designed->control.burnTime) / timeUnit;
-        } else {
-            const Burn& scheduled = plan.schedule->burns[static_cast<std::size_t>(k)];
-            duration = scheduled.burnTime / timeUnit;
-            if (last && k > 0) {
-                // First guess: the impulse still owed plus the schedule's Robbins loss for the burn.
-                const double owed =
-                    flight::costToGo(targetEnergy, before.energy, before.perigeeRadius) + scheduled.gravityLoss / speedUnit;
-                duration = flight::burnTimeFor(owed, exhaust, startAcceleration);
-            }
-        }
-        if (!(duration * startAcceleration / exhaust < 1.0))
-            return stop(Status::NoSolution, "burn " + std::to_string(k + 1) + " would spend the whole mass");
+    // flight::flyBurns's steps. The coast to burn k + 1: its first duration and the perigee
+    // passage of the coast before it (burns 2..N), with the frame there.
+    flight::Outcome coastToPlacement(int k, bool last, const flight::FlightPoint& from, flight::Placement& p)
+    {
+        const int count = m_plan.burnCount();
+        BurnContext& c = m_burn;
+        c.arc.reset();
+        c.perigeeTime = 0.0;
+        c.from = from;
+        c.startAcceleration = m_a0 / from.state[6];
+        c.before = conicOf(positionOf(from.state), velocityOf(from.state));
+        c.energyBefore = m_field.energy(positionOf(from.state), velocityOf(from.state));
+        if (k > 0 && !(c.energyBefore < 0.0 && c.before.energy < 0.0))
+            return {Status::NoSolution, "the orbit escaped after burn " + std::to_string(k) + " of " + std::to_string(count)};
+        c.designed = m_plan.design ? &m_plan.design->burns[static_cast<std::size_t>(k)] : nullptr;
+        p.duration = firstDuration(k, last);
+        if (!(p.duration * c.startAcceleration / m_exhaust < 1.0))
+            return {Status::NoSolution, "burn " + std::to_string(k + 1) + " would spend the whole mass"};
+        return findPerigee(k, p);
+    }
 
-        // The perigee passage of the coast before (burns 2..N).
-        std::optional<ZonalArc> arc;
-        double perigeeTime = 0.0;
-        Vector3d radial;
-        Vector3d normal = before.angularMomentum.normalized();
-        if (k == 0) {
-            const double offset = thrustCentroidOffset(duration, startAcceleration, exhaust);
-            radial = std::cos(offset) * rPrev + std::sin(offset) * vPrev;
-        } else if (!j2) {
-            perigeeTime = previousTime + kepler::timeToNextPerigee(1.0, rPrev, vPrev);
-            radial = keplerPropagate(1.0, {rPrev, vPrev}, perigeeTime - previousTime).position;
-        } else {
-            arc.emplace(coastRhs, tol, evaluations, options.maxFunctionEvaluations, previousTime, coastOf(previous));
-            const double period = twoPi * std::pow(-0.5 / before.energy, 1.5);
-            if (!arc->findPerigee(period))
-                return stop(evaluations > options.maxFunctionEvaluations ? Status::NotConverged : Status::NoSolution,
-                            "coast " + std::to_string(k) + ": no perigee passage was found" +
-                                (evaluations > options.maxFunctionEvaluations ? " within the evaluation budget" : ""));
-            perigeeTime = arc->perigeeTime();
-            radial = positionOf(arc->perigeeState());
-            normal = radial.cross(velocityOf(arc->perigeeState())).normalized();
-        }
-        radial.normalize();
-        Vector3d horizontal = normal.cross(radial);
-        auto coastTo = [&](double time) {
-            if (k == 0)
-                return previous;
-            if (!j2) {
-                const OrbitState s = keplerPropagate(1.0, {rPrev, vPrev}, time - previousTime);
-                return powered(s.position, s.velocity, startMass);
-            }
-            const CoastState s = arc->stateAt(time);
-            return powered(positionOf(s), velocityOf(s), startMass);
-        };
-
-        PoweredZonal rhs{field, a0, exhaust, {}};
-        PitchProgramme pitch;
-        flight::BurnRun run;
-        double startTime = 0.0;
-        double centroidTime = 0.0;
-        if (designed) {
-            startTime = k == 0 ? 0.0 : perigeeTime + designed->control.ignitionOffset / timeUnit;
-            if (k > 0 && !(startTime > previousTime))
-                return stop(Status::NoSolution, "burn " + std::to_string(k + 1) + " would start before burn " +
-                                                    std::to_string(k) + " ends (J2 moved the perigee passage)");
+    // Burn k + 1: the design's at its ignition offset from the perigee passage, or the
+    // schedule's placed with its centroid there.
+    flight::Outcome burn(int k, bool last, const flight::FlightPoint& from, flight::Placement& p)
+    {
+        BurnContext& c = m_burn;
+        PoweredZonal rhs{m_field, m_a0, m_exhaust, {}};
+        if (c.designed) {
+            p.startTime = k == 0 ? 0.0 : c.perigeeTime + c.designed->control.ignitionOffset / m_units.time;
+            if (k > 0 && !(p.startTime > from.time))
+                return {Status::NoSolution, "burn " + std::to_string(k + 1) + " would start before burn " +
+                                                std::to_string(k) + " ends (J2 moved the perigee passage)"};
             // Burn time from 0 at ignition (runBurn's clock).
-            pitch = {designed->control.pitch, 0.0, designed->control.pitchTimeScale / timeUnit};
+            const PitchProgramme pitch{c.designed->control.pitch, 0.0, c.designed->control.pitchTimeScale / m_units.time};
             rhs.pitch = &pitch;
             rhs.steering.centroidTime = 0.0;
-            run = runBurn(rhs, integration, coastTo(startTime), duration, last, targetEnergy);
-            if (!run.ok)
-                return stop(run.overBudget ? Status::NotConverged : Status::NoSolution,
-                            "burn " + std::to_string(k + 1) + ": " + run.reason);
-            centroidTime = startTime + thrustCentroidOffset(run.duration, startAcceleration, exhaust);
-        } else {
-            flight::Placement placement;
-            placement.centroidTime = perigeeTime;
-            placement.duration = duration;
-            placement.radial = radial;
-            placement.horizontal = horizontal;
-            auto fly = [&](const flight::Placement& p) {
-                rhs.steering = ThrustSteering{options.steering, p.horizontal, p.radial, p.centroidTime - p.startTime, primer};
-                return runBurn(rhs, integration, coastTo(p.startTime), p.duration, last, targetEnergy);
-            };
-            // The centroid stays on the perigee passage of the coast before.
-            auto stays = [](const flight::Placement&) { return 0.0; };
-            const flight::Outcome placed =
-                flight::placeBurn(k, last, previousTime, startAcceleration, exhaust, placement, fly, stays);
-            if (!placed.ok())
-                return stop(placed.status, placed.reason);
-            centroidTime = placement.centroidTime;
-            startTime = placement.startTime;
-            run = std::move(placement.run);
+            p.run = runBurn(rhs, m_integration, coastTo(k, p.startTime), p.duration, last, m_targetEnergy);
+            if (!p.run.ok)
+                return {p.run.overBudget ? Status::NotConverged : Status::NoSolution,
+                        "burn " + std::to_string(k + 1) + ": " + p.run.reason};
+            p.centroidTime = p.startTime + thrustCentroidOffset(p.run.duration, c.startAcceleration, m_exhaust);
+            return {};
         }
-        const double endTime = startTime + run.duration;
+        p.centroidTime = c.perigeeTime;
+        auto fly = [&](const flight::Placement& placed) {
+            rhs.steering = ThrustSteering{m_options.steering, placed.horizontal, placed.radial,
+                                          placed.centroidTime - placed.startTime, m_primer};
+            return runBurn(rhs, m_integration, coastTo(k, placed.startTime), placed.duration, last, m_targetEnergy);
+        };
+        // The centroid stays on the perigee passage of the coast before.
+        auto stays = [](const flight::Placement&) { return 0.0; };
+        return flight::placeBurn(k, last, from.time, c.startAcceleration, m_exhaust, p, fly, stays);
+    }
 
-        const Vector3d rEnd = positionOf(run.end);
-        const Vector3d vEnd = velocityOf(run.end);
-        const kepler::Osculating after = conicOf(rEnd, vEnd);
+    // Burn k + 1's times, impulse and orbit after; the J2 energy error of the coast before it.
+    void record(int k, const flight::FlightPoint& from, const flight::Placement& p)
+    {
+        const BurnContext& c = m_burn;
+        const flight::BurnRun& run = p.run;
+        const kepler::Osculating after = conicOf(positionOf(run.end), velocityOf(run.end));
         DepartureBurn b;
         b.index = k + 1;
-        b.startTime = startTime * timeUnit;
-        b.centroidTime = centroidTime * timeUnit;
-        b.perigeePassage = perigeeTime * timeUnit;
-        b.burnTime = run.duration * timeUnit;
-        b.impulse = exhaust * std::log(startMass / run.end[6]) * speedUnit;
+        b.startTime = p.startTime * m_units.time;
+        b.centroidTime = p.centroidTime * m_units.time;
+        b.perigeePassage = c.perigeeTime * m_units.time;
+        b.burnTime = run.duration * m_units.time;
+        b.impulse = m_exhaust * std::log(from.state[6] / run.end[6]) * m_units.speed;
         b.apseDirection = after.eccentricity.normalized();
         b.apseRightAscension = rightAscensionOf(b.apseDirection);
         b.apseDeclination = declinationOf(b.apseDirection);
@@ -492,65 +443,179 @@ DepartureFlight flyChecked(const EscapeProblem& problem, const FlightPlan& plan,
         b.inclination = std::acos(std::clamp(after.angularMomentum.normalized().z(), -1.0, 1.0));
         if (k > 0) {
             // The coast's J2 energy: from the end of burn k to the start of burn k + 1.
-            const PoweredState coastEnd = coastTo(startTime);
-            b.coastEnergyError = std::abs(field.energy(positionOf(coastEnd), velocityOf(coastEnd)) - energyBefore) /
-                                 std::abs(energyBefore);
+            const PoweredState coastEnd = coastTo(k, p.startTime);
+            b.coastEnergyError = std::abs(m_field.energy(positionOf(coastEnd), velocityOf(coastEnd)) - c.energyBefore) /
+                                 std::abs(c.energyBefore);
         }
-        flight.burns.push_back(b);
-        previous = run.end;
-        previousTime = endTime;
+        m_flight.burns.push_back(b);
     }
 
-    const Vector3d rFinal = positionOf(previous);
-    const Vector3d vFinal = velocityOf(previous);
-    flight.finalState = {rFinal * lengthUnit, vFinal * speedUnit};
-    // C3 of the state returned, in SI: what a caller computes from finalState.
-    const ZonalField siField{problem.gravitationalParameter, options.j2, options.j2ReferenceRadius};
-    flight.c3 = 2.0 * siField.energy(flight.finalState.position, flight.finalState.velocity);
-    flight.finalVinf = std::sqrt(std::max(0.0, flight.c3));
-    flight.totalTime = previousTime * timeUnit;
-    flight.propellantFraction = 1.0 - previous[6];
-    flight.integratedLoss = problem.exhaustVelocity() * -std::log(previous[6]) - requiredImpulse(problem, plan.vinf);
-    // The energy event is a root in the burn's own time; whether it met the target is measured
-    // here, on the state returned: far below the parking orbit's energy scale, the rounding of
-    // v^2/2 - mu/r alone (~1e-16 mu/R) can exceed the tolerance.
-    const double c3Target = plan.vinf * plan.vinf;
-    const double c3Miss = std::abs(flight.c3 / c3Target - 1.0);
-    if (!(c3Miss <= limits::departureC3Tolerance)) {
-        std::ostringstream os;
-        os << "the last burn ended at C3 = " << flight.c3 << " m^2/s^2, " << c3Miss << " relative from the target "
-           << c3Target << " (more than " << limits::departureC3Tolerance
-           << "): the energy event could not be resolved in double precision (a target energy of "
-           << targetEnergy << " mu/R reached with a thrust of " << a0 << " times the parking orbit's gravity)";
-        return stop(Status::NotConverged, os.str());
+private:
+    // The design's duration (the last burn's as flown), or the schedule's; the schedule's last
+    // burn from the impulse still owed plus its Robbins loss.
+    double firstDuration(int k, bool last) const
+    {
+        const BurnContext& c = m_burn;
+        if (c.designed)
+            return (last ? c.designed->burnTime : c.designed->control.burnTime) / m_units.time;
+        const Burn& scheduled = m_plan.schedule->burns[static_cast<std::size_t>(k)];
+        if (!(last && k > 0))
+            return scheduled.burnTime / m_units.time;
+        const double owed =
+            flight::costToGo(m_targetEnergy, c.before.energy, c.before.perigeeRadius) + scheduled.gravityLoss / m_units.speed;
+        return flight::burnTimeFor(owed, m_exhaust, c.startAcceleration);
     }
-    if (!(conicOf(rFinal, vFinal).eccentricity.norm() > 1.0))
-        return stop(Status::NoSolution, "the final orbit is not a hyperbola");
 
-    OrbitState far{rFinal, vFinal};
-    if (j2) {
-        // Out to asymptoteRadius on the integrated coast: stop at the first step past it.
+    // The perigee passage of the coast before burn k + 1 and the frame there (burn 1: the
+    // circle's at its centroid).
+    flight::Outcome findPerigee(int k, flight::Placement& p)
+    {
+        BurnContext& c = m_burn;
+        const Vector3d rPrev = positionOf(c.from.state);
+        const Vector3d vPrev = velocityOf(c.from.state);
+        Vector3d radial;
+        Vector3d normal = c.before.angularMomentum.normalized();
+        if (k == 0) {
+            const double offset = thrustCentroidOffset(p.duration, c.startAcceleration, m_exhaust);
+            radial = std::cos(offset) * rPrev + std::sin(offset) * vPrev;
+        } else if (!m_field.hasJ2()) {
+            c.perigeeTime = c.from.time + kepler::timeToNextPerigee(1.0, rPrev, vPrev);
+            radial = keplerPropagate(1.0, {rPrev, vPrev}, c.perigeeTime - c.from.time).position;
+        } else {
+            const long budget = m_options.maxFunctionEvaluations;
+            long& evaluations = m_integration.evaluations;
+            c.arc.emplace(m_coastRhs, m_options.relativeTolerance, evaluations, budget, c.from.time, coastOf(c.from.state));
+            const double period = twoPi * std::pow(-0.5 / c.before.energy, 1.5);
+            if (!c.arc->findPerigee(period))
+                return {evaluations > budget ? Status::NotConverged : Status::NoSolution,
+                        "coast " + std::to_string(k) + ": no perigee passage was found" +
+                            (evaluations > budget ? " within the evaluation budget" : "")};
+            c.perigeeTime = c.arc->perigeeTime();
+            radial = positionOf(c.arc->perigeeState());
+            normal = radial.cross(velocityOf(c.arc->perigeeState())).normalized();
+        }
+        radial.normalize();
+        p.radial = radial;
+        p.horizontal = normal.cross(radial);
+        return {};
+    }
+
+    // The state at `time` on the coast before burn k + 1 (burn 1 starts where the flight is).
+    PoweredState coastTo(int k, double time) const
+    {
+        const BurnContext& c = m_burn;
+        const double startMass = c.from.state[6];
+        if (k == 0)
+            return c.from.state;
+        if (!m_field.hasJ2()) {
+            const OrbitState s = keplerPropagate(1.0, {positionOf(c.from.state), velocityOf(c.from.state)}, time - c.from.time);
+            return powered(s.position, s.velocity, startMass);
+        }
+        const CoastState s = c.arc->stateAt(time);
+        return powered(positionOf(s), velocityOf(s), startMass);
+    }
+
+    DepartureFlight stop(Status status, Reason reason)
+    {
+        m_flight.status = status;
+        m_flight.reason = std::move(reason);
+        m_flight.functionEvaluations = m_integration.evaluations;
+        return m_flight;
+    }
+
+    // The flight after the last burn: its C3 against the target, and the asymptote.
+    DepartureFlight finish(const flight::FlightPoint& at)
+    {
+        const Vector3d rFinal = positionOf(at.state);
+        const Vector3d vFinal = velocityOf(at.state);
+        m_flight.finalState = {rFinal * m_units.length, vFinal * m_units.speed};
+        // C3 of the state returned, in SI: what a caller computes from finalState.
+        const ZonalField siField{m_problem.gravitationalParameter, m_options.j2, m_options.j2ReferenceRadius};
+        m_flight.c3 = 2.0 * siField.energy(m_flight.finalState.position, m_flight.finalState.velocity);
+        m_flight.finalVinf = std::sqrt(std::max(0.0, m_flight.c3));
+        m_flight.totalTime = at.time * m_units.time;
+        m_flight.propellantFraction = 1.0 - at.state[6];
+        m_flight.integratedLoss = m_problem.exhaustVelocity() * -std::log(at.state[6]) - requiredImpulse(m_problem, m_plan.vinf);
+        // The energy event is a root in the burn's own time; whether it met the target is measured
+        // here, on the state returned: far below the parking orbit's energy scale, the rounding of
+        // v^2/2 - mu/r alone (~1e-16 mu/R) can exceed the tolerance.
+        const double c3Target = m_plan.vinf * m_plan.vinf;
+        const double c3Miss = std::abs(m_flight.c3 / c3Target - 1.0);
+        if (!(c3Miss <= limits::departureC3Tolerance)) {
+            std::ostringstream os;
+            os << "the last burn ended at C3 = " << m_flight.c3 << " m^2/s^2, " << c3Miss << " relative from the target "
+               << c3Target << " (more than " << limits::departureC3Tolerance
+               << "): the energy event could not be resolved in double precision (a target energy of "
+               << m_targetEnergy << " mu/R reached with a thrust of " << m_a0 << " times the parking orbit's gravity)";
+            return stop(Status::NotConverged, os.str());
+        }
+        if (!(conicOf(rFinal, vFinal).eccentricity.norm() > 1.0))
+            return stop(Status::NoSolution, "the final orbit is not a hyperbola");
+        OrbitState far{rFinal, vFinal};
+        if (m_field.hasJ2() && !coastOut(at.state, far))
+            return stop(Status::NotConverged, "the departure coast used the evaluation budget before reaching " +
+                                                  std::to_string(m_options.asymptoteRadius) + " parking radii");
+        if (!(conicOf(far.position, far.velocity).eccentricity.norm() > 1.0) || !far.position.allFinite() || !far.velocity.allFinite())
+            return stop(Status::NoSolution, "the departure coast is not a hyperbola at the read-out radius");
+        m_flight.asymptote = asymptoteDirection(1.0, far);
+        m_flight.rightAscension = rightAscensionOf(m_flight.asymptote);
+        m_flight.declination = declinationOf(m_flight.asymptote);
+        m_flight.functionEvaluations = m_integration.evaluations;
+        m_flight.status = Status::Ok;
+        return m_flight;
+    }
+
+    // Out to asymptoteRadius on the integrated coast: stop at the first step past it. False
+    // when the budget ran out first.
+    bool coastOut(const PoweredState& end, OrbitState& far)
+    {
+        const double tol = m_options.relativeTolerance;
+        long& evaluations = m_integration.evaluations;
         auto stepper = odeint::make_controlled(tol, tol, odeint::runge_kutta_dopri5<CoastState>());
-        CoastState x = coastOf(previous);
+        CoastState x = coastOf(end);
         double t = 0.0;
         double dt = 0.01;
-        while (positionOf(x).norm() < options.asymptoteRadius) {
-            if (evaluations > options.maxFunctionEvaluations)
-                return stop(Status::NotConverged, "the departure coast used the evaluation budget before reaching " +
-                                                      std::to_string(options.asymptoteRadius) + " parking radii");
-            if (stepper.try_step(detail::counted(coastRhs, evaluations), x, t, dt) == odeint::fail)
+        while (positionOf(x).norm() < m_options.asymptoteRadius) {
+            if (evaluations > m_options.maxFunctionEvaluations)
+                return false;
+            if (stepper.try_step(detail::counted(m_coastRhs, evaluations), x, t, dt) == odeint::fail)
                 continue;
         }
         far = {positionOf(x), velocityOf(x)};
+        return true;
     }
-    if (!(conicOf(far.position, far.velocity).eccentricity.norm() > 1.0) || !far.position.allFinite() || !far.velocity.allFinite())
-        return stop(Status::NoSolution, "the departure coast is not a hyperbola at the read-out radius");
-    flight.asymptote = asymptoteDirection(1.0, far);
-    flight.rightAscension = rightAscensionOf(flight.asymptote);
-    flight.declination = declinationOf(flight.asymptote);
-    flight.functionEvaluations = evaluations;
-    flight.status = Status::Ok;
-    return flight;
+
+    // The burn being flown, from its coast to its record.
+    struct BurnContext {
+        flight::FlightPoint from;
+        double startAcceleration = 0.0;
+        kepler::Osculating before;
+        double energyBefore = 0.0;
+        const DesignedBurn* designed = nullptr;
+        std::optional<ZonalArc> arc; // the J2 coast before the burn
+        double perigeeTime = 0.0;
+    };
+
+    const EscapeProblem& m_problem;
+    const FlightPlan& m_plan;
+    const ParkingOrientation& m_orientation;
+    const DepartureOptions& m_options;
+    const ScaledUnits m_units;
+    const double m_exhaust;     // scaled c
+    const double m_a0;          // scaled F/m0
+    const ZonalField m_field;   // scaled
+    flight::Integration m_integration;
+    const ZonalCoast m_coastRhs;
+    const double m_primer;      // scaled |lambda-dot|
+    const double m_targetEnergy;
+    BurnContext m_burn;
+    DepartureFlight m_flight;
+};
+
+DepartureFlight flyChecked(const EscapeProblem& problem, const FlightPlan& plan, const ParkingOrientation& orientation,
+                           const DepartureOptions& options)
+{
+    return DepartureRun(problem, plan, orientation, options).fly();
 }
 } // namespace
 
