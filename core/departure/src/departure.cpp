@@ -5,19 +5,18 @@
 #include "perigee/singleton/solver.h"
 
 #include "perigee/astro/kepler.h"
+#include "perigee/astro/roots.h"
 #include "perigee/astro/scaled.h"
 #include "perigee/flight/flight.h"
 #include "perigee/flight/integrate.h"
 
 #include <Eigen/Geometry>
-#include <boost/math/tools/roots.hpp>
 #include <boost/numeric/odeint/integrate/integrate_adaptive.hpp>
 #include <boost/numeric/odeint/stepper/generation.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -628,6 +627,258 @@ Vector3d unitFromRaDec(double ra, double dec)
     return {std::cos(dec) * std::cos(ra), std::cos(dec) * std::sin(ra), std::sin(dec)};
 }
 
+// One aim: the schedule or design chosen, the point-mass sweep measured, then each branch's
+// ignition point solved (with J2, by a bracket search on DLA at RAAN 0) and flown.
+class AimRun {
+public:
+    AimRun(const EscapeProblem& problem, int burns, const AsymptoteTarget& target, double inclination,
+           const DepartureOptions& options)
+        : m_problem(problem), m_burns(burns), m_target(target), m_inclination(inclination), m_options(options),
+          m_equatorial(std::sin(inclination) < 1e-12), m_targetDirection(unitFromRaDec(target.rightAscension, target.declination))
+    {
+    }
+
+    DepartureAim run()
+    {
+        const double dla = m_target.declination;
+        m_aim.leastInclination = std::abs(dla);
+        const double reach = std::min(m_inclination, pi - m_inclination);
+        if (std::abs(dla) > reach + 1e-12 || (m_equatorial && dla != 0.0)) {
+            m_aim.status = Status::OutOfRange;
+            m_aim.reason = "DLA = " + degrees(dla) + " is out of reach of a parking orbit inclined " + degrees(m_inclination) +
+                           ": the plane only reaches declinations within +-" + degrees(reach) + "; it needs an inclination of " +
+                           degrees(std::abs(dla)) + " to " + degrees(pi - std::abs(dla));
+            return m_aim;
+        }
+        if (!chooseSchedule())
+            return m_aim;
+        // The point-mass sweep from ignition to asymptote, the same for every plane.
+        DepartureOptions pointMass = m_options;
+        pointMass.j2 = 0.0;
+        const DepartureFlight reference = fly({m_inclination, 0.0, 0.0}, pointMass);
+        if (!reference.ok()) {
+            m_aim.status = reference.status;
+            m_aim.reason = "the point-mass flight failed: " + reference.reason;
+            return m_aim;
+        }
+        const OrbitState p = parkingState(m_problem, {m_inclination, 0.0, 0.0});
+        const Vector3d h = p.position.cross(p.velocity).normalized();
+        const Vector3d r0 = p.position.normalized();
+        m_aim.inPlaneSweep = wrapTwoPi(std::atan2(r0.cross(reference.asymptote).dot(h), r0.dot(reference.asymptote)));
+        const std::vector<DepartureBranch> branches = m_equatorial ? std::vector<DepartureBranch>{DepartureBranch::Equatorial}
+                                                                   : std::vector<DepartureBranch>{DepartureBranch::Ascending,
+                                                                                                  DepartureBranch::Descending};
+        for (DepartureBranch branch : branches)
+            m_aim.solutions.push_back(aimBranch(branch));
+        m_aim.status = Status::NoSolution;
+        for (const AimedDeparture& s : m_aim.solutions)
+            if (s.ok())
+                m_aim.status = Status::Ok;
+        if (m_aim.status != Status::Ok)
+            m_aim.reason = m_aim.solutions.empty() ? "no solution" : m_aim.solutions.front().reason;
+        else if (!m_scheduleNote.empty())
+            m_aim.reason = m_scheduleNote; // e.g. Infeasible: the schedule breaks the short-burn limit
+        return m_aim;
+    }
+
+private:
+    DepartureFlight fly(const ParkingOrientation& orientation, const DepartureOptions& o) const
+    {
+        return m_aim.schedule ? flyDeparture(m_problem, *m_aim.schedule, orientation, o)
+                              : flyDesignedDeparture(m_problem, *m_aim.design, orientation, o);
+    }
+
+    // Singleton's schedule or the design engine's burns; false (the aim's status and reason
+    // set) when there is none to fly.
+    bool chooseSchedule()
+    {
+        m_aim.scheduleKind = m_options.schedule;
+        if (m_options.schedule == DepartureSchedule::Singleton) {
+            ScheduleResult sr = solveForVinf(m_problem, std::sqrt(m_target.c3), m_burns, 0.0);
+            m_aim.scheduleStatus = sr.status;
+            if (!sr.schedule) {
+                m_aim.status = sr.status;
+                m_aim.reason = sr.reason;
+                return false;
+            }
+            if (sr.status == Status::Infeasible) {
+                // His schedule assumes short burns (Tb within Tb_max = sqrt(R^3/mu)); flown past
+                // that, its losses and timing are no longer his.
+                m_aim.status = Status::Infeasible;
+                m_aim.reason = "Singleton's schedule breaks his short-burn limit (" + sr.reason +
+                               "): fly the design engine's burns instead (" + Reason(Setting::DesignSchedule) + ")";
+                return false;
+            }
+            m_aim.schedule = *sr.schedule;
+            if (sr.status != Status::Ok)
+                m_scheduleNote = sr.reason;
+            return true;
+        }
+        DesignResult design;
+        try {
+            design = designDeparture(m_problem, m_target.c3, m_burns, m_options.design);
+        } catch (const Error&) {
+            throw;
+        } catch (const std::exception& error) {
+            design.status = Status::NotConverged;
+            design.reason = std::string("it could not continue: ") + error.what();
+        }
+        m_aim.scheduleStatus = design.status;
+        if (!design.ok()) {
+            m_aim.status = design.status;
+            m_aim.reason = "the design engine has no " + std::to_string(m_burns) + "-burn design: " + design.reason;
+            return false;
+        }
+        m_aim.design = std::move(design);
+        return true;
+    }
+
+    // The point-mass orientation of a branch, by spherical trigonometry (see the header).
+    ParkingOrientation pointMassOrientation(DepartureBranch branch) const
+    {
+        const double sweep = m_aim.inPlaneSweep;
+        const double rla = m_target.rightAscension;
+        if (m_equatorial) {
+            // RAAN 0; the asymptote's RA is +-(u_inf), + prograde, - retrograde.
+            return {m_inclination, 0.0, wrapTwoPi(retrograde() * rla - sweep)};
+        }
+        const double sinU = std::clamp(std::sin(m_target.declination) / std::sin(m_inclination), -1.0, 1.0);
+        const double uInf = branch == DepartureBranch::Ascending ? std::asin(sinU) : pi - std::asin(sinU);
+        const double raan = rla - std::atan2(std::cos(m_inclination) * std::sin(uInf), std::cos(uInf));
+        return {m_inclination, wrapTwoPi(raan), wrapTwoPi(uInf - sweep)};
+    }
+
+    double retrograde() const { return std::cos(m_inclination) < 0.0 ? -1.0 : 1.0; }
+
+    AimedDeparture aimBranch(DepartureBranch branch) const
+    {
+        AimedDeparture s;
+        s.branch = branch;
+        s.noJ2 = pointMassOrientation(branch);
+        s.orientation = s.noJ2;
+        s.asymptoteIfJ2Ignored = m_targetDirection;
+        if (m_options.j2 != 0.0 && !aimWithJ2(s))
+            return s;
+        s.raanBias = m_equatorial ? 0.0 : wrapPi(s.orientation.raan - s.noJ2.raan);
+        s.ignitionBias = wrapPi(s.orientation.ignitionArgumentOfLatitude - s.noJ2.ignitionArgumentOfLatitude);
+        s.flight = fly(s.orientation, m_options);
+        s.status = s.flight.status;
+        s.reason = s.flight.reason;
+        if (s.flight.ok())
+            checkAimed(s);
+        return s;
+    }
+
+    // With J2: DLA depends on the ignition point only; solve it at RAAN 0, then RAAN = RLA - RA.
+    // False (s's status and reason set) when no ignition point is found.
+    bool aimWithJ2(AimedDeparture& s) const
+    {
+        double u = s.noJ2.ignitionArgumentOfLatitude;
+        if (!m_equatorial && !solveIgnition(s, u))
+            return false;
+        const DepartureFlight atZero = fly({m_inclination, 0.0, u}, m_options);
+        if (!atZero.ok()) {
+            s.status = atZero.status;
+            s.reason = atZero.reason;
+            return false;
+        }
+        const double rla = m_target.rightAscension;
+        if (m_equatorial) {
+            // RA = RA(0) +- u (prograde/retrograde): u = +-(RLA - RA(0)) + u.
+            s.orientation = {m_inclination, 0.0, wrapTwoPi(u + retrograde() * wrapPi(rla - atZero.rightAscension))};
+        } else {
+            s.orientation = {m_inclination, wrapTwoPi(rla - atZero.rightAscension), wrapTwoPi(u)};
+        }
+        const DepartureFlight ignored = fly(s.noJ2, m_options);
+        if (ignored.ok()) {
+            s.missIfJ2Ignored = angleBetween(ignored.asymptote, m_targetDirection);
+            s.asymptoteIfJ2Ignored = ignored.asymptote;
+        } else
+            s.missIfJ2Ignored = std::numeric_limits<double>::quiet_NaN();
+        return true;
+    }
+
+    // The ignition argument of latitude u at RAAN 0 whose J2 flight ends at the target DLA:
+    // bracketed outward from the point-mass answer, no further than the branch's own half
+    // (u_inf within +-90 deg of its crest), in steps doubling from 0.01 rad, then TOMS 748.
+    bool solveIgnition(AimedDeparture& s, double& u) const
+    {
+        Reason failure;
+        Status failureStatus = Status::NoSolution;
+        const DepartureBranch branch = s.branch;
+        const double direction = branch == DepartureBranch::Ascending ? 1.0 : -1.0; // sign of dDec/du
+        const double centre = (branch == DepartureBranch::Ascending ? 0.0 : pi) - m_aim.inPlaneSweep;
+        auto gap = [&](double offset) {
+            const DepartureFlight f = fly({m_inclination, 0.0, centre + offset}, m_options);
+            if (!f.ok()) {
+                failure = f.reason;
+                failureStatus = f.status;
+                return std::numeric_limits<double>::quiet_NaN();
+            }
+            return direction * (f.declination - m_target.declination);
+        };
+        const double crest = pi / 2.0;
+        const detail::Bracket b = detail::expandBracket(gap, wrapPi(u - centre), -crest, crest, 0.01, 2.0);
+        auto failed = [&](Status status, Reason reason) {
+            s.status = status;
+            s.reason = std::move(reason);
+            return false;
+        };
+        if (!b.finite())
+            return failed(failureStatus, "a flight in the ignition-point search failed: " + failure);
+        if (b.glo == 0.0) {
+            u = centre + b.lo;
+            return true;
+        }
+        if (!b.found)
+            return failed(Status::NoSolution, std::string("with J2 the ") + departureBranchName(branch) +
+                                                  " branch does not reach DLA = " + degrees(m_target.declination) +
+                                                  " from an orbit inclined " + degrees(m_inclination) +
+                                                  " (J2 moves the reachable band); raise the inclination");
+        std::pair<double, double> root{b.lo, b.hi};
+        int evaluations = 0;
+        try {
+            root = detail::refineBracket(gap, b.lo, b.hi, b.glo, b.ghi, evaluations, 44, 60);
+        } catch (const std::exception& error) {
+            // A declination that rounding or a loose tolerance made inconsistent.
+            failure = error.what();
+            failureStatus = Status::NotConverged;
+        }
+        if (!failure.empty())
+            return failed(failureStatus, "a flight in the ignition-point search failed: " + failure);
+        u = centre + 0.5 * (root.first + root.second);
+        return true;
+    }
+
+    // Measured on the flight returned, as the fuzz harness does.
+    void checkAimed(AimedDeparture& s) const
+    {
+        const double miss = angleBetween(s.flight.asymptote, m_targetDirection);
+        const double c3Miss = std::abs(s.flight.c3 / m_target.c3 - 1.0);
+        if (!(miss <= limits::departureAimTolerance)) {
+            s.status = Status::NotConverged;
+            s.reason = "the aimed flight's asymptote is " + degrees(miss, 7) + " from the target (more than " +
+                       degrees(limits::departureAimTolerance, 7) + "); a tighter integrator tolerance may help";
+        } else if (!(c3Miss <= limits::departureC3Tolerance)) {
+            std::ostringstream os;
+            os << "the aimed flight ends at C3 " << c3Miss << " relative from the target (more than "
+               << limits::departureC3Tolerance << ")";
+            s.status = Status::NotConverged;
+            s.reason = os.str();
+        }
+    }
+
+    const EscapeProblem& m_problem;
+    const int m_burns;
+    const AsymptoteTarget& m_target;
+    const double m_inclination;
+    const DepartureOptions& m_options;
+    const bool m_equatorial;
+    const Vector3d m_targetDirection;
+    Reason m_scheduleNote; // a caveat of an ok schedule, reported with an ok aim
+    DepartureAim m_aim;
+};
+
 } // namespace
 
 DepartureAim aimDeparture(const EscapeProblem& problem, int burns, const AsymptoteTarget& target, double inclination,
@@ -641,246 +892,7 @@ DepartureAim aimDeparture(const EscapeProblem& problem, int burns, const Asympto
     requireInRange("DLA", target.declination, -pi / 2.0, pi / 2.0, "rad");
     requireInRange("inclination", inclination, 0.0, pi, "rad");
     requireInRange("burns", burns, 1, limits::maxBurns);
-
-    DepartureAim aim;
-    const double dla = target.declination;
-    const double rla = target.rightAscension;
-    aim.leastInclination = std::abs(dla);
-    const bool equatorial = std::sin(inclination) < 1e-12;
-    const double reach = std::min(inclination, pi - inclination);
-    if (std::abs(dla) > reach + 1e-12 || (equatorial && dla != 0.0)) {
-        aim.status = Status::OutOfRange;
-        aim.reason = "DLA = " + degrees(dla) + " is out of reach of a parking orbit inclined " + degrees(inclination) +
-                     ": the plane only reaches declinations within +-" + degrees(reach) + "; it needs an inclination of " +
-                     degrees(std::abs(dla)) + " to " + degrees(pi - std::abs(dla));
-        return aim;
-    }
-
-    const double vinf = std::sqrt(target.c3);
-    aim.scheduleKind = options.schedule;
-    Reason scheduleNote; // a caveat of an ok schedule, reported with an ok aim
-    if (options.schedule == DepartureSchedule::Singleton) {
-        ScheduleResult sr = solveForVinf(problem, vinf, burns, 0.0);
-        aim.scheduleStatus = sr.status;
-        if (!sr.schedule) {
-            aim.status = sr.status;
-            aim.reason = sr.reason;
-            return aim;
-        }
-        if (sr.status == Status::Infeasible) {
-            // His schedule assumes short burns (Tb within Tb_max = sqrt(R^3/mu)); flown past
-            // that, its losses and timing are no longer his.
-            aim.status = Status::Infeasible;
-            aim.reason = "Singleton's schedule breaks his short-burn limit (" + sr.reason +
-                         "): fly the design engine's burns instead (" + Reason(Setting::DesignSchedule) + ")";
-            return aim;
-        }
-        aim.schedule = *sr.schedule;
-        if (sr.status != Status::Ok)
-            scheduleNote = sr.reason;
-    } else {
-        DesignResult design;
-        try {
-            design = designDeparture(problem, target.c3, burns, options.design);
-        } catch (const Error&) {
-            throw;
-        } catch (const std::exception& error) {
-            design.status = Status::NotConverged;
-            design.reason = std::string("it could not continue: ") + error.what();
-        }
-        aim.scheduleStatus = design.status;
-        if (!design.ok()) {
-            aim.status = design.status;
-            aim.reason = "the design engine has no " + std::to_string(burns) + "-burn design: " + design.reason;
-            return aim;
-        }
-        aim.design = std::move(design);
-    }
-    DepartureOptions pointMass = options;
-    pointMass.j2 = 0.0;
-    const bool j2 = options.j2 != 0.0;
-    auto fly = [&](const ParkingOrientation& orientation, const DepartureOptions& o) {
-        return aim.schedule ? flyDeparture(problem, *aim.schedule, orientation, o)
-                            : flyDesignedDeparture(problem, *aim.design, orientation, o);
-    };
-
-    // The point-mass sweep from ignition to asymptote, the same for every plane.
-    const DepartureFlight reference = fly({inclination, 0.0, 0.0}, pointMass);
-    if (!reference.ok()) {
-        aim.status = reference.status;
-        aim.reason = "the point-mass flight failed: " + reference.reason;
-        return aim;
-    }
-    {
-        const OrbitState p = parkingState(problem, {inclination, 0.0, 0.0});
-        const Vector3d h = p.position.cross(p.velocity).normalized();
-        const Vector3d r0 = p.position.normalized();
-        aim.inPlaneSweep = wrapTwoPi(std::atan2(r0.cross(reference.asymptote).dot(h), r0.dot(reference.asymptote)));
-    }
-    const double sweep = aim.inPlaneSweep;
-    const Vector3d targetDirection = unitFromRaDec(rla, dla);
-
-    std::vector<DepartureBranch> branches;
-    if (equatorial)
-        branches = {DepartureBranch::Equatorial};
-    else
-        branches = {DepartureBranch::Ascending, DepartureBranch::Descending};
-    const double retrograde = std::cos(inclination) < 0.0 ? -1.0 : 1.0;
-
-    for (DepartureBranch branch : branches) {
-        AimedDeparture s;
-        s.branch = branch;
-        // Point mass, spherical trigonometry (see the header).
-        double uInf = 0.0;
-        if (equatorial) {
-            // RAAN 0; the asymptote's RA is +-(u_inf), + prograde, - retrograde.
-            uInf = retrograde * rla;
-            s.noJ2 = {inclination, 0.0, wrapTwoPi(uInf - sweep)};
-        } else {
-            const double sinU = std::clamp(std::sin(dla) / std::sin(inclination), -1.0, 1.0);
-            uInf = branch == DepartureBranch::Ascending ? std::asin(sinU) : pi - std::asin(sinU);
-            const double raan = rla - std::atan2(std::cos(inclination) * std::sin(uInf), std::cos(uInf));
-            s.noJ2 = {inclination, wrapTwoPi(raan), wrapTwoPi(uInf - sweep)};
-        }
-        s.orientation = s.noJ2;
-        s.asymptoteIfJ2Ignored = targetDirection;
-        if (j2) {
-            // DLA depends on the ignition point only; solve it at RAAN 0, then RAAN = RLA - RA.
-            long flights = 0;
-            Reason failure;
-            Status failureStatus = Status::NoSolution;
-            auto flyAt = [&](double u) {
-                ++flights;
-                return fly({inclination, 0.0, u}, options);
-            };
-            double u = s.noJ2.ignitionArgumentOfLatitude;
-            if (!equatorial) {
-                const double direction = branch == DepartureBranch::Ascending ? 1.0 : -1.0; // sign of dDec/du
-                auto gap = [&](double uu) {
-                    const DepartureFlight f = flyAt(uu);
-                    if (!f.ok()) {
-                        failure = f.reason;
-                        failureStatus = f.status;
-                        return std::numeric_limits<double>::quiet_NaN();
-                    }
-                    return direction * (f.declination - dla);
-                };
-                // Bracket outward from the point-mass answer, no further than the branch's own
-                // half (u_inf within +-90 deg of its crest), in steps doubling from 0.01 rad.
-                const double crest = pi / 2.0; // the branch: u_inf within 90 deg of its centre (0 or 180 deg)
-                const double centre = (branch == DepartureBranch::Ascending ? 0.0 : pi) - sweep;
-                const double offset = wrapPi(u - centre);
-                double lo = offset, hi = offset;
-                double gLo = gap(centre + lo);
-                double gHi = gLo;
-                double step = 0.01;
-                bool bracketed = gLo == 0.0;
-                while (!bracketed && std::isfinite(gLo) && std::isfinite(gHi)) {
-                    if (gLo > 0.0) {
-                        if (lo <= -crest)
-                            break;
-                        hi = lo;
-                        gHi = gLo;
-                        lo = std::max(-crest, lo - step);
-                        gLo = gap(centre + lo);
-                    } else {
-                        if (hi >= crest)
-                            break;
-                        lo = hi;
-                        gLo = gHi;
-                        hi = std::min(crest, hi + step);
-                        gHi = gap(centre + hi);
-                    }
-                    step *= 2.0;
-                    bracketed = (gLo <= 0.0 && gHi >= 0.0) && std::isfinite(gLo) && std::isfinite(gHi) && lo != hi;
-                }
-                if (!(std::isfinite(gLo) && std::isfinite(gHi))) {
-                    s.status = failureStatus;
-                    s.reason = "a flight in the ignition-point search failed: " + failure;
-                    aim.solutions.push_back(s);
-                    continue;
-                }
-                if (gLo == 0.0) {
-                    u = centre + lo;
-                } else if (!bracketed) {
-                    s.status = Status::NoSolution;
-                    s.reason = std::string("with J2 the ") + departureBranchName(branch) +
-                               " branch does not reach DLA = " + degrees(dla) + " from an orbit inclined " +
-                               degrees(inclination) + " (J2 moves the reachable band); raise the inclination";
-                    aim.solutions.push_back(s);
-                    continue;
-                } else {
-                    std::uintmax_t iterations = 60;
-                    std::pair<double, double> root{lo, hi};
-                    try {
-                        root = boost::math::tools::toms748_solve([&](double x) { return gap(centre + x); }, lo, hi, gLo, gHi,
-                                                                 boost::math::tools::eps_tolerance<double>(44), iterations);
-                    } catch (const std::exception& error) {
-                        // A declination that rounding or a loose tolerance made inconsistent.
-                        failure = error.what();
-                        failureStatus = Status::NotConverged;
-                    }
-                    if (!failure.empty()) {
-                        s.status = failureStatus;
-                        s.reason = "a flight in the ignition-point search failed: " + failure;
-                        aim.solutions.push_back(s);
-                        continue;
-                    }
-                    u = centre + 0.5 * (root.first + root.second);
-                }
-            }
-            const DepartureFlight atZero = flyAt(u);
-            if (!atZero.ok()) {
-                s.status = atZero.status;
-                s.reason = atZero.reason;
-                aim.solutions.push_back(s);
-                continue;
-            }
-            if (equatorial) {
-                // RA = RA(0) +- u (prograde/retrograde): u = +-(RLA - RA(0)) + u.
-                s.orientation = {inclination, 0.0, wrapTwoPi(u + retrograde * wrapPi(rla - atZero.rightAscension))};
-            } else {
-                s.orientation = {inclination, wrapTwoPi(rla - atZero.rightAscension), wrapTwoPi(u)};
-            }
-            const DepartureFlight ignored = fly(s.noJ2, options);
-            if (ignored.ok()) {
-                s.missIfJ2Ignored = angleBetween(ignored.asymptote, targetDirection);
-                s.asymptoteIfJ2Ignored = ignored.asymptote;
-            } else
-                s.missIfJ2Ignored = std::numeric_limits<double>::quiet_NaN();
-        }
-        s.raanBias = equatorial ? 0.0 : wrapPi(s.orientation.raan - s.noJ2.raan);
-        s.ignitionBias = wrapPi(s.orientation.ignitionArgumentOfLatitude - s.noJ2.ignitionArgumentOfLatitude);
-        s.flight = fly(s.orientation, options);
-        s.status = s.flight.status;
-        s.reason = s.flight.reason;
-        if (s.flight.ok()) {
-            // Measured on the flight returned, as the fuzz harness does.
-            const double miss = angleBetween(s.flight.asymptote, targetDirection);
-            const double c3Miss = std::abs(s.flight.c3 / target.c3 - 1.0);
-            if (!(miss <= limits::departureAimTolerance)) {
-                s.status = Status::NotConverged;
-                s.reason = "the aimed flight's asymptote is " + degrees(miss, 7) + " from the target (more than " +
-                           degrees(limits::departureAimTolerance, 7) + "); a tighter integrator tolerance may help";
-            } else if (!(c3Miss <= limits::departureC3Tolerance)) {
-                std::ostringstream os;
-                os << "the aimed flight ends at C3 " << c3Miss << " relative from the target (more than "
-                   << limits::departureC3Tolerance << ")";
-                s.status = Status::NotConverged;
-                s.reason = os.str();
-            }
-        }
-        aim.solutions.push_back(s);
-    }
-    aim.status = Status::NoSolution;
-    for (const AimedDeparture& s : aim.solutions)
-        if (s.ok())
-            aim.status = Status::Ok;
-    if (aim.status != Status::Ok)
-        aim.reason = aim.solutions.empty() ? "no solution" : aim.solutions.front().reason;
-    else if (!scheduleNote.empty())
-        aim.reason = scheduleNote; // e.g. Infeasible: the schedule breaks the short-burn limit
-    return aim;
+    return AimRun(problem, burns, target, inclination, options).run();
 }
 
 namespace {

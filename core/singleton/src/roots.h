@@ -1,10 +1,12 @@
 #pragma once
 
-// Internal to core: the root-finding helpers of the solvers (Boost.Math TOMS 748 brackets,
-// edge bisection, the time-open roots and the lambda root of one curve point).
+// Internal to core: the root-finding helpers of the solvers (the TOMS 748 brackets of
+// perigee/astro/roots.h, edge bisection, the time-open roots and the lambda root of one curve
+// point).
 
 #include "recursion.h"
 
+#include "perigee/astro/roots.h"
 #include "perigee/singleton/solver.h"
 
 #include <boost/math/tools/toms748_solve.hpp>
@@ -15,42 +17,6 @@
 #include <utility>
 
 namespace perigee::detail {
-
-// TOMS 748 on [a, b] with f(a), f(b) of opposite signs (or one zero). Returns the midpoint
-// of the final bracket; `evaluations` counts calls.
-template <class F>
-double refineRoot(F&& f, double a, double b, double fa, double fb, int& evaluations, int bits = 46)
-{
-    if (fa == 0.0)
-        return a;
-    if (fb == 0.0)
-        return b;
-    std::uintmax_t maxIter = 200;
-    auto counted = [&](double x) {
-        ++evaluations;
-        return f(x);
-    };
-    const auto bracket = boost::math::tools::toms748_solve(counted, a, b, fa, fb,
-                                                           boost::math::tools::eps_tolerance<double>(bits), maxIter);
-    return 0.5 * (bracket.first + bracket.second);
-}
-
-// As refineRoot, but returns the final bracket (a bound on the root from either side).
-template <class F>
-std::pair<double, double> refineBracket(F&& f, double a, double b, double fa, double fb, int& evaluations, int bits)
-{
-    if (fa == 0.0)
-        return {a, a};
-    if (fb == 0.0)
-        return {b, b};
-    std::uintmax_t maxIter = 200;
-    auto counted = [&](double x) {
-        ++evaluations;
-        return f(x);
-    };
-    return boost::math::tools::toms748_solve(counted, a, b, fa, fb, boost::math::tools::eps_tolerance<double>(bits), maxIter);
-}
-
 
 // Smallest first impulse considered: d_1 -> 0 is a degenerate limit (a burn of no impulse).
 inline double firstImpulseFloor(const Kernel& k) { return 1e-9 * k.gap; }
