@@ -49,7 +49,7 @@ perigee_add_package(design
   PUBLIC perigee::singleton
   PRIVATE NLopt::nlopt)
 perigee_add_package(departure
-  SOURCES departure/src/departure.cpp
+  SOURCES departure/src/departure.cpp departure/src/flight.cpp departure/src/aim.cpp
   PUBLIC perigee::design)
 
 # Everything, for the edges (io, the CLI, the workbench) and the tests that span packages.
