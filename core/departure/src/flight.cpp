@@ -145,7 +145,7 @@ public:
                << "; the field is far from a point mass)";
             return stop(Status::NoSolution, os.str());
         }
-        const flight::Outcome outcome = flight::flyBurns(m_plan.burnCount(), at, *this);
+        const flight::Outcome outcome = flight::flyBurns(0, m_plan.burnCount(), at, *this);
         if (!outcome.ok())
             return stop(outcome.status, outcome.reason);
         return finish(at);
@@ -206,7 +206,7 @@ public:
     }
 
     // Burn k + 1's times, impulse and orbit after; the J2 energy error of the coast before it.
-    void record(int k, const flight::FlightPoint& from, const flight::Placement& p)
+    void record(int k, const flight::FlightPoint& from, flight::Placement& p)
     {
         const BurnContext& c = m_burn;
         const flight::BurnRun& run = p.run;

@@ -2,6 +2,7 @@
 
 #include "perigee/astro/kepler.h"
 #include "perigee/flight/dynamics.h"
+#include "perigee/flight/flight.h"
 #include "perigee/flight/integrate.h"
 
 #include <Eigen/Core>
@@ -171,17 +172,73 @@ void coastToIgnition(Context& ctx, const State& x, double t, const BurnControl& 
     trace.start = coast(x, trace.ignition - t);
 }
 
-// The first `fromBurn` burns of `base` (fromBurn >= 1), and the state and time after them.
-void copyBurns(const Shot& base, std::size_t fromBurn, Shot& shot, State& x, double& t)
+// The first `fromBurn` burns of `base` (fromBurn >= 1).
+void copyBurns(const Shot& base, std::size_t fromBurn, Shot& shot)
 {
     const auto from = static_cast<std::ptrdiff_t>(fromBurn);
     shot.burns.assign(base.burns.begin(), base.burns.begin() + from);
     shot.floorMargins.assign(base.floorMargins.begin(), base.floorMargins.begin() + from);
     shot.energyMargins.assign(base.energyMargins.begin(), base.energyMargins.begin() + from);
     shot.coastTimes.assign(base.coastTimes.begin(), base.coastTimes.begin() + (from - 1));
-    x = shot.burns.back().end;
-    t = shot.burns.back().endTime;
 }
+
+flight::Outcome failed(std::string reason) { return {Status::NoSolution, std::move(reason)}; }
+
+// flight::flyBurns's steps for the design's shot: the Kepler coast to each ignition, the burn
+// on its fixed grid, and its margins.
+class Shooting {
+public:
+    Shooting(Context& ctx, const std::vector<BurnControl>& controls, bool tangent, bool recordPaths, Shot& shot)
+        : m_ctx(ctx), m_controls(controls), m_tangent(tangent), m_recordPaths(recordPaths), m_shot(shot)
+    {
+    }
+
+    flight::Outcome coastToPlacement(int k, bool last, const ShotPoint& from, BurnTrace& trace)
+    {
+        const BurnControl& control = m_controls[static_cast<std::size_t>(k)];
+        if (k == 0) {
+            trace.ignition = 0.0;
+            trace.start = from.state;
+        } else {
+            if (!(energyOf(from.state) < 0.0))
+                return failed("the orbit escaped after burn " + std::to_string(k));
+            coastToIgnition(m_ctx, from.state, from.time, control, trace, m_shot);
+        }
+        if (!last && !(control.burnTime > 0.0 && control.burnTime * m_ctx.a0 / (trace.start[4] * m_ctx.c) < 0.999))
+            return failed("burn " + std::to_string(k + 1) + " would spend the whole mass");
+        return {};
+    }
+
+    flight::Outcome burn(int k, bool last, const ShotPoint&, BurnTrace& trace)
+    {
+        const BurnControl& control = m_controls[static_cast<std::size_t>(k)];
+        const PitchProgramme programme{control.pitch, trace.ignition, control.pitchTimeScale};
+        const BurnRhs rhs{m_ctx.a0, m_ctx.c, m_tangent ? nullptr : &programme};
+        FixedGridBurn burn(m_ctx, rhs, trace, m_recordPaths);
+        const double scale = m_tangent ? control.burnTime : control.pitchTimeScale;
+        if (!last) {
+            burn.forDuration(scale, control.burnTime);
+        } else if (const std::string why = burn.toTargetEnergy(scale); !why.empty()) {
+            return failed("burn " + std::to_string(k + 1) + ": " + why);
+        }
+        return {};
+    }
+
+    void record(int k, const ShotPoint&, BurnTrace& trace)
+    {
+        m_shot.floorMargins.push_back(m_ctx.floorRadius - trace.minPerigee);
+        if (static_cast<std::size_t>(k) + 1 < m_controls.size())
+            m_shot.energyMargins.push_back(energyOf(trace.end) - std::min(m_ctx.targetEnergy, 0.0));
+        m_shot.burns.push_back(std::move(trace));
+    }
+
+private:
+    Context& m_ctx;
+    const std::vector<BurnControl>& m_controls;
+    bool m_tangent = false;
+    bool m_recordPaths = false;
+    Shot& m_shot;
+};
 
 } // namespace
 
@@ -211,52 +268,24 @@ Shot shoot(Context& ctx, const std::vector<BurnControl>& controls, bool tangent,
 {
     ++ctx.shots;
     Shot shot;
-    const std::size_t count = controls.size();
-    State x{std::cos(ctx.phase), std::sin(ctx.phase), -std::sin(ctx.phase), std::cos(ctx.phase), 1.0};
-    double t = 0.0;
+    ShotPoint at{{std::cos(ctx.phase), std::sin(ctx.phase), -std::sin(ctx.phase), std::cos(ctx.phase), 1.0}, 0.0};
     if (!base)
         fromBurn = 0;
-    if (fromBurn > 0)
-        copyBurns(*base, fromBurn, shot, x, t);
-    for (std::size_t k = fromBurn; k < count; ++k) {
-        const BurnControl& control = controls[k];
-        const bool last = k + 1 == count;
-        BurnTrace trace;
-        if (k == 0) {
-            trace.ignition = 0.0;
-            trace.start = x;
-        } else {
-            if (!(energyOf(x) < 0.0)) {
-                shot.reason = "the orbit escaped after burn " + std::to_string(k);
-                return shot;
-            }
-            coastToIgnition(ctx, x, t, control, trace, shot);
-        }
-        if (!last && !(control.burnTime > 0.0 && control.burnTime * ctx.a0 / (trace.start[4] * ctx.c) < 0.999)) {
-            shot.reason = "burn " + std::to_string(k + 1) + " would spend the whole mass";
-            return shot;
-        }
-        const PitchProgramme programme{control.pitch, trace.ignition, control.pitchTimeScale};
-        const BurnRhs rhs{ctx.a0, ctx.c, tangent ? nullptr : &programme};
-        FixedGridBurn burn(ctx, rhs, trace, recordPaths);
-        const double scale = tangent ? control.burnTime : control.pitchTimeScale;
-        if (!last) {
-            burn.forDuration(scale, control.burnTime);
-        } else if (const std::string why = burn.toTargetEnergy(scale); !why.empty()) {
-            shot.reason = "burn " + std::to_string(k + 1) + ": " + why;
-            return shot;
-        }
-        shot.floorMargins.push_back(ctx.floorRadius - trace.minPerigee);
-        if (!last)
-            shot.energyMargins.push_back(energyOf(trace.end) - std::min(ctx.targetEnergy, 0.0));
-        x = trace.end;
-        t = trace.endTime;
-        shot.burns.push_back(std::move(trace));
+    if (fromBurn > 0) {
+        copyBurns(*base, fromBurn, shot);
+        at = endOf(shot.burns.back());
     }
-    shot.finalEnergy = energyOf(x);
-    shot.totalTime = t;
+    Shooting steps(ctx, controls, tangent, recordPaths, shot);
+    const flight::Outcome outcome =
+        flight::flyBurns<BurnTrace>(static_cast<int>(fromBurn), static_cast<int>(controls.size()), at, steps);
+    if (!outcome.ok()) {
+        shot.reason = outcome.reason.text();
+        return shot;
+    }
+    shot.finalEnergy = energyOf(at.state);
+    shot.totalTime = at.time;
     // c ln(m0/mf) - Delta-V_I, Delta-V_I = sqrt(2 + C3) - 1 in units of V0.
-    shot.loss = -ctx.c * std::log(x[4]) - (std::sqrt(2.0 + 2.0 * ctx.targetEnergy) - 1.0);
+    shot.loss = -ctx.c * std::log(at.state[4]) - (std::sqrt(2.0 + 2.0 * ctx.targetEnergy) - 1.0);
     shot.ok = std::isfinite(shot.loss);
     if (!shot.ok)
         shot.reason = "the integration produced a non-finite state";

@@ -61,6 +61,14 @@ struct BurnTrace {
     std::vector<std::pair<double, double>> flightPath; // (t since ignition, angle) at each step
 };
 
+// Where a shot is between burns: the state after the last burn and its time.
+struct ShotPoint {
+    State state{};
+    double time = 0.0;
+};
+
+inline ShotPoint endOf(const BurnTrace& burn) { return {burn.end, burn.endTime}; }
+
 struct Shot {
     bool ok = false;
     std::string reason;

@@ -134,7 +134,7 @@ public:
 
     VerificationResult fly()
     {
-        const flight::Outcome outcome = flight::flyBurns(m_schedule.burnCount(), m_at, *this);
+        const flight::Outcome outcome = flight::flyBurns(0, m_schedule.burnCount(), m_at, *this);
         if (!outcome.ok())
             return fail(m_result, outcome.status, outcome.reason, m_integration.evaluations);
         sampleDeparture();
@@ -233,7 +233,7 @@ public:
     }
 
     // Burn k + 1 measured, and the coast before it and the burn sampled.
-    void record(int k, const flight::FlightPoint& from, const flight::Placement& placement)
+    void record(int k, const flight::FlightPoint& from, flight::Placement& placement)
     {
         const BurnContext& c = m_burn;
         m_result.burns.push_back(measureBurn(k, *c.scheduled, c.before, c.startMass, c.normal, c.plan, placement));

@@ -223,26 +223,33 @@ struct FlightPoint {
     double time = 0.0;
 };
 
-// The one loop of an integrated flight, from its named steps, `steps` an object with
-//   Outcome coastToPlacement(int k, bool last, const FlightPoint& from, Placement& p):
-//       the coast after the burn before to burn k (0-based): its first duration, centroid and
-//       reference frame in p;
-//   Outcome burn(int k, bool last, const FlightPoint& from, Placement& p): burn k to its cut-off
-//       or event, placed (p.startTime, p.centroidTime, p.run);
-//   void record(int k, const FlightPoint& from, const Placement& p): measure and sample it.
-// After each burn the flight is at its end, p.startTime + p.run.duration.
-template <class Steps>
-Outcome flyBurns(int count, FlightPoint& at, Steps& steps)
+// Where a placed burn leaves the flight: its end, startTime + duration.
+inline FlightPoint endOf(const Placement& p) { return {p.run.end, p.startTime + p.run.duration}; }
+
+// The one loop of an integrated flight, burns first .. count - 1, from its named steps:
+// `steps` an object with
+//   Outcome coastToPlacement(int k, bool last, const Point& from, Leg& leg):
+//       the coast after the burn before to burn k (0-based): in leg, its first duration,
+//       centroid or ignition and reference frame;
+//   Outcome burn(int k, bool last, const Point& from, Leg& leg): burn k to its cut-off or
+//       event, placed;
+//   void record(int k, const Point& from, Leg& leg): measure and sample it (it may move from
+//       leg).
+// After each burn the flight is at endOf(leg). Leg is Placement and Point FlightPoint for the
+// adaptive flights (verifySchedule, the departure); the design's fixed-grid shooting has its own.
+template <class Leg = Placement, class Point, class Steps>
+Outcome flyBurns(int first, int count, Point& at, Steps& steps)
 {
-    for (int k = 0; k < count; ++k) {
+    for (int k = first; k < count; ++k) {
         const bool last = k + 1 == count;
-        Placement p;
-        if (Outcome coasted = steps.coastToPlacement(k, last, at, p); !coasted.ok())
+        Leg leg;
+        if (Outcome coasted = steps.coastToPlacement(k, last, at, leg); !coasted.ok())
             return coasted;
-        if (Outcome burned = steps.burn(k, last, at, p); !burned.ok())
+        if (Outcome burned = steps.burn(k, last, at, leg); !burned.ok())
             return burned;
-        steps.record(k, at, p);
-        at = {p.run.end, p.startTime + p.run.duration};
+        const Point next = endOf(leg);
+        steps.record(k, at, leg);
+        at = next;
     }
     return {};
 }
