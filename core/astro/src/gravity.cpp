@@ -1,5 +1,7 @@
 #include "perigee/astro/gravity.h"
 
+#include "perigee/astro/scaled.h"
+
 #include "perigee/base/error.h"
 #include "perigee/base/problem.h"
 
@@ -104,8 +106,9 @@ OrbitState propagateZonal(const ZonalField& field, const OrbitState& state, doub
     const double length = state.position.norm();
     requireAbove("|position|", length, 0.0, 1.0e15, "m");
     // Scaled: lengths in |r0|, time in sqrt(|r0|^3/mu), so one tolerance suits every component.
-    const double time = std::sqrt(length * length * length / field.gravitationalParameter);
-    const double speed = length / time;
+    const ScaledUnits units = ScaledUnits::of(field.gravitationalParameter, length);
+    const double time = units.time;
+    const double speed = units.speed;
     ZonalCoast rhs{{1.0, field.j2, field.referenceRadius / length}};
     CoastState x{state.position.x() / length, state.position.y() / length, state.position.z() / length,
                  state.velocity.x() / speed,  state.velocity.y() / speed,  state.velocity.z() / speed};

@@ -4,6 +4,7 @@
 #include "perigee/base/error.h"
 
 #include "perigee/astro/kepler.h"
+#include "perigee/astro/scaled.h"
 #include "perigee/flight/flight.h"
 
 #include <Eigen/Geometry>
@@ -118,18 +119,16 @@ public:
     {
         m_result.steering = options.steering;
         m_result.totalImpulse = requiredImpulse(problem, m_target);
-        m_lengthUnit = problem.parkingRadius;
-        m_timeUnit = std::sqrt(m_lengthUnit * m_lengthUnit * m_lengthUnit / problem.gravitationalParameter);
-        m_speedUnit = m_lengthUnit / m_timeUnit;
-        m_exhaust = problem.exhaustVelocity() / m_speedUnit;
-        m_initialAcceleration = problem.initialAcceleration() * m_timeUnit / m_speedUnit;
+        m_units = ScaledUnits::of(problem.gravitationalParameter, problem.parkingRadius);
+        m_exhaust = problem.exhaustVelocity() / m_units.speed;
+        m_initialAcceleration = problem.initialAcceleration() * m_units.time / m_units.speed;
         m_integration.relativeTolerance = options.relativeTolerance;
         m_integration.maxEvaluations = options.maxFunctionEvaluations;
         m_integration.absoluteTolerance = options.absoluteTolerance > 0.0 ? options.absoluteTolerance : options.relativeTolerance;
-        m_primer = primerRate(problem, m_target) * m_timeUnit;
+        m_primer = primerRate(problem, m_target) * m_units.time;
         // C3/2 in scaled units; for an escape written from V_inf as before, to the last bit.
-        m_targetEnergy = m_target.isBound() ? 0.5 * schedule.c3 / (m_speedUnit * m_speedUnit)
-                                            : 0.5 * std::pow(schedule.vinf / m_speedUnit, 2);
+        m_targetEnergy = m_target.isBound() ? 0.5 * schedule.c3 / (m_units.speed * m_units.speed)
+                                            : 0.5 * std::pow(schedule.vinf / m_units.speed, 2);
     }
 
     VerificationResult fly()
@@ -139,10 +138,10 @@ public:
             return fail(m_result, outcome.status, outcome.reason, m_integration.evaluations);
         sampleDeparture();
         const double finalEnergy = kepler::specificEnergy(1.0, positionOf(m_at.state), velocityOf(m_at.state));
-        m_result.finalVinf = std::sqrt(std::max(0.0, 2.0 * finalEnergy)) * m_speedUnit;
-        m_result.finalC3 = 2.0 * finalEnergy * m_speedUnit * m_speedUnit;
+        m_result.finalVinf = std::sqrt(std::max(0.0, 2.0 * finalEnergy)) * m_units.speed;
+        m_result.finalC3 = 2.0 * finalEnergy * m_units.speed * m_units.speed;
         m_result.propellantFraction = 1.0 - m_at.state[6];
-        m_result.totalTime = m_at.time * m_timeUnit;
+        m_result.totalTime = m_at.time * m_units.time;
         for (const BurnVerification& b : m_result.burns) {
             m_result.integratedLoss += b.integratedLoss;
             m_result.predictedLoss += b.predictedLoss;
@@ -170,11 +169,11 @@ public:
         if (k > 0 && !(c.before.energy < m_targetEnergy))
             return {Status::NoSolution, "the orbit reached the target energy after burn " + std::to_string(k) + " of " +
                                             std::to_string(count)};
-        placement.duration = c.scheduled->burnTime / m_timeUnit;
+        placement.duration = c.scheduled->burnTime / m_units.time;
         if (last && k > 0) {
             // First guess for the last burn: the impulse still owed plus Robbins' loss for it.
             const double owed = flight::costToGo(m_targetEnergy, c.before.energy, c.before.perigeeRadius) +
-                                predictBurn(m_problem, *c.scheduled, m_target, m_options.steering).loss / m_speedUnit;
+                                predictBurn(m_problem, *c.scheduled, m_target, m_options.steering).loss / m_units.speed;
             placement.duration = flight::burnTimeFor(owed, m_exhaust, c.startAcceleration);
         }
         if (!(placement.duration * c.startAcceleration / m_exhaust < 1.0))
@@ -186,7 +185,7 @@ public:
             placement.radial = std::cos(placement.centroidTime) * c.rPrev + std::sin(placement.centroidTime) * c.vPrev;
         } else {
             placement.centroidTime =
-                from.time + kepler::timeToNextPerigee(1.0, c.rPrev, c.vPrev) + m_options.timingOffset / m_timeUnit;
+                from.time + kepler::timeToNextPerigee(1.0, c.rPrev, c.vPrev) + m_options.timingOffset / m_units.time;
             placement.radial = keplerPropagate(1.0, {c.rPrev, c.vPrev}, placement.centroidTime - from.time).position;
         }
         placement.radial.normalize();
@@ -285,19 +284,19 @@ private:
 
         BurnVerification bv;
         bv.index = k + 1;
-        bv.startTime = plan.startTime * m_timeUnit;
-        bv.centroidTime = plan.steering.centroidTime * m_timeUnit;
-        bv.burnTime = run.duration * m_timeUnit;
-        bv.impulse = m_exhaust * std::log(startMass / run.end[6]) * m_speedUnit;
+        bv.startTime = plan.startTime * m_units.time;
+        bv.centroidTime = plan.steering.centroidTime * m_units.time;
+        bv.burnTime = run.duration * m_units.time;
+        bv.impulse = m_exhaust * std::log(startMass / run.end[6]) * m_units.speed;
         const double perigeeBefore = k == 0 ? 1.0 : before.perigeeRadius;
         bv.impulsiveEquivalent = (flight::costToGo(m_targetEnergy, before.energy, perigeeBefore) -
                                   flight::costToGo(m_targetEnergy, after.energy, after.perigeeRadius)) *
-                                 m_speedUnit;
+                                 m_units.speed;
         bv.integratedLoss = bv.impulse - bv.impulsiveEquivalent;
         const BurnPrediction prediction = predictBurn(m_problem, scheduled, m_target, m_options.steering);
         bv.predictedLoss = prediction.loss;
         bv.predictedDisplacement = prediction.turnRate * scheduled.secondMoment;
-        bv.perigeeDisplacement = (after.perigeeRadius - perigeeBefore) * m_lengthUnit;
+        bv.perigeeDisplacement = (after.perigeeRadius - perigeeBefore) * m_units.length;
         const Vector3d apseBefore = k == 0 ? centroidRadial : before.eccentricity.normalized();
         bv.perigeeDrift = signedAngle(apseBefore, after.eccentricity.normalized(), normal);
         bv.centroidAnomaly = signedAngle(atCentroid.eccentricity.normalized(), centroidRadial, normal);
@@ -331,7 +330,7 @@ private:
         if (!m_observer || !m_options.sampleCoasts || m_options.samplesPerCoast <= 0 || !(m_options.departureTime > 0.0) ||
             !(kepler::osculate(1.0, rFinal, vFinal).eccentricity.norm() > 1.0))
             return;
-        const double span = m_options.departureTime / m_timeUnit;
+        const double span = m_options.departureTime / m_units.time;
         for (int i = 1; i <= m_options.samplesPerCoast; ++i) {
             const double dt = span * i / m_options.samplesPerCoast;
             const OrbitState s = kepler::hyperbolaPropagate(1.0, rFinal, vFinal, dt);
@@ -342,9 +341,9 @@ private:
     void emit(double t, const PoweredState& x, bool thrusting) const
     {
         TrajectorySample s;
-        s.time = t * m_timeUnit;
-        s.position = positionOf(x) * m_lengthUnit;
-        s.velocity = velocityOf(x) * m_speedUnit;
+        s.time = t * m_units.time;
+        s.position = positionOf(x) * m_units.length;
+        s.velocity = velocityOf(x) * m_units.speed;
         s.massFraction = x[6];
         s.thrusting = thrusting;
         m_observer(s);
@@ -356,9 +355,7 @@ private:
     const TrajectoryObserver& m_observer;
     const Target m_target;
     VerificationResult m_result;
-    double m_lengthUnit = 0.0;
-    double m_timeUnit = 0.0;
-    double m_speedUnit = 0.0;
+    ScaledUnits m_units;
     double m_exhaust = 0.0;             // scaled c
     double m_initialAcceleration = 0.0; // scaled a0
     double m_primer = 0.0;              // scaled |lambda-dot|
