@@ -184,7 +184,7 @@ public:
                 return {Status::NoSolution, "burn " + std::to_string(k + 1) + " would start before burn " +
                                                 std::to_string(k) + " ends (J2 moved the perigee passage)"};
             // Burn time from 0 at ignition (runBurn's clock).
-            const PitchProgramme pitch{c.designed->control.pitch, 0.0, c.designed->control.pitchTimeScale / m_units.time};
+            const PitchProgramme pitch = pitchProgrammeOf(c.designed->control, 0.0, m_units.time);
             rhs.pitch = &pitch;
             rhs.steering.centroidTime = 0.0;
             p.run = runBurn(rhs, m_integration, coastTo(k, p.startTime), p.duration, last, m_targetEnergy);

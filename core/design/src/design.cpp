@@ -258,7 +258,7 @@ private:
         d.control = design::siControl(c, sc);
         if (k + 1 == m_burns)
             d.control.burnTime = d.burnTime;
-        const PitchProgramme programme{c.pitch, 0.0, c.pitchTimeScale};
+        const PitchProgramme programme = pitchProgrammeOf(c, 0.0);
         for (int i = 0; i < m_options.samplesPerBurn; ++i) {
             const double t = duration * i / (m_options.samplesPerBurn - 1);
             d.steering.push_back({t * sc.time, programme.pitchAt(t)});

@@ -212,7 +212,7 @@ public:
     flight::Outcome burn(int k, bool last, const ShotPoint&, BurnTrace& trace)
     {
         const BurnControl& control = m_controls[static_cast<std::size_t>(k)];
-        const PitchProgramme programme{control.pitch, trace.ignition, control.pitchTimeScale};
+        const PitchProgramme programme = pitchProgrammeOf(control, trace.ignition);
         const BurnRhs rhs{m_ctx.a0, m_ctx.c, m_tangent ? nullptr : &programme};
         FixedGridBurn burn(m_ctx, rhs, trace, m_recordPaths);
         const double scale = m_tangent ? control.burnTime : control.pitchTimeScale;

@@ -4,6 +4,7 @@
 #include "perigee/base/outcome.h"
 #include "perigee/base/problem.h"
 #include "perigee/base/reason.h"
+#include "perigee/flight/steering.h"
 #include "perigee/singleton/verify.h"
 
 #include <optional>
@@ -53,10 +54,17 @@ struct BurnControl {
     // s: duration (burns 1..N-1; the last burn ends on the target-energy event).
     double burnTime = 0.0;
     // pitch(t) = sum_j pitch[j] s^j [rad, toward the outward radial], s = 2 t/pitchTimeScale - 1,
-    // t the time since ignition.
+    // t the time since ignition (flown as the PitchProgramme of pitchProgrammeOf).
     std::vector<double> pitch;
     double pitchTimeScale = 1.0; // s
 };
+
+// The pitch programme of `control` for a burn ignited at `ignition`, its clock in units of
+// `timeUnit` of the control's time (1: the control's own, SI or scaled).
+inline PitchProgramme pitchProgrammeOf(const BurnControl& control, double ignition, double timeUnit = 1.0)
+{
+    return {control.pitch, ignition, control.pitchTimeScale / timeUnit};
+}
 
 struct SteeringSample {
     double time = 0.0;  // s since the burn's ignition

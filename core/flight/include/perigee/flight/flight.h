@@ -1,10 +1,10 @@
 #pragma once
-// Internal to perigee::core: the building blocks of an integrated flight, shared by
-// verifySchedule (propagation.cpp, point mass) and the departure flights (departure.cpp, J2):
-// integrate a burn to its cut-off, recording its centroid and samples on the way
-// (integrateBurn); place a burn so that its thrust centroid sits at the perigee (placeBurn,
-// measuring the frame at the centroid); and the impulsive cost-to-go that measures a burn.
-// Scaled units (mu = 1), the burn in its own time from 0 at ignition.
+// Internal to perigee::core: an integrated flight, shared by verifySchedule (point mass), the
+// departure flights (J2) and the design's shooting: the one flight loop (flyBurns: coast to
+// the placement, burn, record); integrate a burn to its cut-off, recording its centroid and
+// samples on the way (integrateBurn); place a burn so that its thrust centroid sits at the
+// perigee (placeBurn, measuring the frame at the centroid); and the impulsive cost-to-go that
+// measures a burn. Scaled units (mu = 1), the burn in its own time from 0 at ignition.
 
 #include "perigee/flight/integrate.h"
 
