@@ -1,6 +1,6 @@
 #include "common.h"
 
-#include "perigee/astro/roots.h"
+#include "perigee/flight/roots.h"
 #include "perigee/base/error.h"
 #include "perigee/singleton/solver.h"
 

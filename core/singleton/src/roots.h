@@ -1,12 +1,12 @@
 #pragma once
 
 // Internal to core: the root-finding helpers of the solvers (the TOMS 748 brackets of
-// perigee/astro/roots.h, edge bisection, the time-open roots and the lambda root of one curve
+// perigee/flight/roots.h, edge bisection, the time-open roots and the lambda root of one curve
 // point).
 
 #include "recursion.h"
 
-#include "perigee/astro/roots.h"
+#include "perigee/flight/roots.h"
 #include "perigee/singleton/solver.h"
 
 #include <boost/math/tools/toms748_solve.hpp>

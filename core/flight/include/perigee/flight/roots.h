@@ -1,6 +1,7 @@
 #pragma once
-// Root brackets shared by the solvers and the departure's aim: an outward search for the
-// bracket of an increasing function and TOMS 748 (Boost.Math) on a bracket.
+// Root brackets shared by the solvers and the departure's aim (here, below both, beside the
+// flights' event roots): an outward search for the bracket of an increasing function, and
+// TOMS 748 (Boost.Math) on a bracket.
 
 #include <boost/math/tools/toms748_solve.hpp>
 
