@@ -1,9 +1,11 @@
 #pragma once
-// Internal to perigee::core: the one "integrate until an event, sample on the way" loop, in
-// odeint's shape. The caller chooses the stepper (a dense-output one, initialised at its start)
-// and the right-hand side; the helper steps it until an event function crosses zero from below,
-// or to a time limit, and locates the crossing with TOMS 748 on the dense output, so that the
-// event costs no extra right-hand-side evaluations.
+// Internal to perigee::core: "integrate until an event, observe on the way", in odeint's shape:
+// the caller passes the stepper, the system (right-hand side) and the observer apart. Adaptive
+// (integrateUntilEvent): a dense-output stepper, initialised at its start, stepped until an
+// event function crosses zero from below or to a time limit, the crossing located with TOMS 748
+// on the dense output, so that the event costs no extra right-hand-side evaluations. Fixed grid
+// (integrateOnGrid, integrateOnGridUntilEvent): an explicit stepper on the caller's grid, the
+// event's step length its root, so that the flight is a smooth map of its inputs.
 
 #include <boost/math/tools/roots.hpp>
 
