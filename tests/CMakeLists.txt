@@ -1,6 +1,6 @@
 # One QtTest executable per unit. perigee_add_test(NAME SOURCES ... LIBS ...) registers it
 # with CTest, headless (QT_QPA_PLATFORM=offscreen), with PERIGEE_TEST_DATA pointing at
-# tests/data (the thesis tables as printed, described in tests/data/README.md).
+# tests/data (the thesis tables as printed, kept here so that the project stands alone).
 function(perigee_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -11,8 +11,8 @@ function(perigee_add_test name)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endfunction()
 
-# Every area listed: a renamed or missing one fails the configure step. The widget areas
-# need the GUI library.
+# Every area listed: a renamed or missing one fails the configure step. The workbench areas
+# (its model, widgets and plots) are built with the GUI only.
 add_subdirectory(core)
 add_subdirectory(optimum)
 add_subdirectory(truth)
@@ -22,6 +22,7 @@ add_subdirectory(cli)
 add_subdirectory(hardening)
 add_subdirectory(layering)
 if(PERIGEE_BUILD_GUI)
+  add_subdirectory(model)
   add_subdirectory(gui)
   add_subdirectory(plots)
 endif()

@@ -1,10 +1,12 @@
 #pragma once
 
 // Drives perigee-cli in-process through perigee::cli::runCli and reads what it prints: JSON
-// through QJsonDocument, CSV through a small RFC 4180 reader, and the thesis tables of
-// PERIGEE_TEST_DATA.
+// through QJsonDocument, CSV through a small RFC 4180 reader. The thesis tables are read by
+// tests/support/thesis_csv.h.
 
 #include "cli.h"
+
+#include "perigee/base/problem.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -18,6 +20,7 @@
 #include <QTest>
 #include <QTextStream>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <vector>
@@ -27,6 +30,16 @@ namespace clitest {
 // Exact unit factors: International Yard and Pound Agreement (1959).
 inline constexpr double kFoot = 0.3048;
 inline constexpr double kMile = 1609.344;
+
+// The problem perigee-cli solves when no problem option is given: Singleton's Appendix B case
+// as its thesis-earth body at the default altitude (the same doubles the CLI builds).
+inline perigee::EscapeProblem defaultProblem()
+{
+    const perigee::CentralBody* body = perigee::findBody("thesis-earth");
+    if (!body)
+        qFatal("no thesis-earth body");
+    return {body->gravitationalParameter, body->radius + body->defaultAltitude, 0.1, 800.0, body->radius};
+}
 
 struct Run {
     int code = -1;
@@ -134,14 +147,6 @@ inline Csv parseCsv(const QString& text)
     return csv;
 }
 
-inline Csv readDataCsv(const QString& name)
-{
-    QFile file(QStringLiteral(PERIGEE_TEST_DATA "/") + name);
-    if (!file.open(QIODevice::ReadOnly | QIODevice::Text))
-        qWarning("cannot open %s", qPrintable(file.fileName()));
-    return parseCsv(QString::fromUtf8(file.readAll()));
-}
-
 // No NaN or infinity, in any spelling, anywhere in the text. "V_inf" and "infeasible" are
 // words of their own and do not match.
 inline bool hasNonFinite(const QString& text)
@@ -209,6 +214,9 @@ inline void flatten(const QJsonObject& object, const QString& prefix, std::set<Q
 
 
 } // namespace clitest
+
+// The same number as printed: the JSON carries 12 significant digits (5e-12 relative).
+#define CLI_VERIFY_SAME(value, expected) CLI_VERIFY_NEAR(value, expected, 1e-11 * std::max(1e-300, std::abs(double(expected))))
 
 #define CLI_VERIFY_NEAR(value, expected, tolerance)                                                              \
     do {                                                                                                          \

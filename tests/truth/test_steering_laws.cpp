@@ -10,6 +10,7 @@
 //             centroid, alpha-dot = mu/(R^2 V_c) - |lambda-dot|.
 // The position discontinuity (2.1-4), d = -u-dot M2k, gives perigee raises |lambda-dot| M2k
 // (primer), mu/(R^2 V_c) M2k (tangent) and 0 (inertial).
+#include "perigee/flight/dynamics.h"
 #include "perigee/singleton/verify.h"
 #include "thesisschedule.h"
 
@@ -81,7 +82,7 @@ private slots:
               r.integratedLoss / constants::foot, expected.loss / constants::foot,
               100.0 * (r.integratedLoss / expected.loss - 1.0));
         QVERIFY(std::abs(r.predictedLoss / expected.loss - 1.0) < 1e-12);
-        // "A few per cent": Robbins' error is second order in omega_s Tb, here ~0.7.
+        // A few per cent: Robbins' error is second order in omega_s Tb, here ~0.7.
         QVERIFY(std::abs(r.integratedLoss / expected.loss - 1.0) < 0.03);
         // The target was met and the per-burn losses add up to the total.
         QVERIFY(std::abs(r.finalVinf - schedule.vinf) < 1e-6);
