@@ -1,10 +1,10 @@
 #pragma once
-// Internal to perigee::core: the building blocks of an integrated flight, shared by
-// verifySchedule (singleton/src/verify.cpp, point mass) and the departure flights (departure.cpp, J2):
-// integrate a burn to its cut-off, recording its centroid and samples on the way
-// (integrateBurn); place a burn so that its thrust centroid sits at the perigee (placeBurn,
-// measuring the frame at the centroid); and the impulsive cost-to-go that measures a burn.
-// Scaled units (mu = 1), the burn in its own time from 0 at ignition.
+// Internal to perigee::core: an integrated flight, shared by verifySchedule (point mass), the
+// departure flights (J2) and the design's shooting: the one flight loop (flyBurns: coast to
+// the placement, burn, record); integrate a burn to its cut-off, recording its centroid and
+// samples on the way (integrateBurn); place a burn so that its thrust centroid sits at the
+// perigee (placeBurn, measuring the frame at the centroid); and the impulsive cost-to-go that
+// measures a burn. Scaled units (mu = 1), the burn in its own time from 0 at ignition.
 
 #include "perigee/flight/integrate.h"
 
@@ -214,6 +214,44 @@ Outcome placeBurn(int k, bool last, double previousTime, double startAcceleratio
     }
     return {Status::NotConverged, "burn " + std::to_string(k + 1) + ": the centroid did not settle at perigee in " +
                                       std::to_string(maxPlacements) + " placements"};
+}
+
+// Where a flight is between burns: the state after the last burn (the parking orbit before
+// burn 1) and its flight time.
+struct FlightPoint {
+    PoweredState state{};
+    double time = 0.0;
+};
+
+// Where a placed burn leaves the flight: its end, startTime + duration.
+inline FlightPoint endOf(const Placement& p) { return {p.run.end, p.startTime + p.run.duration}; }
+
+// The one loop of an integrated flight, burns first .. count - 1, from its named steps:
+// `steps` an object with
+//   Outcome coastToPlacement(int k, bool last, const Point& from, Leg& leg):
+//       the coast after the burn before to burn k (0-based): in leg, its first duration,
+//       centroid or ignition and reference frame;
+//   Outcome burn(int k, bool last, const Point& from, Leg& leg): burn k to its cut-off or
+//       event, placed;
+//   void record(int k, const Point& from, Leg& leg): measure and sample it (it may move from
+//       leg).
+// After each burn the flight is at endOf(leg). Leg is Placement and Point FlightPoint for the
+// adaptive flights (verifySchedule, the departure); the design's fixed-grid shooting has its own.
+template <class Leg = Placement, class Point, class Steps>
+Outcome flyBurns(int first, int count, Point& at, Steps& steps)
+{
+    for (int k = first; k < count; ++k) {
+        const bool last = k + 1 == count;
+        Leg leg;
+        if (Outcome coasted = steps.coastToPlacement(k, last, at, leg); !coasted.ok())
+            return coasted;
+        if (Outcome burned = steps.burn(k, last, at, leg); !burned.ok())
+            return burned;
+        const Point next = endOf(leg);
+        steps.record(k, at, leg);
+        at = next;
+    }
+    return {};
 }
 
 } // namespace perigee::flight
