@@ -11,6 +11,7 @@ foreach(t
     test_tolerance_halving
     test_copps_estimate
     test_copps_meter
-    test_truth_bad_input)
+    test_truth_bad_input
+    test_flight_blocks)
   perigee_add_test(${t} SOURCES ${t}.cpp LIBS perigee::core perigee::test_support Boost::headers)
 endforeach()

@@ -1,7 +1,7 @@
 #include "common.h"
 
-#include "perigee/flight/roots.h"
 #include "perigee/base/error.h"
+#include "perigee/flight/roots.h"
 #include "perigee/singleton/solver.h"
 
 #include <algorithm>
