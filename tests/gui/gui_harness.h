@@ -6,6 +6,7 @@
 #include "perigee/base/constants.h"
 #include "perigee/widgets/mainwindow.h"
 
+#include <QComboBox>
 #include <QFile>
 #include <QStringList>
 #include <QTest>
@@ -30,6 +31,16 @@ inline std::unique_ptr<perigee::widgets::MainWindow> makeWindow(bool background 
     if (!QTest::qWaitForWindowExposed(window.get()))
         qWarning("window not exposed");
     return window;
+}
+
+// Keyboard selection emits activated(), as a user's choice does.
+inline void selectCombo(QComboBox* combo, int wanted)
+{
+    combo->setFocus();
+    while (combo->currentIndex() < wanted)
+        QTest::keyClick(combo, Qt::Key_Down);
+    while (combo->currentIndex() > wanted)
+        QTest::keyClick(combo, Qt::Key_Up);
 }
 
 struct Figure48Row {

@@ -20,14 +20,7 @@ using guitest::kFoot;
 namespace {
 constexpr double kMile = 1609.344; // m, exact
 
-void selectCombo(QComboBox* combo, int wanted)
-{
-    combo->setFocus();
-    while (combo->currentIndex() < wanted)
-        QTest::keyClick(combo, Qt::Key_Down);
-    while (combo->currentIndex() > wanted)
-        QTest::keyClick(combo, Qt::Key_Up);
-}
+using guitest::selectCombo;
 
 bool sameValue(double a, double b) { return a == b || std::fabs(a - b) <= 1e-12 * std::max(std::fabs(a), std::fabs(b)); }
 

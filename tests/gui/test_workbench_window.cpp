@@ -102,15 +102,7 @@ std::vector<int> burnsReaching(const EscapeProblem& problem, double vinf)
     return out;
 }
 
-void selectCombo(QComboBox* combo, int wanted)
-{
-    // Keyboard selection emits activated(), as a user's choice does.
-    combo->setFocus();
-    while (combo->currentIndex() < wanted)
-        QTest::keyClick(combo, Qt::Key_Down);
-    while (combo->currentIndex() > wanted)
-        QTest::keyClick(combo, Qt::Key_Up);
-}
+using guitest::selectCombo;
 
 // The burn rectangles' x extents, which the schedule chart draws in display units.
 std::vector<std::pair<double, double>> burnExtents(const ScheduleChart* chart)
