@@ -3,6 +3,7 @@
 #include "perigee/astro/scaled.h"
 
 #include "perigee/base/error.h"
+#include "perigee/base/limits.h"
 #include "perigee/base/problem.h"
 
 #include <Eigen/Geometry>
@@ -101,10 +102,10 @@ void ZonalCoast::operator()(const CoastState& x, CoastState& dxdt, double /*t*/)
 OrbitState propagateZonal(const ZonalField& field, const OrbitState& state, double dt, double tolerance)
 {
     validateZonalField(field);
-    requireInRange("tolerance", tolerance, 1e-14, 1e-3);
-    requireInRange("dt", dt, -1.0e12, 1.0e12, "s");
+    requireInRange("tolerance", tolerance, limits::minRelativeTolerance, limits::maxRelativeTolerance);
+    requireInRange("dt", dt, -limits::maxPropagationSpan, limits::maxPropagationSpan, "s");
     const double length = state.position.norm();
-    requireAbove("|position|", length, 0.0, 1.0e15, "m");
+    requirePositive("|position|", length, limits::maxPositionRadius, "m");
     // Scaled: lengths in |r0|, time in sqrt(|r0|^3/mu), so one tolerance suits every component.
     const ScaledUnits units = ScaledUnits::of(field.gravitationalParameter, length);
     const double time = units.time;

@@ -2,6 +2,7 @@
 
 #include "perigee/flight/roots.h"
 #include "perigee/base/error.h"
+#include "perigee/base/limits.h"
 #include "perigee/singleton/solver.h"
 
 #include <algorithm>
@@ -285,11 +286,11 @@ DepartureAim aimDeparture(const EscapeProblem& problem, int burns, const Asympto
     problem.validate();
     checkOptions(options, problem);
     const double maxVinf = limits::maxVinfOverEscapeSpeed * problem.escapeSpeed();
-    requireAbove("C3", target.c3, 0.0, maxVinf * maxVinf, "m^2/s^2");
-    requireInRange("RLA", target.rightAscension, -1.0e4, 1.0e4, "rad");
-    requireInRange("DLA", target.declination, -pi / 2.0, pi / 2.0, "rad");
-    requireInRange("inclination", inclination, 0.0, pi, "rad");
-    requireInRange("burns", burns, 1, limits::maxBurns);
+    requirePositive("C3", target.c3, maxVinf * maxVinf, "m^2/s^2");
+    requireInRange("RLA", target.rightAscension, -limits::maxUnreducedAngle, limits::maxUnreducedAngle, "rad");
+    requireInRange("DLA", target.declination, -limits::maxDeclination, limits::maxDeclination, "rad");
+    requireInRange("inclination", inclination, limits::minInclination, limits::maxInclination, "rad");
+    requireInRange("burns", burns, limits::minBurns, limits::maxBurns);
     return AimRun(problem, burns, target, inclination, options).run();
 }
 

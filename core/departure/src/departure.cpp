@@ -4,6 +4,7 @@
 
 #include "perigee/base/constants.h"
 #include "perigee/base/error.h"
+#include "perigee/base/limits.h"
 #include "perigee/singleton/solver.h"
 
 #include "perigee/astro/kepler.h"
@@ -50,9 +51,9 @@ double declinationOf(const Vector3d& d) { return std::atan2(d.z(), std::hypot(d.
 
 std::vector<Eigen::Vector2d> planeTrack(double inclination, double raan, int count)
 {
-    requireInRange("inclination", inclination, 0.0, pi, "rad");
-    requireInRange("raan", raan, -1.0e4, 1.0e4, "rad");
-    requireInRange("count", count, 2, 1000000);
+    requireInRange("inclination", inclination, limits::minInclination, limits::maxInclination, "rad");
+    requireInRange("raan", raan, -limits::maxUnreducedAngle, limits::maxUnreducedAngle, "rad");
+    requireInRange("count", count, limits::minCurvePoints, limits::maxTrackPoints);
     const Vector3d node(std::cos(raan), std::sin(raan), 0.0);
     const Vector3d q = orbitNormal(inclination, raan).cross(node);
     std::vector<Eigen::Vector2d> points;
@@ -67,7 +68,7 @@ std::vector<Eigen::Vector2d> planeTrack(double inclination, double raan, int cou
 
 Vector3d asymptoteDirection(double mu, const OrbitState& state)
 {
-    requireAbove("mu", mu, 0.0, std::numeric_limits<double>::max(), "m^3/s^2");
+    requirePositive("mu", mu, limits::maxFinite, "m^3/s^2");
     const kepler::Osculating conic = kepler::osculate(mu, state.position, state.velocity);
     const Vector3d& h = conic.angularMomentum;
     const Vector3d& e = conic.eccentricity;
@@ -85,9 +86,10 @@ Vector3d asymptoteDirection(double mu, const OrbitState& state)
 OrbitState parkingState(const EscapeProblem& problem, const ParkingOrientation& o)
 {
     problem.validate();
-    requireInRange("inclination", o.inclination, 0.0, pi, "rad");
-    requireInRange("raan", o.raan, -1.0e4, 1.0e4, "rad");
-    requireInRange("ignition argument of latitude", o.ignitionArgumentOfLatitude, -1.0e4, 1.0e4, "rad");
+    requireInRange("inclination", o.inclination, limits::minInclination, limits::maxInclination, "rad");
+    requireInRange("raan", o.raan, -limits::maxUnreducedAngle, limits::maxUnreducedAngle, "rad");
+    requireInRange("ignition argument of latitude", o.ignitionArgumentOfLatitude,
+                   -limits::maxUnreducedAngle, limits::maxUnreducedAngle, "rad");
     const Vector3d node(std::cos(o.raan), std::sin(o.raan), 0.0);
     const Vector3d q = orbitNormal(o.inclination, o.raan).cross(node);
     const double u = o.ignitionArgumentOfLatitude;
@@ -142,10 +144,10 @@ DepartureFlight flyDeparture(const EscapeProblem& problem, const Schedule& sched
     checkOptions(options, problem);
     if (schedule.burns.empty())
         throw Error("schedule has no burns: it must have 1 .. " + std::to_string(limits::maxBurns));
-    requireAbove("schedule.vinf", schedule.vinf, 0.0, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), "m/s");
+    requirePositive("schedule.vinf", schedule.vinf, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), "m/s");
     for (const Burn& b : schedule.burns) {
-        requireAbove("schedule burn time", b.burnTime, 0.0, 1.0e9, "s");
-        requireAbove("schedule burn start mass fraction", b.startMassFraction, 0.0, 1.0);
+        requirePositive("schedule burn time", b.burnTime, limits::maxDuration, "s");
+        requirePositive("schedule burn start mass fraction", b.startMassFraction, limits::maxMassFraction);
     }
     FlightPlan plan;
     plan.vinf = schedule.vinf;
@@ -164,15 +166,16 @@ DepartureFlight flyDesignedDeparture(const EscapeProblem& problem, const DesignR
         throw Error("design has " + std::to_string(design.burns.size()) + " burns: it must have 1 .. " +
                     std::to_string(limits::maxBurns));
     const double maxVinf = limits::maxVinfOverEscapeSpeed * problem.escapeSpeed();
-    requireAbove("design.c3", design.c3, 0.0, maxVinf * maxVinf, "m^2/s^2");
+    requirePositive("design.c3", design.c3, maxVinf * maxVinf, "m^2/s^2");
     for (const DesignedBurn& b : design.burns) {
-        requireAbove("design burn time", b.control.burnTime, 0.0, 1.0e9, "s");
-        requireAbove("design pitch time scale", b.control.pitchTimeScale, 0.0, 1.0e9, "s");
-        requireInRange("design ignition offset", b.control.ignitionOffset, -1.0e9, 1.0e9, "s");
+        requirePositive("design burn time", b.control.burnTime, limits::maxDuration, "s");
+        requirePositive("design pitch time scale", b.control.pitchTimeScale, limits::maxDuration, "s");
+        requireInRange("design ignition offset", b.control.ignitionOffset, -limits::maxDuration,
+                       limits::maxDuration, "s");
         if (b.control.pitch.empty())
             throw Error("design burn " + std::to_string(b.index) + " has no pitch programme");
         for (double c : b.control.pitch)
-            requireInRange("design pitch coefficient", c, -1.0e3, 1.0e3, "rad");
+            requireInRange("design pitch coefficient", c, -limits::maxPitchCoefficient, limits::maxPitchCoefficient, "rad");
     }
     FlightPlan plan;
     plan.vinf = std::sqrt(design.c3);
@@ -203,11 +206,12 @@ namespace {
 LoiterRates loiterRatesChecked(const EscapeProblem& problem, double inclination, const LoiterState& epoch,
                                const DepartureOptions& options)
 {
-    requireInRange("RAAN at epoch", epoch.raan, -1.0e4, 1.0e4, "rad");
-    requireInRange("argument of latitude at epoch", epoch.argumentOfLatitude, -1.0e4, 1.0e4, "rad");
+    requireInRange("RAAN at epoch", epoch.raan, -limits::maxUnreducedAngle, limits::maxUnreducedAngle, "rad");
+    requireInRange("argument of latitude at epoch", epoch.argumentOfLatitude,
+                   -limits::maxUnreducedAngle, limits::maxUnreducedAngle, "rad");
     problem.validate();
     checkOptions(options, problem);
-    requireInRange("inclination", inclination, 0.0, pi, "rad");
+    requireInRange("inclination", inclination, limits::minInclination, limits::maxInclination, "rad");
     const bool equatorial = std::sin(inclination) < 1e-12;
     LoiterRates rates;
     rates.nodalPeriod = problem.circularPeriod();
@@ -262,10 +266,11 @@ std::vector<DepartureWindow> departureWindows(const EscapeProblem& problem, cons
                                               const LoiterState& epoch, double windowLength, const DepartureOptions& options,
                                               int maxWindows)
 {
-    requireAbove("window length", windowLength, 0.0, 1.0e9, "s");
-    requireInRange("RAAN at epoch", epoch.raan, -1.0e4, 1.0e4, "rad");
-    requireInRange("argument of latitude at epoch", epoch.argumentOfLatitude, -1.0e4, 1.0e4, "rad");
-    requireInRange("maxWindows", maxWindows, 1, 100000);
+    requirePositive("window length", windowLength, limits::maxDuration, "s");
+    requireInRange("RAAN at epoch", epoch.raan, -limits::maxUnreducedAngle, limits::maxUnreducedAngle, "rad");
+    requireInRange("argument of latitude at epoch", epoch.argumentOfLatitude,
+                   -limits::maxUnreducedAngle, limits::maxUnreducedAngle, "rad");
+    requireInRange("maxWindows", maxWindows, limits::minWindows, limits::maxWindows);
     const LoiterRates rates = loiterRates(problem, inclination, epoch, options);
     const double period = rates.nodalPeriod;
     std::vector<DepartureWindow> windows;

@@ -109,8 +109,7 @@ flight::BurnRun runBurn(const PoweredZonal& rhs, flight::Integration& integratio
     spec.centroidTime = rhs.steering.centroidTime;
     out = flight::integrateBurn(rhs, integration, spec, energyAt);
     if (out.overBudget)
-        out.reason = "the integration used its budget of " + std::to_string(integration.maxEvaluations) +
-                     " right-hand-side evaluations (" + Reason(Setting::MaxEvaluations) + ")";
+        out.reason = evaluationBudgetReason("the integration", integration.maxEvaluations);
     return out;
 }
 

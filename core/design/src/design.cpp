@@ -7,6 +7,7 @@
 
 #include "perigee/base/constants.h"
 #include "perigee/base/error.h"
+#include "perigee/base/limits.h"
 #include "perigee/base/target.h"
 #include "perigee/flight/dynamics.h"
 #include "perigee/flight/flight.h"
@@ -35,24 +36,25 @@ void checkOptions(const EscapeProblem& problem, double c3, int burns, const Desi
 {
     problem.validate();
     requireAbove("c3", c3, minTargetC3(problem), maxTargetC3(problem), "m^2/s^2");
-    requireInRange("burns", burns, 1, limits::maxBurns);
+    requireInRange("burns", burns, limits::minBurns, limits::maxBurns);
     if (!std::isfinite(problem.bodyRadius) || problem.bodyRadius < 0.0 || !(problem.bodyRadius < problem.parkingRadius))
         throw Error("bodyRadius = " + std::to_string(problem.bodyRadius) +
                     " m is out of range: it must be >= 0 and below the parking radius " +
                     std::to_string(problem.parkingRadius) + " m");
     if (options.perigeeFloorAltitude)
-        requireInRange("perigeeFloorAltitude (--perigee-floor)", *options.perigeeFloorAltitude, 0.0,
-                       problem.parkingRadius - problem.bodyRadius, "m");
+        requireInRange("perigeeFloorAltitude (--perigee-floor)", *options.perigeeFloorAltitude,
+                       limits::minPerigeeFloorAltitude, problem.parkingRadius - problem.bodyRadius, "m");
     if (options.totalTime)
-        requireAbove("totalTime (--total-time)", *options.totalTime, 0.0, 1.0e9, "s");
-    requireInRange("steeringOrder", options.steeringOrder, 0, limits::maxSteeringOrder);
+        requirePositive("totalTime (--total-time)", *options.totalTime, limits::maxDuration, "s");
+    requireInRange("steeringOrder", options.steeringOrder, limits::minSteeringOrder, limits::maxSteeringOrder);
     requireInRange("stepsPerUnit", options.stepsPerUnit, limits::minStepsPerUnit, limits::maxStepsPerUnit);
-    requireInRange("optimizerTolerance", options.optimizerTolerance, 1e-14, 1e-2);
-    requireInRange("maxIterations", options.maxIterations, 1, 100000);
+    requireInRange("optimizerTolerance", options.optimizerTolerance, limits::minOptimizerTolerance,
+                   limits::maxOptimizerTolerance);
+    requireInRange("maxIterations", options.maxIterations, limits::minOptimizerIterations, limits::maxOptimizerIterations);
     requireInRange("maxFunctionEvaluations (--max-evaluations)", static_cast<double>(options.maxFunctionEvaluations),
                    limits::minDesignEvaluations, limits::maxDesignEvaluations);
-    requireInRange("samplesPerBurn", options.samplesPerBurn, 2, 10000);
-    requireInRange("parkingPhase", options.parkingPhase, -2.0 * pi, 2.0 * pi, "rad");
+    requireInRange("samplesPerBurn", options.samplesPerBurn, limits::minCurvePoints, limits::maxDesignSamplesPerBurn);
+    requireInRange("parkingPhase", options.parkingPhase, -limits::maxParkingPhase, limits::maxParkingPhase, "rad");
 }
 
 ScaledUnits unitsOf(const EscapeProblem& problem)
@@ -87,11 +89,6 @@ std::string formatNumber(double value, int precision = 4)
     return os.str();
 }
 
-std::string budgetText(long budget)
-{
-    return "the design used its budget of " + std::to_string(budget) + " right-hand-side evaluations (";
-}
-
 // One design's run: the problem, its scaled context and the result being filled.
 class DesignRun {
 public:
@@ -117,8 +114,8 @@ public:
                 return finish(Status::Infeasible, "no start point reaches the target: " + start.shot.reason);
             return solve(start);
         } catch (const BudgetExceeded&) {
-            return finish(Status::NotConverged, budgetText(m_options.maxFunctionEvaluations) + Reason(Setting::MaxEvaluations) +
-                                                    ") before its start point was found");
+            return finish(Status::NotConverged, evaluationBudgetReason("the design", m_options.maxFunctionEvaluations) +
+                                                    " before its start point was found");
         }
     }
 
@@ -198,8 +195,8 @@ private:
         m_result.iterations = nlp.iterations;
         if (nlp.bestX.empty())
             return finish(solution.budget ? Status::NotConverged : Status::Infeasible,
-                          solution.budget ? budgetText(m_options.maxFunctionEvaluations) + Reason(Setting::MaxEvaluations) +
-                                                ") before any point met the constraints"
+                          solution.budget ? evaluationBudgetReason("the design", m_options.maxFunctionEvaluations) +
+                                                " before any point met the constraints"
                                           : Reason("no point met the constraints (the perigee floor, bound intermediate orbits, "
                                                    "non-negative coasts" + std::string(nlp.requiredTime ? ", the total time" : "") + ")"));
         x = nlp.bestX;
@@ -270,8 +267,8 @@ private:
     DesignResult verdict(const design::Solution& solution)
     {
         if (solution.budget)
-            return finish(Status::NotConverged, budgetText(m_options.maxFunctionEvaluations) + Reason(Setting::MaxEvaluations) +
-                                                    "); the best point so far is attached");
+            return finish(Status::NotConverged, evaluationBudgetReason("the design", m_options.maxFunctionEvaluations) +
+                                                    "; the best point so far is attached");
         if (!solution.failure.empty())
             return finish(Status::NotConverged, "the optimiser stopped: " + solution.failure + "; the best point so far is attached");
         if (solution.maxIterations())
@@ -340,8 +337,7 @@ DesignEvaluation evaluateDesign(const EscapeProblem& problem, double c3, const s
     try {
         shot = design::shoot(ctx, design::scaledControls(controls, sc), false);
     } catch (const BudgetExceeded&) {
-        out.reason = "the integration used its budget of " + std::to_string(options.maxFunctionEvaluations) +
-                     " right-hand-side evaluations";
+        out.reason = evaluationBudgetReason("the integration", options.maxFunctionEvaluations, false);
         out.functionEvaluations = ctx.evaluations;
         return out;
     }
@@ -371,7 +367,7 @@ std::vector<TrajectorySample> designedTrajectory(const EscapeProblem& problem, c
     if (design.burns.empty())
         return {};
     checkOptions(problem, design.c3, static_cast<int>(design.burns.size()), options);
-    requireInRange("coastSamples", coastSamples, 2, 100000);
+    requireInRange("coastSamples", coastSamples, limits::minCurvePoints, limits::maxCurvePoints);
     const ScaledUnits sc = unitsOf(problem);
     Context ctx = contextOf(problem, design.c3, options);
     std::vector<std::tuple<double, State, bool>> path;

@@ -2,6 +2,7 @@
 
 #include "perigee/base/constants.h"
 #include "perigee/base/error.h"
+#include "perigee/base/limits.h"
 
 #include "perigee/astro/kepler.h"
 #include "perigee/astro/scaled.h"
@@ -39,10 +40,10 @@ void checkOptions(const PropagationOptions& options)
     requireInRange("relativeTolerance", options.relativeTolerance, limits::minRelativeTolerance, limits::maxRelativeTolerance);
     if (options.absoluteTolerance > 0.0 || !std::isfinite(options.absoluteTolerance))
         requireInRange("absoluteTolerance", options.absoluteTolerance, limits::minRelativeTolerance, limits::maxRelativeTolerance);
-    requireInRange("samplesPerCoast", options.samplesPerCoast, 0, 100000);
-    requireInRange("samplesPerBurn", options.samplesPerBurn, 0, 100000);
-    requireInRange("timingOffset", options.timingOffset, -1.0e5, 1.0e5, "s");
-    requireInRange("departureTime", options.departureTime, 0.0, 1.0e9, "s");
+    requireInRange("samplesPerCoast", options.samplesPerCoast, limits::minSamplesPerArc, limits::maxSamplesPerArc);
+    requireInRange("samplesPerBurn", options.samplesPerBurn, limits::minSamplesPerArc, limits::maxSamplesPerArc);
+    requireInRange("timingOffset", options.timingOffset, -limits::maxTimingOffset, limits::maxTimingOffset, "s");
+    requireInRange("departureTime", options.departureTime, limits::minDepartureTime, limits::maxDuration, "s");
     requireInRange("maxFunctionEvaluations", static_cast<double>(options.maxFunctionEvaluations),
                    static_cast<double>(limits::minFunctionEvaluations), static_cast<double>(limits::maxFunctionEvaluations));
 }
@@ -264,9 +265,8 @@ private:
             return kepler::specificEnergy(1.0, positionOf(x), velocityOf(x));
         });
         if (out.overBudget)
-            out.reason = "the integration used its budget of " + std::to_string(m_integration.maxEvaluations) +
-                         " right-hand-side evaluations (" + Reason(Setting::MaxEvaluations) + ") at " +
-                         std::to_string(static_cast<long long>(out.stoppedAt / (2.0 * constants::pi))) +
+            out.reason = evaluationBudgetReason("the integration", m_integration.maxEvaluations) + " at " +
+                         count(static_cast<long long>(out.stoppedAt / (2.0 * constants::pi))) +
                          " parking-orbit revolutions into the burn";
         return out;
     }
@@ -388,8 +388,8 @@ VerificationResult verifySchedule(const EscapeProblem& problem, const Schedule& 
     const Target target = Target::fromC3(schedule.c3);
     requireAbove("schedule.c3", schedule.c3, minTargetC3(problem), maxTargetC3(problem), "m^2/s^2");
     for (const Burn& b : schedule.burns) {
-        requireAbove("schedule burn time", b.burnTime, 0.0, 1.0e9, "s");
-        requireAbove("schedule burn start mass fraction", b.startMassFraction, 0.0, 1.0);
+        requirePositive("schedule burn time", b.burnTime, limits::maxDuration, "s");
+        requirePositive("schedule burn start mass fraction", b.startMassFraction, limits::maxMassFraction);
     }
     return ScheduleFlight(problem, schedule, target, options, observer).fly();
 }
