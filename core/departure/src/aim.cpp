@@ -125,7 +125,7 @@ private:
         m_aim.scheduleStatus = design.status;
         if (!design.ok()) {
             m_aim.status = design.status;
-            m_aim.reason = "the design engine has no " + std::to_string(m_burns) + "-burn design: " + design.reason;
+            m_aim.reason = "the design engine has no " + Reason(count(m_burns)) + "-burn design: " + design.reason;
             return false;
         }
         m_aim.design = std::move(design);

@@ -143,7 +143,7 @@ DepartureFlight flyDeparture(const EscapeProblem& problem, const Schedule& sched
     problem.validate();
     checkOptions(options, problem);
     if (schedule.burns.empty())
-        throw Error("schedule has no burns: it must have 1 .. " + std::to_string(limits::maxBurns));
+        throw Error("schedule has no burns: it must have 1 .. " + Reason(count(limits::maxBurns)));
     requirePositive("schedule.vinf", schedule.vinf, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), "m/s");
     for (const Burn& b : schedule.burns) {
         requirePositive("schedule burn time", b.burnTime, limits::maxDuration, "s");
@@ -163,8 +163,8 @@ DepartureFlight flyDesignedDeparture(const EscapeProblem& problem, const DesignR
     if (!design.ok())
         throw Error("flyDesignedDeparture: the design is not ok (" + design.reason.text() + ")");
     if (design.burns.empty() || static_cast<int>(design.burns.size()) > limits::maxBurns)
-        throw Error("design has " + std::to_string(design.burns.size()) + " burns: it must have 1 .. " +
-                    std::to_string(limits::maxBurns));
+        throw Error("design has " + Reason(count(static_cast<long long>(design.burns.size()))) + " burns: it must have 1 .. " +
+                    count(limits::maxBurns));
     const double maxVinf = limits::maxVinfOverEscapeSpeed * problem.escapeSpeed();
     requirePositive("design.c3", design.c3, maxVinf * maxVinf, "m^2/s^2");
     for (const DesignedBurn& b : design.burns) {
@@ -173,7 +173,7 @@ DepartureFlight flyDesignedDeparture(const EscapeProblem& problem, const DesignR
         requireInRange("design ignition offset", b.control.ignitionOffset, -limits::maxDuration,
                        limits::maxDuration, "s");
         if (b.control.pitch.empty())
-            throw Error("design burn " + std::to_string(b.index) + " has no pitch programme");
+            throw Error("design burn " + Reason(count(b.index)) + " has no pitch programme");
         for (double c : b.control.pitch)
             requireInRange("design pitch coefficient", c, -limits::maxPitchCoefficient, limits::maxPitchCoefficient, "rad");
     }

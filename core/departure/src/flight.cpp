@@ -154,7 +154,7 @@ public:
     // passage of the coast before it (burns 2..N), with the frame there.
     flight::Outcome coastToPlacement(int k, bool last, const flight::FlightPoint& from, flight::Placement& p)
     {
-        const int count = m_plan.burnCount();
+        const int burns = m_plan.burnCount();
         BurnContext& c = m_burn;
         c.arc.reset();
         c.perigeeTime = 0.0;
@@ -163,11 +163,11 @@ public:
         c.before = conicOf(positionOf(from.state), velocityOf(from.state));
         c.energyBefore = m_field.energy(positionOf(from.state), velocityOf(from.state));
         if (k > 0 && !(c.energyBefore < 0.0 && c.before.energy < 0.0))
-            return {Status::NoSolution, "the orbit escaped after burn " + std::to_string(k) + " of " + std::to_string(count)};
+            return {Status::NoSolution, "the orbit escaped after burn " + Reason(count(k)) + " of " + count(burns)};
         c.designed = m_plan.design ? &m_plan.design->burns[static_cast<std::size_t>(k)] : nullptr;
         p.duration = firstDuration(k, last);
         if (!(p.duration * c.startAcceleration / m_exhaust < 1.0))
-            return {Status::NoSolution, "burn " + std::to_string(k + 1) + " would spend the whole mass"};
+            return {Status::NoSolution, "burn " + Reason(count(k + 1)) + " would spend the whole mass"};
         return findPerigee(k, p);
     }
 
@@ -180,8 +180,8 @@ public:
         if (c.designed) {
             p.startTime = k == 0 ? 0.0 : c.perigeeTime + c.designed->control.ignitionOffset / m_units.time;
             if (k > 0 && !(p.startTime > from.time))
-                return {Status::NoSolution, "burn " + std::to_string(k + 1) + " would start before burn " +
-                                                std::to_string(k) + " ends (J2 moved the perigee passage)"};
+                return {Status::NoSolution, "burn " + Reason(count(k + 1)) + " would start before burn " +
+                                                count(k) + " ends (J2 moved the perigee passage)"};
             // Burn time from 0 at ignition (runBurn's clock).
             const PitchProgramme pitch = pitchProgrammeOf(c.designed->control, 0.0, m_units.time);
             rhs.pitch = &pitch;
@@ -189,7 +189,7 @@ public:
             p.run = runBurn(rhs, m_integration, coastTo(k, p.startTime), p.duration, last, m_targetEnergy);
             if (!p.run.ok)
                 return {p.run.overBudget ? Status::NotConverged : Status::NoSolution,
-                        "burn " + std::to_string(k + 1) + ": " + p.run.reason};
+                        "burn " + Reason(count(k + 1)) + ": " + p.run.reason};
             p.centroidTime = p.startTime + thrustCentroidOffset(p.run.duration, c.startAcceleration, m_exhaust);
             return {};
         }
@@ -269,7 +269,7 @@ private:
             const double period = twoPi * std::pow(-0.5 / c.before.energy, 1.5);
             if (!c.arc->findPerigee(period))
                 return {evaluations > budget ? Status::NotConverged : Status::NoSolution,
-                        "coast " + std::to_string(k) + ": no perigee passage was found" +
+                        "coast " + Reason(count(k)) + ": no perigee passage was found" +
                             (evaluations > budget ? " within the evaluation budget" : "")};
             c.perigeeTime = c.arc->perigeeTime();
             radial = positionOf(c.arc->perigeeState());
@@ -335,7 +335,8 @@ private:
         OrbitState far{rFinal, vFinal};
         if (m_field.hasJ2() && !coastOut(at.state, far))
             return stop(Status::NotConverged, "the departure coast used the evaluation budget before reaching " +
-                                                  std::to_string(m_options.asymptoteRadius) + " parking radii");
+                                                  Reason(decimals(m_options.asymptoteRadius, Quantity::Dimensionless, 6)) +
+                                                  " parking radii");
         if (!(conicOf(far.position, far.velocity).eccentricity.norm() > 1.0) || !far.position.allFinite() || !far.velocity.allFinite())
             return stop(Status::NoSolution, "the departure coast is not a hyperbola at the read-out radius");
         m_flight.asymptote = asymptoteDirection(1.0, far);

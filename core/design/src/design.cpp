@@ -16,7 +16,6 @@
 #include <cmath>
 #include <limits>
 #include <optional>
-#include <sstream>
 #include <tuple>
 
 namespace perigee {
@@ -81,14 +80,6 @@ Context contextOf(const EscapeProblem& problem, double c3, const DesignOptions& 
     return ctx;
 }
 
-std::string formatNumber(double value, int precision = 4)
-{
-    std::ostringstream os;
-    os.precision(precision);
-    os << value;
-    return os.str();
-}
-
 // One design's run: the problem, its scaled context and the result being filled.
 class DesignRun {
 public:
@@ -135,8 +126,8 @@ private:
     {
         const int burns = m_burns;
         if (burns > limits::maxDesignBurns)
-            return finish(Status::OutOfRange, "N = " + std::to_string(burns) + " burns is out of range: design optimises N = 1 to " +
-                                                  std::to_string(limits::maxDesignBurns) + " (docs/design.md says why)");
+            return finish(Status::OutOfRange, "N = " + Reason(count(burns)) + " burns is out of range: design optimises N = 1 to " +
+                                                  count(limits::maxDesignBurns) + " (docs/design.md says why)");
         // Burns 1..N-1 must end on orbits with E <= min(E_t, 0) - 0.001 mu/R. A bound orbit of
         // energy E has a = -mu/(2E) and its perigee a(1 - e) <= a, so when even the largest such a
         // lies under the floor, every intermediate orbit breaks it: no N-burn design exists (a target
@@ -147,8 +138,8 @@ private:
                 const double largest = -0.5 / cap * m_units.length;
                 return finish(Status::Infeasible,
                               "the perigee floor at " + Reason(significant(m_result.perigeeFloorAltitude, Quantity::Distance, 6)) +
-                                  " altitude cannot hold in " + std::to_string(burns) + " burns: burns 1 to " +
-                                  std::to_string(burns - 1) + " must end at least 0.001 mu/R below the target energy, on orbits of " +
+                                  " altitude cannot hold in " + count(burns) + " burns: burns 1 to " +
+                                  count(burns - 1) + " must end at least 0.001 mu/R below the target energy, on orbits of " +
                                   "semi-major axis at most " + significant(largest, Quantity::Distance, 7) + ", whose perigee (at most a) lies " +
                                   significant(m_problem.bodyRadius + m_result.perigeeFloorAltitude - largest, Quantity::Distance, 4) +
                                   " below the floor; use N = 1 or a lower floor");
@@ -159,8 +150,8 @@ private:
         m_impulse = m_result.totalImpulse / m_units.speed;
         m_rocketTime = m_ctx.c / m_ctx.a0 * -std::expm1(-m_impulse / m_ctx.c);
         if (m_options.totalTime && *m_options.totalTime / m_units.time < m_rocketTime)
-            return finish(Status::Infeasible, "a total time of " + formatNumber(*m_options.totalTime / 3600.0) +
-                                                  " h is shorter than the " + formatNumber(m_rocketTime * m_units.time / 3600.0) +
+            return finish(Status::Infeasible, "a total time of " + Reason(ratio(*m_options.totalTime / 3600.0, 4)) +
+                                                  " h is shorter than the " + ratio(m_rocketTime * m_units.time / 3600.0, 4) +
                                                   " h the engine needs to deliver Delta-V_I at all");
         return std::nullopt;
     }
@@ -272,7 +263,7 @@ private:
         if (!solution.failure.empty())
             return finish(Status::NotConverged, "the optimiser stopped: " + solution.failure + "; the best point so far is attached");
         if (solution.maxIterations())
-            return finish(Status::NotConverged, "the optimiser used its " + std::to_string(m_options.maxIterations) +
+            return finish(Status::NotConverged, "the optimiser used its " + Reason(count(m_options.maxIterations)) +
                                                     " iterations; the best point so far is attached");
         // One polynomial per burn cannot follow a burn that spirals out over revolutions: there
         // tangent steering can beat the design, which is then no optimum (time-open only; a
@@ -283,9 +274,9 @@ private:
             for (const DesignedBurn& b : m_result.burns)
                 longest = std::max(longest, b.burnTime / m_units.time / (2.0 * pi));
             return finish(Status::NotConverged,
-                          "the degree-" + std::to_string(m_options.steeringOrder) + " pitch programme loses " +
-                              Reason(significant(m_result.gravityLoss, Quantity::Speed, 6)) + ", more than tangent steering's " +
-                              significant(*m_result.tangentLoss, Quantity::Speed, 6) + ": the longest burn spans " + formatNumber(longest, 3) +
+                          "the degree-" + Reason(count(m_options.steeringOrder)) + " pitch programme loses " +
+                              significant(m_result.gravityLoss, Quantity::Speed, 6) + ", more than tangent steering's " +
+                              significant(*m_result.tangentLoss, Quantity::Speed, 6) + ": the longest burn spans " + ratio(longest, 3) +
                               " parking-orbit revolutions, more than one polynomial steers well (raise " + Setting::SteeringOrder + " or N)");
         }
         return finish(Status::Ok, {});

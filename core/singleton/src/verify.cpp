@@ -157,7 +157,7 @@ public:
     // the frame there.
     flight::Outcome coastToPlacement(int k, bool last, const flight::FlightPoint& from, flight::Placement& placement)
     {
-        const int count = m_schedule.burnCount();
+        const int burns = m_schedule.burnCount();
         BurnContext& c = m_burn;
         c.scheduled = &m_schedule.burns[static_cast<std::size_t>(k)];
         c.startMass = from.state[6];
@@ -166,10 +166,10 @@ public:
         c.vPrev = velocityOf(from.state);
         c.before = kepler::osculate(1.0, c.rPrev, c.vPrev);
         if (k > 0 && !(c.before.energy < 0.0))
-            return {Status::NoSolution, "the orbit escaped after burn " + std::to_string(k) + " of " + std::to_string(count)};
+            return {Status::NoSolution, "the orbit escaped after burn " + Reason(count(k)) + " of " + count(burns)};
         if (k > 0 && !(c.before.energy < m_targetEnergy))
-            return {Status::NoSolution, "the orbit reached the target energy after burn " + std::to_string(k) + " of " +
-                                            std::to_string(count)};
+            return {Status::NoSolution, "the orbit reached the target energy after burn " + Reason(count(k)) + " of " +
+                                            count(burns)};
         placement.duration = c.scheduled->burnTime / m_units.time;
         if (last && k > 0) {
             // First guess for the last burn: the impulse still owed plus Robbins' loss for it.
@@ -178,7 +178,7 @@ public:
             placement.duration = flight::burnTimeFor(owed, m_exhaust, c.startAcceleration);
         }
         if (!(placement.duration * c.startAcceleration / m_exhaust < 1.0))
-                return {Status::NoSolution, "burn " + std::to_string(k + 1) + " would spend the whole mass"};
+                return {Status::NoSolution, "burn " + Reason(count(k + 1)) + " would spend the whole mass"};
         c.normal = c.before.angularMomentum.normalized();
         if (k == 0) {
             // From the circle every instant is a perigee: burn 1 starts at t = 0.
@@ -384,7 +384,7 @@ VerificationResult verifySchedule(const EscapeProblem& problem, const Schedule& 
     problem.validate();
     checkOptions(options);
     if (schedule.burns.empty())
-        throw Error("schedule has no burns: it must have 1 .. " + std::to_string(limits::maxBurns));
+        throw Error("schedule has no burns: it must have 1 .. " + Reason(count(limits::maxBurns)));
     const Target target = Target::fromC3(schedule.c3);
     requireAbove("schedule.c3", schedule.c3, minTargetC3(problem), maxTargetC3(problem), "m^2/s^2");
     for (const Burn& b : schedule.burns) {
