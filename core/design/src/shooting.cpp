@@ -182,7 +182,7 @@ void copyBurns(const Shot& base, std::size_t fromBurn, Shot& shot)
     shot.coastTimes.assign(base.coastTimes.begin(), base.coastTimes.begin() + (from - 1));
 }
 
-flight::Outcome failed(std::string reason) { return {Status::NoSolution, std::move(reason)}; }
+flight::Outcome failed(Reason reason) { return {Status::NoSolution, std::move(reason)}; }
 
 // flight::flyBurns's steps for the design's shot: the Kepler coast to each ignition, the burn
 // on its fixed grid, and its margins.
@@ -201,11 +201,11 @@ public:
             trace.start = from.state;
         } else {
             if (!(energyOf(from.state) < 0.0))
-                return failed("the orbit escaped after burn " + std::to_string(k));
+                return failed("the orbit escaped after burn " + Reason(count(k)));
             coastToIgnition(m_ctx, from.state, from.time, control, trace, m_shot);
         }
         if (!last && !(control.burnTime > 0.0 && control.burnTime * m_ctx.a0 / (trace.start[4] * m_ctx.c) < 0.999))
-            return failed("burn " + std::to_string(k + 1) + " would spend the whole mass");
+            return failed("burn " + Reason(count(k + 1)) + " would spend the whole mass");
         return {};
     }
 
@@ -219,7 +219,7 @@ public:
         if (!last) {
             burn.forDuration(scale, control.burnTime);
         } else if (const std::string why = burn.toTargetEnergy(scale); !why.empty()) {
-            return failed("burn " + std::to_string(k + 1) + ": " + why);
+            return failed("burn " + Reason(count(k + 1)) + ": " + why);
         }
         return {};
     }
