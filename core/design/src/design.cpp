@@ -150,9 +150,9 @@ private:
         m_impulse = m_result.totalImpulse / m_units.speed;
         m_rocketTime = m_ctx.c / m_ctx.a0 * -std::expm1(-m_impulse / m_ctx.c);
         if (m_options.totalTime && *m_options.totalTime / m_units.time < m_rocketTime)
-            return finish(Status::Infeasible, "a total time of " + Reason(ratio(*m_options.totalTime / 3600.0, 4)) +
-                                                  " h is shorter than the " + ratio(m_rocketTime * m_units.time / 3600.0, 4) +
-                                                  " h the engine needs to deliver Delta-V_I at all");
+            return finish(Status::Infeasible, "a total time of " + Reason(significant(*m_options.totalTime, Quantity::Hours, 4)) +
+                                                  " is shorter than the " + significant(m_rocketTime * m_units.time, Quantity::Hours, 4) +
+                                                  " the engine needs to deliver Delta-V_I at all");
         return std::nullopt;
     }
 
