@@ -259,11 +259,9 @@ private:
             s.reason = "the aimed flight's asymptote is " + degrees(miss, 7) + " from the target (more than " +
                        degrees(limits::departureAimTolerance, 7) + "); a tighter integrator tolerance may help";
         } else if (!(c3Miss <= limits::departureC3Tolerance)) {
-            std::ostringstream os;
-            os << "the aimed flight ends at C3 " << c3Miss << " relative from the target (more than "
-               << limits::departureC3Tolerance << ")";
             s.status = Status::NotConverged;
-            s.reason = os.str();
+            s.reason = "the aimed flight ends at C3 " + Reason(ratio(c3Miss, 6)) + " relative from the target (more than " +
+                       ratio(limits::departureC3Tolerance, 6) + ")";
         }
     }
 

@@ -138,11 +138,10 @@ public:
         flight::FlightPoint at{powered(parking.position / m_units.length, parking.velocity / m_units.speed, 1.0), 0.0};
         const double parkingEnergy = m_field.energy(positionOf(at.state), velocityOf(at.state));
         if (!(parkingEnergy < 0.0)) {
-            std::ostringstream os;
-            os << "the parking circle is not bound in this field: its J2 energy v^2/2 + U is " << parkingEnergy
-               << " mu/R (J2 (Re/R)^2 = " << m_field.j2 * m_field.referenceRadius * m_field.referenceRadius
-               << "; the field is far from a point mass)";
-            return stop(Status::NoSolution, os.str());
+            return stop(Status::NoSolution, "the parking circle is not bound in this field: its J2 energy v^2/2 + U is " +
+                                                Reason(ratio(parkingEnergy, 6)) + " mu/R (J2 (Re/R)^2 = " +
+                                                ratio(m_field.j2 * m_field.referenceRadius * m_field.referenceRadius, 6) +
+                                                "; the field is far from a point mass)");
         }
         const flight::Outcome outcome = flight::flyBurns(0, m_plan.burnCount(), at, *this);
         if (!outcome.ok())
