@@ -143,7 +143,7 @@ DepartureFlight flyDeparture(const EscapeProblem& problem, const Schedule& sched
     problem.validate();
     checkOptions(options, problem);
     if (schedule.burns.empty())
-        throw Error("schedule has no burns: it must have 1 .. " + Reason(count(limits::maxBurns)));
+        throw Error("schedule has no burns: it must have " + Reason(count(limits::minBurns)) + " .. " + count(limits::maxBurns));
     requirePositive("schedule.vinf", schedule.vinf, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), "m/s");
     for (const Burn& b : schedule.burns) {
         requirePositive("schedule burn time", b.burnTime, limits::maxDuration, "s");
@@ -163,8 +163,8 @@ DepartureFlight flyDesignedDeparture(const EscapeProblem& problem, const DesignR
     if (!design.ok())
         throw Error("flyDesignedDeparture: the design is not ok (" + design.reason.text() + ")");
     if (design.burns.empty() || static_cast<int>(design.burns.size()) > limits::maxBurns)
-        throw Error("design has " + Reason(count(static_cast<long long>(design.burns.size()))) + " burns: it must have 1 .. " +
-                    count(limits::maxBurns));
+        throw Error("design has " + Reason(count(static_cast<long long>(design.burns.size()))) + " burns: it must have " +
+                    count(limits::minBurns) + " .. " + count(limits::maxBurns));
     const double maxVinf = limits::maxVinfOverEscapeSpeed * problem.escapeSpeed();
     requirePositive("design.c3", design.c3, maxVinf * maxVinf, "m^2/s^2");
     for (const DesignedBurn& b : design.burns) {

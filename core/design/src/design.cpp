@@ -126,8 +126,8 @@ private:
     {
         const int burns = m_burns;
         if (burns > limits::maxDesignBurns)
-            return finish(Status::OutOfRange, "N = " + Reason(count(burns)) + " burns is out of range: design optimises N = 1 to " +
-                                                  count(limits::maxDesignBurns) + " (docs/design.md says why)");
+            return finish(Status::OutOfRange, "N = " + Reason(count(burns)) + " burns is out of range: design optimises N = " +
+                                                  count(limits::minBurns) + " to " + count(limits::maxDesignBurns) + " (docs/design.md says why)");
         // Burns 1..N-1 must end on orbits with E <= min(E_t, 0) - 0.001 mu/R. A bound orbit of
         // energy E has a = -mu/(2E) and its perigee a(1 - e) <= a, so when even the largest such a
         // lies under the floor, every intermediate orbit breaks it: no N-burn design exists (a target

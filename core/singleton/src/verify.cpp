@@ -384,7 +384,7 @@ VerificationResult verifySchedule(const EscapeProblem& problem, const Schedule& 
     problem.validate();
     checkOptions(options);
     if (schedule.burns.empty())
-        throw Error("schedule has no burns: it must have 1 .. " + Reason(count(limits::maxBurns)));
+        throw Error("schedule has no burns: it must have " + Reason(count(limits::minBurns)) + " .. " + count(limits::maxBurns));
     const Target target = Target::fromC3(schedule.c3);
     requireAbove("schedule.c3", schedule.c3, minTargetC3(problem), maxTargetC3(problem), "m^2/s^2");
     for (const Burn& b : schedule.burns) {
