@@ -1,6 +1,7 @@
 #include "common.h"
 
 #include "perigee/base/error.h"
+#include "perigee/base/limits.h"
 #include "perigee/flight/roots.h"
 #include "perigee/singleton/solver.h"
 
@@ -124,7 +125,7 @@ private:
         m_aim.scheduleStatus = design.status;
         if (!design.ok()) {
             m_aim.status = design.status;
-            m_aim.reason = "the design engine has no " + std::to_string(m_burns) + "-burn design: " + design.reason;
+            m_aim.reason = "the design engine has no " + Reason(count(m_burns)) + "-burn design: " + design.reason;
             return false;
         }
         m_aim.design = std::move(design);
@@ -258,11 +259,9 @@ private:
             s.reason = "the aimed flight's asymptote is " + degrees(miss, 7) + " from the target (more than " +
                        degrees(limits::departureAimTolerance, 7) + "); a tighter integrator tolerance may help";
         } else if (!(c3Miss <= limits::departureC3Tolerance)) {
-            std::ostringstream os;
-            os << "the aimed flight ends at C3 " << c3Miss << " relative from the target (more than "
-               << limits::departureC3Tolerance << ")";
             s.status = Status::NotConverged;
-            s.reason = os.str();
+            s.reason = "the aimed flight ends at C3 " + Reason(ratio(c3Miss, 6)) + " relative from the target (more than " +
+                       ratio(limits::departureC3Tolerance, 6) + ")";
         }
     }
 
@@ -285,11 +284,11 @@ DepartureAim aimDeparture(const EscapeProblem& problem, int burns, const Asympto
     problem.validate();
     checkOptions(options, problem);
     const double maxVinf = limits::maxVinfOverEscapeSpeed * problem.escapeSpeed();
-    requireAbove("C3", target.c3, 0.0, maxVinf * maxVinf, "m^2/s^2");
-    requireInRange("RLA", target.rightAscension, -1.0e4, 1.0e4, "rad");
-    requireInRange("DLA", target.declination, -pi / 2.0, pi / 2.0, "rad");
-    requireInRange("inclination", inclination, 0.0, pi, "rad");
-    requireInRange("burns", burns, 1, limits::maxBurns);
+    requirePositive("C3", target.c3, maxVinf * maxVinf, "m^2/s^2");
+    requireInRange("RLA", target.rightAscension, -limits::maxUnreducedAngle, limits::maxUnreducedAngle, "rad");
+    requireInRange("DLA", target.declination, -limits::maxDeclination, limits::maxDeclination, "rad");
+    requireInRange("inclination", inclination, limits::minInclination, limits::maxInclination, "rad");
+    requireInRange("burns", burns, limits::minBurns, limits::maxBurns);
     return AimRun(problem, burns, target, inclination, options).run();
 }
 

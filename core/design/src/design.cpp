@@ -7,6 +7,7 @@
 
 #include "perigee/base/constants.h"
 #include "perigee/base/error.h"
+#include "perigee/base/limits.h"
 #include "perigee/base/target.h"
 #include "perigee/flight/dynamics.h"
 #include "perigee/flight/flight.h"
@@ -15,7 +16,6 @@
 #include <cmath>
 #include <limits>
 #include <optional>
-#include <sstream>
 #include <tuple>
 
 namespace perigee {
@@ -35,24 +35,25 @@ void checkOptions(const EscapeProblem& problem, double c3, int burns, const Desi
 {
     problem.validate();
     requireAbove("c3", c3, minTargetC3(problem), maxTargetC3(problem), "m^2/s^2");
-    requireInRange("burns", burns, 1, limits::maxBurns);
+    requireInRange("burns", burns, limits::minBurns, limits::maxBurns);
     if (!std::isfinite(problem.bodyRadius) || problem.bodyRadius < 0.0 || !(problem.bodyRadius < problem.parkingRadius))
         throw Error("bodyRadius = " + std::to_string(problem.bodyRadius) +
                     " m is out of range: it must be >= 0 and below the parking radius " +
                     std::to_string(problem.parkingRadius) + " m");
     if (options.perigeeFloorAltitude)
-        requireInRange("perigeeFloorAltitude (--perigee-floor)", *options.perigeeFloorAltitude, 0.0,
-                       problem.parkingRadius - problem.bodyRadius, "m");
+        requireInRange("perigeeFloorAltitude (--perigee-floor)", *options.perigeeFloorAltitude,
+                       limits::minPerigeeFloorAltitude, problem.parkingRadius - problem.bodyRadius, "m");
     if (options.totalTime)
-        requireAbove("totalTime (--total-time)", *options.totalTime, 0.0, 1.0e9, "s");
-    requireInRange("steeringOrder", options.steeringOrder, 0, limits::maxSteeringOrder);
+        requirePositive("totalTime (--total-time)", *options.totalTime, limits::maxDuration, "s");
+    requireInRange("steeringOrder", options.steeringOrder, limits::minSteeringOrder, limits::maxSteeringOrder);
     requireInRange("stepsPerUnit", options.stepsPerUnit, limits::minStepsPerUnit, limits::maxStepsPerUnit);
-    requireInRange("optimizerTolerance", options.optimizerTolerance, 1e-14, 1e-2);
-    requireInRange("maxIterations", options.maxIterations, 1, 100000);
+    requireInRange("optimizerTolerance", options.optimizerTolerance, limits::minOptimizerTolerance,
+                   limits::maxOptimizerTolerance);
+    requireInRange("maxIterations", options.maxIterations, limits::minOptimizerIterations, limits::maxOptimizerIterations);
     requireInRange("maxFunctionEvaluations (--max-evaluations)", static_cast<double>(options.maxFunctionEvaluations),
                    limits::minDesignEvaluations, limits::maxDesignEvaluations);
-    requireInRange("samplesPerBurn", options.samplesPerBurn, 2, 10000);
-    requireInRange("parkingPhase", options.parkingPhase, -2.0 * pi, 2.0 * pi, "rad");
+    requireInRange("samplesPerBurn", options.samplesPerBurn, limits::minCurvePoints, limits::maxDesignSamplesPerBurn);
+    requireInRange("parkingPhase", options.parkingPhase, -limits::maxParkingPhase, limits::maxParkingPhase, "rad");
 }
 
 ScaledUnits unitsOf(const EscapeProblem& problem)
@@ -77,19 +78,6 @@ Context contextOf(const EscapeProblem& problem, double c3, const DesignOptions& 
     ctx.phase = options.parkingPhase;
     ctx.budget = options.maxFunctionEvaluations;
     return ctx;
-}
-
-std::string formatNumber(double value, int precision = 4)
-{
-    std::ostringstream os;
-    os.precision(precision);
-    os << value;
-    return os.str();
-}
-
-std::string budgetText(long budget)
-{
-    return "the design used its budget of " + std::to_string(budget) + " right-hand-side evaluations (";
 }
 
 // One design's run: the problem, its scaled context and the result being filled.
@@ -117,8 +105,8 @@ public:
                 return finish(Status::Infeasible, "no start point reaches the target: " + start.shot.reason);
             return solve(start);
         } catch (const BudgetExceeded&) {
-            return finish(Status::NotConverged, budgetText(m_options.maxFunctionEvaluations) + Reason(Setting::MaxEvaluations) +
-                                                    ") before its start point was found");
+            return finish(Status::NotConverged, evaluationBudgetReason("the design", m_options.maxFunctionEvaluations) +
+                                                    " before its start point was found");
         }
     }
 
@@ -138,8 +126,8 @@ private:
     {
         const int burns = m_burns;
         if (burns > limits::maxDesignBurns)
-            return finish(Status::OutOfRange, "N = " + std::to_string(burns) + " burns is out of range: design optimises N = 1 to " +
-                                                  std::to_string(limits::maxDesignBurns) + " (docs/design.md says why)");
+            return finish(Status::OutOfRange, "N = " + Reason(count(burns)) + " burns is out of range: design optimises N = " +
+                                                  count(limits::minBurns) + " to " + count(limits::maxDesignBurns) + " (docs/design.md says why)");
         // Burns 1..N-1 must end on orbits with E <= min(E_t, 0) - 0.001 mu/R. A bound orbit of
         // energy E has a = -mu/(2E) and its perigee a(1 - e) <= a, so when even the largest such a
         // lies under the floor, every intermediate orbit breaks it: no N-burn design exists (a target
@@ -150,8 +138,8 @@ private:
                 const double largest = -0.5 / cap * m_units.length;
                 return finish(Status::Infeasible,
                               "the perigee floor at " + Reason(significant(m_result.perigeeFloorAltitude, Quantity::Distance, 6)) +
-                                  " altitude cannot hold in " + std::to_string(burns) + " burns: burns 1 to " +
-                                  std::to_string(burns - 1) + " must end at least 0.001 mu/R below the target energy, on orbits of " +
+                                  " altitude cannot hold in " + count(burns) + " burns: burns 1 to " +
+                                  count(burns - 1) + " must end at least 0.001 mu/R below the target energy, on orbits of " +
                                   "semi-major axis at most " + significant(largest, Quantity::Distance, 7) + ", whose perigee (at most a) lies " +
                                   significant(m_problem.bodyRadius + m_result.perigeeFloorAltitude - largest, Quantity::Distance, 4) +
                                   " below the floor; use N = 1 or a lower floor");
@@ -162,9 +150,9 @@ private:
         m_impulse = m_result.totalImpulse / m_units.speed;
         m_rocketTime = m_ctx.c / m_ctx.a0 * -std::expm1(-m_impulse / m_ctx.c);
         if (m_options.totalTime && *m_options.totalTime / m_units.time < m_rocketTime)
-            return finish(Status::Infeasible, "a total time of " + formatNumber(*m_options.totalTime / 3600.0) +
-                                                  " h is shorter than the " + formatNumber(m_rocketTime * m_units.time / 3600.0) +
-                                                  " h the engine needs to deliver Delta-V_I at all");
+            return finish(Status::Infeasible, "a total time of " + Reason(significant(*m_options.totalTime, Quantity::Hours, 4)) +
+                                                  " is shorter than the " + significant(m_rocketTime * m_units.time, Quantity::Hours, 4) +
+                                                  " the engine needs to deliver Delta-V_I at all");
         return std::nullopt;
     }
 
@@ -198,8 +186,8 @@ private:
         m_result.iterations = nlp.iterations;
         if (nlp.bestX.empty())
             return finish(solution.budget ? Status::NotConverged : Status::Infeasible,
-                          solution.budget ? budgetText(m_options.maxFunctionEvaluations) + Reason(Setting::MaxEvaluations) +
-                                                ") before any point met the constraints"
+                          solution.budget ? evaluationBudgetReason("the design", m_options.maxFunctionEvaluations) +
+                                                " before any point met the constraints"
                                           : Reason("no point met the constraints (the perigee floor, bound intermediate orbits, "
                                                    "non-negative coasts" + std::string(nlp.requiredTime ? ", the total time" : "") + ")"));
         x = nlp.bestX;
@@ -270,12 +258,12 @@ private:
     DesignResult verdict(const design::Solution& solution)
     {
         if (solution.budget)
-            return finish(Status::NotConverged, budgetText(m_options.maxFunctionEvaluations) + Reason(Setting::MaxEvaluations) +
-                                                    "); the best point so far is attached");
+            return finish(Status::NotConverged, evaluationBudgetReason("the design", m_options.maxFunctionEvaluations) +
+                                                    "; the best point so far is attached");
         if (!solution.failure.empty())
             return finish(Status::NotConverged, "the optimiser stopped: " + solution.failure + "; the best point so far is attached");
         if (solution.maxIterations())
-            return finish(Status::NotConverged, "the optimiser used its " + std::to_string(m_options.maxIterations) +
+            return finish(Status::NotConverged, "the optimiser used its " + Reason(count(m_options.maxIterations)) +
                                                     " iterations; the best point so far is attached");
         // One polynomial per burn cannot follow a burn that spirals out over revolutions: there
         // tangent steering can beat the design, which is then no optimum (time-open only; a
@@ -286,9 +274,9 @@ private:
             for (const DesignedBurn& b : m_result.burns)
                 longest = std::max(longest, b.burnTime / m_units.time / (2.0 * pi));
             return finish(Status::NotConverged,
-                          "the degree-" + std::to_string(m_options.steeringOrder) + " pitch programme loses " +
-                              Reason(significant(m_result.gravityLoss, Quantity::Speed, 6)) + ", more than tangent steering's " +
-                              significant(*m_result.tangentLoss, Quantity::Speed, 6) + ": the longest burn spans " + formatNumber(longest, 3) +
+                          "the degree-" + Reason(count(m_options.steeringOrder)) + " pitch programme loses " +
+                              significant(m_result.gravityLoss, Quantity::Speed, 6) + ", more than tangent steering's " +
+                              significant(*m_result.tangentLoss, Quantity::Speed, 6) + ": the longest burn spans " + ratio(longest, 3) +
                               " parking-orbit revolutions, more than one polynomial steers well (raise " + Setting::SteeringOrder + " or N)");
         }
         return finish(Status::Ok, {});
@@ -340,8 +328,7 @@ DesignEvaluation evaluateDesign(const EscapeProblem& problem, double c3, const s
     try {
         shot = design::shoot(ctx, design::scaledControls(controls, sc), false);
     } catch (const BudgetExceeded&) {
-        out.reason = "the integration used its budget of " + std::to_string(options.maxFunctionEvaluations) +
-                     " right-hand-side evaluations";
+        out.reason = evaluationBudgetReason("the integration", options.maxFunctionEvaluations, false);
         out.functionEvaluations = ctx.evaluations;
         return out;
     }
@@ -371,7 +358,7 @@ std::vector<TrajectorySample> designedTrajectory(const EscapeProblem& problem, c
     if (design.burns.empty())
         return {};
     checkOptions(problem, design.c3, static_cast<int>(design.burns.size()), options);
-    requireInRange("coastSamples", coastSamples, 2, 100000);
+    requireInRange("coastSamples", coastSamples, limits::minCurvePoints, limits::maxCurvePoints);
     const ScaledUnits sc = unitsOf(problem);
     Context ctx = contextOf(problem, design.c3, options);
     std::vector<std::tuple<double, State, bool>> path;

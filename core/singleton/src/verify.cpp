@@ -2,6 +2,7 @@
 
 #include "perigee/base/constants.h"
 #include "perigee/base/error.h"
+#include "perigee/base/limits.h"
 
 #include "perigee/astro/kepler.h"
 #include "perigee/astro/scaled.h"
@@ -39,10 +40,10 @@ void checkOptions(const PropagationOptions& options)
     requireInRange("relativeTolerance", options.relativeTolerance, limits::minRelativeTolerance, limits::maxRelativeTolerance);
     if (options.absoluteTolerance > 0.0 || !std::isfinite(options.absoluteTolerance))
         requireInRange("absoluteTolerance", options.absoluteTolerance, limits::minRelativeTolerance, limits::maxRelativeTolerance);
-    requireInRange("samplesPerCoast", options.samplesPerCoast, 0, 100000);
-    requireInRange("samplesPerBurn", options.samplesPerBurn, 0, 100000);
-    requireInRange("timingOffset", options.timingOffset, -1.0e5, 1.0e5, "s");
-    requireInRange("departureTime", options.departureTime, 0.0, 1.0e9, "s");
+    requireInRange("samplesPerCoast", options.samplesPerCoast, limits::minSamplesPerArc, limits::maxSamplesPerArc);
+    requireInRange("samplesPerBurn", options.samplesPerBurn, limits::minSamplesPerArc, limits::maxSamplesPerArc);
+    requireInRange("timingOffset", options.timingOffset, -limits::maxTimingOffset, limits::maxTimingOffset, "s");
+    requireInRange("departureTime", options.departureTime, limits::minDepartureTime, limits::maxDuration, "s");
     requireInRange("maxFunctionEvaluations", static_cast<double>(options.maxFunctionEvaluations),
                    static_cast<double>(limits::minFunctionEvaluations), static_cast<double>(limits::maxFunctionEvaluations));
 }
@@ -156,7 +157,7 @@ public:
     // the frame there.
     flight::Outcome coastToPlacement(int k, bool last, const flight::FlightPoint& from, flight::Placement& placement)
     {
-        const int count = m_schedule.burnCount();
+        const int burns = m_schedule.burnCount();
         BurnContext& c = m_burn;
         c.scheduled = &m_schedule.burns[static_cast<std::size_t>(k)];
         c.startMass = from.state[6];
@@ -165,10 +166,10 @@ public:
         c.vPrev = velocityOf(from.state);
         c.before = kepler::osculate(1.0, c.rPrev, c.vPrev);
         if (k > 0 && !(c.before.energy < 0.0))
-            return {Status::NoSolution, "the orbit escaped after burn " + std::to_string(k) + " of " + std::to_string(count)};
+            return {Status::NoSolution, "the orbit escaped after burn " + Reason(count(k)) + " of " + count(burns)};
         if (k > 0 && !(c.before.energy < m_targetEnergy))
-            return {Status::NoSolution, "the orbit reached the target energy after burn " + std::to_string(k) + " of " +
-                                            std::to_string(count)};
+            return {Status::NoSolution, "the orbit reached the target energy after burn " + Reason(count(k)) + " of " +
+                                            count(burns)};
         placement.duration = c.scheduled->burnTime / m_units.time;
         if (last && k > 0) {
             // First guess for the last burn: the impulse still owed plus Robbins' loss for it.
@@ -177,7 +178,7 @@ public:
             placement.duration = flight::burnTimeFor(owed, m_exhaust, c.startAcceleration);
         }
         if (!(placement.duration * c.startAcceleration / m_exhaust < 1.0))
-                return {Status::NoSolution, "burn " + std::to_string(k + 1) + " would spend the whole mass"};
+                return {Status::NoSolution, "burn " + Reason(count(k + 1)) + " would spend the whole mass"};
         c.normal = c.before.angularMomentum.normalized();
         if (k == 0) {
             // From the circle every instant is a perigee: burn 1 starts at t = 0.
@@ -264,9 +265,8 @@ private:
             return kepler::specificEnergy(1.0, positionOf(x), velocityOf(x));
         });
         if (out.overBudget)
-            out.reason = "the integration used its budget of " + std::to_string(m_integration.maxEvaluations) +
-                         " right-hand-side evaluations (" + Reason(Setting::MaxEvaluations) + ") at " +
-                         std::to_string(static_cast<long long>(out.stoppedAt / (2.0 * constants::pi))) +
+            out.reason = evaluationBudgetReason("the integration", m_integration.maxEvaluations) + " at " +
+                         count(static_cast<long long>(out.stoppedAt / (2.0 * constants::pi))) +
                          " parking-orbit revolutions into the burn";
         return out;
     }
@@ -384,12 +384,12 @@ VerificationResult verifySchedule(const EscapeProblem& problem, const Schedule& 
     problem.validate();
     checkOptions(options);
     if (schedule.burns.empty())
-        throw Error("schedule has no burns: it must have 1 .. " + std::to_string(limits::maxBurns));
+        throw Error("schedule has no burns: it must have " + Reason(count(limits::minBurns)) + " .. " + count(limits::maxBurns));
     const Target target = Target::fromC3(schedule.c3);
     requireAbove("schedule.c3", schedule.c3, minTargetC3(problem), maxTargetC3(problem), "m^2/s^2");
     for (const Burn& b : schedule.burns) {
-        requireAbove("schedule burn time", b.burnTime, 0.0, 1.0e9, "s");
-        requireAbove("schedule burn start mass fraction", b.startMassFraction, 0.0, 1.0);
+        requirePositive("schedule burn time", b.burnTime, limits::maxDuration, "s");
+        requirePositive("schedule burn start mass fraction", b.startMassFraction, limits::maxMassFraction);
     }
     return ScheduleFlight(problem, schedule, target, options, observer).fly();
 }
