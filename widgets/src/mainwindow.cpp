@@ -66,7 +66,7 @@ QString quantitiesHelp()
     return QObject::tr(
         "<p><b>\u03BB</b> (a length): the multiplier of the transfer-time constraint in Singleton's "
         "optimisation. \u03BB = 0 is the time-open schedule, the least gravity loss with the transfer time "
-        "free; \u03BB &lt; 0 shortens the coasts (less time, more loss). Past a fold the family has no "
+        "free; \u03BB &gt; 0 shortens the coasts (less time, more loss) and \u03BB &lt; 0 lengthens them. Below a fold the family has no "
         "schedule.</p>"
         "<p><b>T_s</b>: the total coast time between the first and the last burn. In the required-T_s mode "
         "you give T_s and \u03BB is solved.</p>"

@@ -102,7 +102,7 @@ void ParameterPanel::setToolTips()
     tip(m_burns, tr("Number of perigee burns N: the slider spans the N offered (one position each); type any N "
                     "from 1 to %1.").arg(model::WorkbenchModel::maxOfferedBurns));
     tip(m_lambda, tr("\u03BB: the multiplier of the transfer-time constraint. 0 is the time-open (least-loss) schedule; "
-                     "negative \u03BB shortens the coasts at the cost of gravity loss.\n"
+                     "positive \u03BB shortens the coasts and negative \u03BB lengthens them, each at a cost in gravity loss.\n"
                      "In fixed-\u03BB mode the slider spans the \u03BB at which this N reaches the target: from the fold "
                      "(the least \u03BB; below it no N-burn schedule exists) at its left end to its right end, finest near "
                      "both ends and near \u03BB = 0."));
