@@ -6,6 +6,7 @@
 #include "options.h"
 
 #include "perigee/base/error.h"
+#include "perigee/io/reason_text.h"
 
 #include <QCommandLineParser>
 
@@ -77,8 +78,8 @@ int runCommand(const Command& command, QCommandLineParser& parser, QTextStream& 
     } catch (const OutputError& error) {
         return fail(err, ExitFailure, QString::fromStdString(error.what()));
     } catch (const perigee::Error& error) {
-        // A precondition core checks that the CLI did not: still the user's input.
-        return fail(err, ExitUsage, QString::fromStdString(error.what()));
+        // A precondition core checks that the CLI did not: still the user's input, in the user's units.
+        return fail(err, ExitUsage, io::reasonText(error.message(), context.units));
     } catch (const std::exception& error) {
         return fail(err, ExitFailure, QStringLiteral("internal error: %1").arg(QString::fromStdString(error.what())));
     }

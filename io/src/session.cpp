@@ -205,17 +205,17 @@ void validate(const WorkbenchSettings& s)
 {
     if (s.bodyKey != "custom" && !findBody(s.bodyKey))
         throw Error("body = '" + s.bodyKey + "' is not a known body preset (or 'custom')");
-    requireAbove("body radius", s.bodyRadius, 0.0, maxBodyRadius, "m");
-    requireInRange("parking altitude", s.parkingAltitude, 0.0, limits::maxParkingRadius - s.bodyRadius, "m");
+    requireAbove("body radius", s.bodyRadius, 0.0, maxBodyRadius, Quantity::Distance);
+    requireInRange("parking altitude", s.parkingAltitude, 0.0, limits::maxParkingRadius - s.bodyRadius, Quantity::Distance);
     s.problem().validate();
-    requireInRange(Symbol::Vinf, s.vinf, 0.0, limits::maxVinfOverEscapeSpeed * s.problem().escapeSpeed(), "m/s");
+    requireInRange(Symbol::Vinf, s.vinf, 0.0, limits::maxVinfOverEscapeSpeed * s.problem().escapeSpeed(), Quantity::Speed);
     if (s.targetKind != TargetKind::Vinf)
         validateTarget(s.problem(), s.target());
     if (s.targetKind == TargetKind::Apogee && !s.target().isBound())
         throw Error("apogee target: C3 = " + std::to_string(s.c3) + " m^2/s^2 is not a bound ellipse (C3 < 0)");
     requireInRange("N (burns)", s.burns, 1, limits::maxBurns);
-    requireInRange(Symbol::Lambda, s.lambda, -limits::maxLambdaMagnitude, limits::maxLambdaMagnitude, "m");
-    requireAbove("transfer time", s.transferTime, 0.0, limits::maxTransferTime, "s");
+    requireInRange(Symbol::Lambda, s.lambda, -limits::maxLambdaMagnitude, limits::maxLambdaMagnitude, Quantity::Lambda);
+    requireAbove("transfer time", s.transferTime, 0.0, limits::maxTransferTime, Quantity::Time);
     requireInRange("tradeoff minimum N", s.tradeoffMinBurns, 1, limits::maxBurns);
     requireInRange("tradeoff maximum N", s.tradeoffMaxBurns, s.tradeoffMinBurns, limits::maxBurns);
     requireInRange("tradeoff points per curve", s.tradeoffPoints, 4, maxTradeoffPoints);

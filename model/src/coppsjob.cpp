@@ -14,7 +14,7 @@ CoppsAnswer computeCopps(const CoppsInput& input, int meterSamples)
         answer.meter = deltaVRemainingMeter(input, meterSamples);
     } catch (const Error& e) {
         answer = CoppsAnswer{};
-        answer.error = QString::fromUtf8(e.what());
+        answer.error = e.message();
     }
     return answer;
 }

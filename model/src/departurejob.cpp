@@ -26,7 +26,7 @@ DepartureAnswer aimForSettings(const EscapeProblem& problem, const std::string& 
     try {
         answer.aim = aimDeparture(problem, s.burns, {Target::fromC3(s.c3), s.rightAscension, s.declination}, s.inclination, options);
     } catch (const Error& e) {
-        answer.error = QString::fromStdString(e.what());
+        answer.error = e.message();
     }
     return answer;
 }

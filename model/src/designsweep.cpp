@@ -31,7 +31,7 @@ DesignSweepPoint designOne(const DesignSweepRequest& request, int burns)
             point.maxBurnTime = request.problem.maxBurnTime();
         }
     } catch (const Error& e) {
-        point.error = QString::fromStdString(e.what());
+        point.error = e.message();
     }
     return point;
 }

@@ -22,6 +22,7 @@ std::string settingName(Setting setting)
     case Setting::PerigeeFloor:
     case Setting::Burns:
     case Setting::ParkingApogee:
+    case Setting::TimeSweep:
         break;
     }
     return io::reasonText(Reason(setting), UnitSystem::SI).toStdString();

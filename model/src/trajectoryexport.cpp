@@ -42,7 +42,7 @@ QString departureOemProblem(const DepartureAnswer* answer)
         return QObject::tr("The departure is not aimed yet.");
     if (!io::oemFrame(answer->bodyKey, false))
         return QObject::tr("This body's equatorial frame has no CCSDS name: a departure is exported about Earth or Mars.");
-    if (!answer->error.isEmpty() || !cheapestSolution(answer->aim))
+    if (!answer->error.empty() || !cheapestSolution(answer->aim))
         return QObject::tr("The departure has no flown solution to export.");
     return {};
 }

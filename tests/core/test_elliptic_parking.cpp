@@ -208,7 +208,9 @@ private slots:
             p.validate();
             QFAIL("an apogee on the sphere of influence was accepted");
         } catch (const Error& e) {
-            QVERIFY(std::string(e.what()).find("--parking-apogee") != std::string::npos);
+            // The setting is a piece of the message, for each edge to name as it does.
+            auto cli = [](Setting s) { return std::string(s == Setting::ParkingApogee ? "--parking-apogee" : "?"); };
+            QVERIFY2(e.message().text(UnitSystem::SI, cli).find("--parking-apogee = ") == 0, e.what());
         }
     }
 };

@@ -90,12 +90,13 @@ private slots:
                  std::string("the design used its budget of 1000 right-hand-side evaluations"));
     }
 
-    // A range error keeps its parameter's symbol as a piece; what() is core's ASCII. The numbers
-    // are a stream's default (6 significant digits) rendering of the arguments.
+    // A range error keeps its parameter's symbol as a piece; what() is core's ASCII in SI. The
+    // numbers are amounts (6 significant digits) of the parameter's quantity, so an edge writes
+    // them in its units: 2e12 m / 0.3048 m/ft = 6.56168e12 ft, 1e12 m = 3.28084e12 ft.
     void rangeErrorKeepsItsSymbol()
     {
         try {
-            requireInRange("recursion " + Reason(Symbol::Lambda), 2.0e12, -1.0e12, 1.0e12, "m");
+            requireInRange("recursion " + Reason(Symbol::Lambda), 2.0e12, -1.0e12, 1.0e12, Quantity::Lambda);
             QFAIL("no error thrown");
         } catch (const Error& e) {
             QCOMPARE(std::string(e.what()), std::string("recursion lambda = 2e+12 m is out of range: it must be >= -1e+12 and <= 1e+12 m"));
@@ -103,9 +104,24 @@ private slots:
             auto greek = [](Symbol) { return std::string("L"); };
             QCOMPARE(e.message().text(UnitSystem::SI, noSettings, greek),
                      std::string("recursion L = 2e+12 m is out of range: it must be >= -1e+12 and <= 1e+12 m"));
+            QCOMPARE(e.message().text(UnitSystem::Thesis, noSettings, greek),
+                     std::string("recursion L = 6.56168e+12 ft is out of range: it must be >= -3.28084e+12 and <= 3.28084e+12 ft"));
         }
-        QVERIFY_THROWS_EXCEPTION(Error, requirePositive("transfer time", 0.0, 1.0, "s"));
-        requirePositive("transfer time", 1.0, 1.0, "s");
+        QVERIFY_THROWS_EXCEPTION(Error, requirePositive("transfer time", 0.0, 1.0, Quantity::Time));
+        requirePositive("transfer time", 1.0, 1.0, Quantity::Time);
+    }
+
+    // A range on a setting names it as the edge does: 30 h is 108000 s, over a 100000 s bound.
+    void rangeErrorNamesItsSetting()
+    {
+        try {
+            requireAbove(Setting::MaxTotalTime, 108000.0, 0.0, 100000.0, Quantity::Hours);
+            QFAIL("no error thrown");
+        } catch (const Error& e) {
+            auto cli = [](Setting s) { return std::string(s == Setting::MaxTotalTime ? "--max-total-time" : "?"); };
+            QCOMPARE(e.message().text(UnitSystem::SI, cli),
+                     std::string("--max-total-time = 30 h is out of range: it must be > 0 and <= 27.7778 h"));
+        }
     }
 
     // Core's own reason: no 5-burn schedule with lambda = -6200 ft reaches 5000 ft/s

@@ -123,7 +123,10 @@ private slots:
         QVERIFY2(r.inputError.startsWith(ascii), qPrintable(r.inputError));
         const QString problem = w->model()->problemText();
         QVERIFY2(problem.startsWith(shown), qPrintable(problem));
-        QCOMPARE(problem.mid(shown.size()), r.inputError.mid(ascii.size()));
+        // The amounts are in the user's (thesis) units: the 1e7 ft/s given, or 1e13 m / 0.3048 m/ft.
+        QVERIFY2(s.units == UnitSystem::Thesis, "the window opens in thesis units");
+        const QString value = lambda ? QStringLiteral("3.28084e+13 ft is out of range") : QStringLiteral("1e+07 ft/s is out of range");
+        QVERIFY2(problem.mid(shown.size()).startsWith(value), qPrintable(problem));
     }
 };
 

@@ -388,7 +388,7 @@ void MainWindow::updateDesignOffer()
     else if (point->design.ok())
         text = tr("Designed instead: N = %1 loses %2 (open)").arg(n).arg(plotstyle::quantity(point->design.gravityLoss, u, Quantity::Speed, 1));
     else
-        text = tr("No N = %1 design: %2 (open)").arg(n).arg(point->error.isEmpty() ? model::reasonText(point->design.reason, u) : point->error);
+        text = tr("No N = %1 design: %2 (open)").arg(n).arg(model::reasonText(point->error.empty() ? point->design.reason : point->error, u));
     m_designOffer->setText(text);
     m_designOffer->setToolTip(tr("Robbins' loss needs burns shorter than Tb_max; the finite-burn design optimises the integrated "
                                  "trajectory for any burn length. Opens the loss-against-N view on N = %1.")

@@ -95,7 +95,7 @@ QByteArray MainWindow::figureData(const QString& stem) const
         io::DesignReport report;
         report.c3 = m_designChart->sweep()->request().c3;
         for (const auto& [n, point] : m_designChart->sweep()->points())
-            if (point.error.isEmpty())
+            if (point.error.empty())
                 report.designs.push_back(point.design);
         return io::designCsvText(m_designChart->sweep()->request().problem, report, u);
     }

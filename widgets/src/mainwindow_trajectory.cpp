@@ -2,6 +2,7 @@
 #include "perigee/widgets/mainwindow.h"
 
 #include "perigee/base/error.h"
+#include "perigee/model/reasontext.h"
 #include "perigee/model/trajectoryexport.h"
 #include "perigee/widgets/departurepanel.h"
 #include "perigee/widgets/designchart.h"
@@ -27,7 +28,7 @@ QString MainWindow::trajectoryExportProblem(Trajectory which) const
     if (which == Trajectory::Departure)
         return model::departureOemProblem(m_departurePanel->answer());
     const model::DesignSweepPoint* point = m_designChart->currentPoint(m_designChart->selectedBurns());
-    return model::designOemProblem(m_model->settings().bodyKey, point && point->error.isEmpty() ? &point->design : nullptr);
+    return model::designOemProblem(m_model->settings().bodyKey, point && point->error.empty() ? &point->design : nullptr);
 }
 
 QString MainWindow::exportTrajectory(const QString& path, Trajectory which, const QDateTime& epoch) const
@@ -44,7 +45,7 @@ QString MainWindow::exportTrajectory(const QString& path, Trajectory which, cons
                                        m_designChart->sweep()->request().options, epoch);
         }
     } catch (const Error& e) {
-        return tr("Cannot export the trajectory to %1: %2").arg(path, QString::fromStdString(e.what()));
+        return tr("Cannot export the trajectory to %1: %2").arg(path, model::reasonText(e.message(), m_model->settings().units));
     }
     QString error;
     return io::writeOem(path, message, &error) ? QString() : error;

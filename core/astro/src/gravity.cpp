@@ -79,11 +79,11 @@ const Oblateness* findOblateness(const std::string& bodyKey)
 void validateZonalField(const ZonalField& field)
 {
     requireInRange("gravitational parameter", field.gravitationalParameter, limits::minGravitationalParameter,
-                   limits::maxGravitationalParameter, "m^3/s^2");
+                   limits::maxGravitationalParameter, Quantity::GravitationalParameter);
     requireInRange("J2", field.j2, -limits::maxAbsJ2, limits::maxAbsJ2);
     if (field.j2 != 0.0)
         requireInRange("J2 reference radius", field.referenceRadius, limits::minJ2ReferenceRadius,
-                       limits::maxJ2ReferenceRadius, "m");
+                       limits::maxJ2ReferenceRadius, Quantity::Distance);
 }
 
 void ZonalCoast::operator()(const CoastState& x, CoastState& dxdt, double /*t*/) const
@@ -103,9 +103,9 @@ OrbitState propagateZonal(const ZonalField& field, const OrbitState& state, doub
 {
     validateZonalField(field);
     requireInRange("tolerance", tolerance, limits::minRelativeTolerance, limits::maxRelativeTolerance);
-    requireInRange("dt", dt, -limits::maxPropagationSpan, limits::maxPropagationSpan, "s");
+    requireInRange("dt", dt, -limits::maxPropagationSpan, limits::maxPropagationSpan, Quantity::Time);
     const double length = state.position.norm();
-    requirePositive("|position|", length, limits::maxPositionRadius, "m");
+    requirePositive("|position|", length, limits::maxPositionRadius, Quantity::Distance);
     // Scaled: lengths in |r0|, time in sqrt(|r0|^3/mu), so one tolerance suits every component.
     const ScaledUnits units = ScaledUnits::of(field.gravitationalParameter, length);
     const double time = units.time;

@@ -130,7 +130,7 @@ OrbitState hyperbolaPropagate(double mu, const Vector3d& r0, const Vector3d& v0,
 
 OrbitState keplerPropagate(double mu, const OrbitState& state, double dt)
 {
-    requirePositive("mu", mu, limits::maxFinite, "m^3/s^2");
+    requirePositive("mu", mu, limits::maxFinite, Quantity::GravitationalParameter);
     if (!(kepler::specificEnergy(mu, state.position, state.velocity) < 0.0) || !std::isfinite(dt))
         throw Error("keplerPropagate: the orbit must be elliptic (specific energy < 0) and dt finite");
     const kepler::EllipseGeometry g = kepler::ellipseOf(mu, state);

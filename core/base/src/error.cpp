@@ -2,19 +2,18 @@
 #include "perigee/base/outcome.h"
 
 #include <cmath>
-#include <sstream>
 
 namespace perigee {
 
 namespace {
-Reason rangeMessage(const Reason& parameter, double value, double lo, double hi, const char* unit, bool openLow)
+// "<parameter> = <value> is out of range: it must be >= <lo> and <= <hi>", the numbers as
+// amounts to six significant digits (as ostream's default precision wrote them).
+Reason rangeMessage(const Reason& parameter, double value, double lo, double hi, Quantity quantity, bool openLow)
 {
-    std::ostringstream os;
-    os.precision(6);
-    os << " = " << value << (*unit ? " " : "") << unit << " is out of range: it must be "
-       << (std::isfinite(value) ? "" : "a finite number ") << (openLow ? "> " : ">= ") << lo << " and <= " << hi
-       << (*unit ? " " : "") << unit;
-    return parameter + os.str();
+    constexpr int digits = 6;
+    return parameter + " = " + significant(value, quantity, digits) + " is out of range: it must be " +
+           (std::isfinite(value) ? "" : "a finite number ") + (openLow ? "> " : ">= ") + bare(significant(lo, quantity, digits)) +
+           " and <= " + significant(hi, quantity, digits);
 }
 
 bool inRange(double value, double lo, double hi, bool openLow)
@@ -23,34 +22,34 @@ bool inRange(double value, double lo, double hi, bool openLow)
 }
 } // namespace
 
-void requireInRange(const Reason& parameter, double value, double lo, double hi, const char* unit)
+void requireInRange(const Reason& parameter, double value, double lo, double hi, Quantity quantity)
 {
     if (!inRange(value, lo, hi, false))
-        throw Error(rangeMessage(parameter, value, lo, hi, unit, false));
+        throw Error(rangeMessage(parameter, value, lo, hi, quantity, false));
 }
 
-void requireAbove(const Reason& parameter, double value, double lo, double hi, const char* unit)
+void requireAbove(const Reason& parameter, double value, double lo, double hi, Quantity quantity)
 {
     if (!inRange(value, lo, hi, true))
-        throw Error(rangeMessage(parameter, value, lo, hi, unit, true));
+        throw Error(rangeMessage(parameter, value, lo, hi, quantity, true));
 }
 
 // The text-named checks build the parameter's Reason only when they throw.
-void requireInRange(const char* parameter, double value, double lo, double hi, const char* unit)
+void requireInRange(const char* parameter, double value, double lo, double hi, Quantity quantity)
 {
     if (!inRange(value, lo, hi, false))
-        throw Error(rangeMessage(parameter, value, lo, hi, unit, false));
+        throw Error(rangeMessage(parameter, value, lo, hi, quantity, false));
 }
 
-void requireAbove(const char* parameter, double value, double lo, double hi, const char* unit)
+void requireAbove(const char* parameter, double value, double lo, double hi, Quantity quantity)
 {
     if (!inRange(value, lo, hi, true))
-        throw Error(rangeMessage(parameter, value, lo, hi, unit, true));
+        throw Error(rangeMessage(parameter, value, lo, hi, quantity, true));
 }
 
-void requirePositive(const char* parameter, double value, double hi, const char* unit)
+void requirePositive(const char* parameter, double value, double hi, Quantity quantity)
 {
-    requireAbove(parameter, value, 0.0, hi, unit);
+    requireAbove(parameter, value, 0.0, hi, quantity);
 }
 
 const char* statusName(Status status)

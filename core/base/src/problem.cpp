@@ -12,16 +12,15 @@ namespace perigee {
 void EscapeProblem::validate() const
 {
     requireInRange("gravitational parameter", gravitationalParameter, limits::minGravitationalParameter,
-                   limits::maxGravitationalParameter, "m^3/s^2");
-    requireInRange("parking radius", parkingRadius, limits::minParkingRadius, limits::maxParkingRadius, "m");
+                   limits::maxGravitationalParameter, Quantity::GravitationalParameter);
+    requireInRange("parking radius", parkingRadius, limits::minParkingRadius, limits::maxParkingRadius, Quantity::Distance);
     requireInRange("thrust-to-weight F/W", thrustToWeight, limits::minThrustToWeight, limits::maxThrustToWeight);
-    requireInRange("specific impulse", specificImpulse, limits::minSpecificImpulse, limits::maxSpecificImpulse, "s");
+    requireInRange("specific impulse", specificImpulse, limits::minSpecificImpulse, limits::maxSpecificImpulse, Quantity::Time);
     if (parkingApogeeRadius != 0.0) {
         const double hi = sphereOfInfluence > 0.0 ? sphereOfInfluence : limits::maxParkingApogeeRadius;
-        requireInRange("parking apogee radius (--parking-apogee)", parkingApogeeRadius, parkingRadius, hi, "m");
-        if (!(parkingApogeeRadius < hi))
-            throw Error("parking apogee radius (--parking-apogee) = " + std::to_string(parkingApogeeRadius) +
-                        " m is out of range: it must lie below " + std::to_string(hi) + " m");
+        // An altitude, as the user gives it; strictly below the sphere of influence.
+        requireInRange(Setting::ParkingApogee, parkingApogeeRadius - bodyRadius, parkingRadius - bodyRadius,
+                       std::nextafter(hi - bodyRadius, 0.0), Quantity::Distance);
     }
 }
 

@@ -10,7 +10,7 @@ namespace perigee {
 Target Target::fromApogeeRadius(const EscapeProblem& problem, double apogeeRadius)
 {
     problem.validate();
-    requireInRange("apogee radius", apogeeRadius, problem.parkingRadius, limits::maxApogeeRadius, "m");
+    requireInRange("apogee radius", apogeeRadius, problem.parkingRadius, limits::maxApogeeRadius, Quantity::Distance);
     const double a = 0.5 * (problem.parkingRadius + apogeeRadius);
     return Target(-problem.gravitationalParameter / a); // vis-viva: v^2 - 2 mu/r = -mu/a
 }
@@ -32,13 +32,13 @@ double maxTargetC3(const EscapeProblem& problem)
 
 void validateTarget(const EscapeProblem& problem, const Target& target)
 {
-    requireAbove("C3", target.c3(), minTargetC3(problem), maxTargetC3(problem), "m^2/s^2");
+    requireAbove("C3", target.c3(), minTargetC3(problem), maxTargetC3(problem), Quantity::C3);
 }
 
 Target vinfTarget(const EscapeProblem& problem, double vinf)
 {
     problem.validate();
-    requireInRange(Symbol::Vinf, vinf, limits::minVinf, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), "m/s");
+    requireInRange(Symbol::Vinf, vinf, limits::minVinf, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), Quantity::Speed);
     return Target::fromVinf(vinf);
 }
 

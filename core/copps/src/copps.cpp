@@ -26,13 +26,13 @@ void CoppsInput::validate() const
 {
     using namespace limits;
     for (int i = 0; i < 3; ++i) {
-        requireInRange("velocity to be gained (V_g) component", velocityToBeGained[i], -maxFinite, maxFinite, "m/s");
-        requireInRange("b vector component", bVector[i], -maxFinite, maxFinite, "m/s^2");
+        requireInRange("velocity to be gained (V_g) component", velocityToBeGained[i], -maxFinite, maxFinite, Quantity::Speed);
+        requireInRange("b vector component", bVector[i], -maxFinite, maxFinite, Quantity::Acceleration);
     }
-    requireInRange("|V_g| (velocity to be gained)", velocityToBeGained.norm(), minCoppsSpeed, maxCoppsSpeed, "m/s");
-    requireInRange("|b| (b vector)", bVector.norm(), minCoppsB, maxCoppsB, "m/s^2");
-    requireInRange("tau (mass time constant)", massTimeConstant, minMassTimeConstant, maxMassTimeConstant, "s");
-    requireInRange("a_T (thrust acceleration)", thrustAcceleration, minThrustAcceleration, maxThrustAcceleration, "m/s^2");
+    requireInRange("|V_g| (velocity to be gained)", velocityToBeGained.norm(), minCoppsSpeed, maxCoppsSpeed, Quantity::Speed);
+    requireInRange("|b| (b vector)", bVector.norm(), minCoppsB, maxCoppsB, Quantity::Acceleration);
+    requireInRange("tau (mass time constant)", massTimeConstant, minMassTimeConstant, maxMassTimeConstant, Quantity::Time);
+    requireInRange("a_T (thrust acceleration)", thrustAcceleration, minThrustAcceleration, maxThrustAcceleration, Quantity::Acceleration);
 }
 
 namespace {

@@ -289,10 +289,10 @@ DepartureAim aimDeparture(const EscapeProblem& problem, int burns, const Asympto
     problem.validate();
     checkOptions(options, problem);
     const double maxVinf = limits::maxVinfOverEscapeSpeed * problem.escapeSpeed();
-    requirePositive("C3", target.energy.c3(), maxVinf * maxVinf, "m^2/s^2");
-    requireInRange("RLA", target.rightAscension, -limits::maxUnreducedAngle, limits::maxUnreducedAngle, "rad");
-    requireInRange("DLA", target.declination, -limits::maxDeclination, limits::maxDeclination, "rad");
-    requireInRange("inclination", inclination, limits::minInclination, limits::maxInclination, "rad");
+    requirePositive("C3", target.energy.c3(), maxVinf * maxVinf, Quantity::C3);
+    requireInRange("RLA", target.rightAscension, -limits::maxUnreducedAngle, limits::maxUnreducedAngle, Quantity::Angle);
+    requireInRange("DLA", target.declination, -limits::maxDeclination, limits::maxDeclination, Quantity::Angle);
+    requireInRange("inclination", inclination, limits::minInclination, limits::maxInclination, Quantity::Angle);
     requireInRange("burns", burns, limits::minBurns, limits::maxBurns);
     return AimRun(problem, burns, target, inclination, options).run();
 }

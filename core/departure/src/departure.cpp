@@ -35,8 +35,8 @@ namespace departure {
 void checkOptions(const DepartureOptions& options, const EscapeProblem& problem)
 {
     requireInRange("relativeTolerance", options.relativeTolerance, limits::minRelativeTolerance, limits::maxRelativeTolerance);
-    requireInRange("asymptoteRadius", options.asymptoteRadius, limits::minAsymptoteRadius, limits::maxAsymptoteRadius,
-                   "parking radii");
+    requireInRange("asymptoteRadius (in parking radii)", options.asymptoteRadius, limits::minAsymptoteRadius,
+                   limits::maxAsymptoteRadius);
     requireInRange("maxFunctionEvaluations", static_cast<double>(options.maxFunctionEvaluations),
                    static_cast<double>(limits::minFunctionEvaluations), static_cast<double>(limits::maxFunctionEvaluations));
     validateZonalField({problem.gravitationalParameter, options.j2, options.j2ReferenceRadius});
@@ -50,8 +50,8 @@ double declinationOf(const Vector3d& d) { return std::atan2(d.z(), std::hypot(d.
 
 std::vector<Eigen::Vector2d> planeTrack(double inclination, double raan, int count)
 {
-    requireInRange("inclination", inclination, limits::minInclination, limits::maxInclination, "rad");
-    requireInRange("raan", raan, -limits::maxUnreducedAngle, limits::maxUnreducedAngle, "rad");
+    requireInRange("inclination", inclination, limits::minInclination, limits::maxInclination, Quantity::Angle);
+    requireInRange("raan", raan, -limits::maxUnreducedAngle, limits::maxUnreducedAngle, Quantity::Angle);
     requireInRange("count", count, limits::minCurvePoints, limits::maxTrackPoints);
     const Vector3d node(std::cos(raan), std::sin(raan), 0.0);
     const Vector3d q = orbitNormal(inclination, raan).cross(node);
@@ -67,7 +67,7 @@ std::vector<Eigen::Vector2d> planeTrack(double inclination, double raan, int cou
 
 Vector3d asymptoteDirection(double mu, const OrbitState& state)
 {
-    requirePositive("mu", mu, limits::maxFinite, "m^3/s^2");
+    requirePositive("mu", mu, limits::maxFinite, Quantity::GravitationalParameter);
     const kepler::Osculating conic = kepler::osculate(mu, state.position, state.velocity);
     const Vector3d& h = conic.angularMomentum;
     const Vector3d& e = conic.eccentricity;
@@ -85,10 +85,10 @@ Vector3d asymptoteDirection(double mu, const OrbitState& state)
 OrbitState parkingState(const EscapeProblem& problem, const ParkingOrientation& o)
 {
     problem.validate();
-    requireInRange("inclination", o.inclination, limits::minInclination, limits::maxInclination, "rad");
-    requireInRange("raan", o.raan, -limits::maxUnreducedAngle, limits::maxUnreducedAngle, "rad");
+    requireInRange("inclination", o.inclination, limits::minInclination, limits::maxInclination, Quantity::Angle);
+    requireInRange("raan", o.raan, -limits::maxUnreducedAngle, limits::maxUnreducedAngle, Quantity::Angle);
     requireInRange("ignition argument of latitude", o.ignitionArgumentOfLatitude,
-                   -limits::maxUnreducedAngle, limits::maxUnreducedAngle, "rad");
+                   -limits::maxUnreducedAngle, limits::maxUnreducedAngle, Quantity::Angle);
     const Vector3d node(std::cos(o.raan), std::sin(o.raan), 0.0);
     const Vector3d q = orbitNormal(o.inclination, o.raan).cross(node);
     const double u = o.ignitionArgumentOfLatitude;
@@ -143,9 +143,9 @@ DepartureFlight flyDeparture(const EscapeProblem& problem, const Schedule& sched
     checkOptions(options, problem);
     if (schedule.burns.empty())
         throw Error("schedule has no burns: it must have " + Reason(count(limits::minBurns)) + " .. " + count(limits::maxBurns));
-    requirePositive("schedule.vinf", schedule.vinf, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), "m/s");
+    requirePositive("schedule.vinf", schedule.vinf, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), Quantity::Speed);
     for (const Burn& b : schedule.burns) {
-        requirePositive("schedule burn time", b.burnTime, limits::maxDuration, "s");
+        requirePositive("schedule burn time", b.burnTime, limits::maxDuration, Quantity::Time);
         requirePositive("schedule burn start mass fraction", b.startMassFraction, limits::maxMassFraction);
     }
     FlightPlan plan;
@@ -165,16 +165,16 @@ DepartureFlight flyDesignedDeparture(const EscapeProblem& problem, const DesignR
         throw Error("design has " + Reason(count(static_cast<long long>(design.burns.size()))) + " burns: it must have " +
                     count(limits::minBurns) + " .. " + count(limits::maxBurns));
     const double maxVinf = limits::maxVinfOverEscapeSpeed * problem.escapeSpeed();
-    requirePositive("design.c3", design.c3, maxVinf * maxVinf, "m^2/s^2");
+    requirePositive("design.c3", design.c3, maxVinf * maxVinf, Quantity::C3);
     for (const DesignedBurn& b : design.burns) {
-        requirePositive("design burn time", b.control.burnTime, limits::maxDuration, "s");
-        requirePositive("design pitch time scale", b.control.pitchTimeScale, limits::maxDuration, "s");
+        requirePositive("design burn time", b.control.burnTime, limits::maxDuration, Quantity::Time);
+        requirePositive("design pitch time scale", b.control.pitchTimeScale, limits::maxDuration, Quantity::Time);
         requireInRange("design ignition offset", b.control.ignitionOffset, -limits::maxDuration,
-                       limits::maxDuration, "s");
+                       limits::maxDuration, Quantity::Time);
         if (b.control.pitch.empty())
             throw Error("design burn " + Reason(count(b.index)) + " has no pitch programme");
         for (double c : b.control.pitch)
-            requireInRange("design pitch coefficient", c, -limits::maxPitchCoefficient, limits::maxPitchCoefficient, "rad");
+            requireInRange("design pitch coefficient", c, -limits::maxPitchCoefficient, limits::maxPitchCoefficient, Quantity::Angle);
     }
     FlightPlan plan;
     plan.vinf = std::sqrt(design.c3);
@@ -205,12 +205,12 @@ namespace {
 LoiterRates loiterRatesChecked(const EscapeProblem& problem, double inclination, const LoiterState& epoch,
                                const DepartureOptions& options)
 {
-    requireInRange("RAAN at epoch", epoch.raan, -limits::maxUnreducedAngle, limits::maxUnreducedAngle, "rad");
+    requireInRange("RAAN at epoch", epoch.raan, -limits::maxUnreducedAngle, limits::maxUnreducedAngle, Quantity::Angle);
     requireInRange("argument of latitude at epoch", epoch.argumentOfLatitude,
-                   -limits::maxUnreducedAngle, limits::maxUnreducedAngle, "rad");
+                   -limits::maxUnreducedAngle, limits::maxUnreducedAngle, Quantity::Angle);
     problem.validate();
     checkOptions(options, problem);
-    requireInRange("inclination", inclination, limits::minInclination, limits::maxInclination, "rad");
+    requireInRange("inclination", inclination, limits::minInclination, limits::maxInclination, Quantity::Angle);
     const bool equatorial = std::sin(inclination) < 1e-12;
     LoiterRates rates;
     rates.nodalPeriod = problem.circularPeriod();
@@ -266,10 +266,10 @@ std::vector<DepartureWindow> departureWindows(const EscapeProblem& problem, cons
                                               const LoiterState& epoch, double windowLength, const DepartureOptions& options,
                                               int maxWindows)
 {
-    requirePositive("window length", windowLength, limits::maxDuration, "s");
-    requireInRange("RAAN at epoch", epoch.raan, -limits::maxUnreducedAngle, limits::maxUnreducedAngle, "rad");
+    requirePositive("window length", windowLength, limits::maxDuration, Quantity::Time);
+    requireInRange("RAAN at epoch", epoch.raan, -limits::maxUnreducedAngle, limits::maxUnreducedAngle, Quantity::Angle);
     requireInRange("argument of latitude at epoch", epoch.argumentOfLatitude,
-                   -limits::maxUnreducedAngle, limits::maxUnreducedAngle, "rad");
+                   -limits::maxUnreducedAngle, limits::maxUnreducedAngle, Quantity::Angle);
     requireInRange("maxWindows", maxWindows, limits::minWindows, limits::maxWindows);
     const LoiterRates rates = loiterRates(problem, inclination, epoch, options);
     const double period = rates.nodalPeriod;

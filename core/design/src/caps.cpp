@@ -49,15 +49,15 @@ double lowestPerigee(const DesignResult& result)
 void checkCaps(const EscapeProblem& problem, const DesignOptions& options)
 {
     if (options.totalTime && options.maxTotalTime)
-        throw Error("totalTime (--total-time) and maxTotalTime (--max-total-time) exclude each other: give one");
+        throw Error(Reason(Setting::TotalTime) + " and " + Reason(Setting::MaxTotalTime) + " exclude each other: give one");
     if (options.maxTotalTime)
-        requirePositive("maxTotalTime (--max-total-time)", *options.maxTotalTime, limits::maxDuration, "s");
+        requireAbove(Setting::MaxTotalTime, *options.maxTotalTime, 0.0, limits::maxDuration, Quantity::Hours);
     if (options.maxBurnTime)
-        requirePositive("maxBurnTime (--max-burn-time)", *options.maxBurnTime, limits::maxDuration, "s");
+        requireAbove(Setting::MaxBurnTime, *options.maxBurnTime, 0.0, limits::maxDuration, Quantity::Time);
     if (options.maxApogeeAltitude) {
         const double top = problem.sphereOfInfluence > 0.0 ? problem.sphereOfInfluence : limits::maxApogeeRadius;
-        requireAbove("maxApogeeAltitude (--max-apogee)", *options.maxApogeeAltitude, problem.parkingRadius - problem.bodyRadius,
-                     top - problem.bodyRadius, "m");
+        requireAbove(Setting::MaxApogee, *options.maxApogeeAltitude, problem.parkingRadius - problem.bodyRadius,
+                     top - problem.bodyRadius, Quantity::Distance);
     }
 }
 

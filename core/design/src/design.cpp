@@ -35,24 +35,24 @@ constexpr double pi = constants::pi;
 void checkOptions(const EscapeProblem& problem, double c3, int burns, const DesignOptions& options)
 {
     problem.validate();
-    requireAbove("c3", c3, minTargetC3(problem), maxTargetC3(problem), "m^2/s^2");
+    requireAbove("c3", c3, minTargetC3(problem), maxTargetC3(problem), Quantity::C3);
     requireInRange("burns", burns, limits::minBurns, limits::maxBurns);
-    requireInRange("bodyRadius", problem.bodyRadius, limits::minBodyRadius, std::nextafter(problem.parkingRadius, 0.0), "m");
+    requireInRange("bodyRadius", problem.bodyRadius, limits::minBodyRadius, std::nextafter(problem.parkingRadius, 0.0), Quantity::Distance);
     if (options.perigeeFloorAltitude)
-        requireInRange("perigeeFloorAltitude (--perigee-floor)", *options.perigeeFloorAltitude,
-                       limits::minPerigeeFloorAltitude, problem.parkingRadius - problem.bodyRadius, "m");
+        requireInRange(Setting::PerigeeFloor, *options.perigeeFloorAltitude,
+                       limits::minPerigeeFloorAltitude, problem.parkingRadius - problem.bodyRadius, Quantity::Distance);
     if (options.totalTime)
-        requirePositive("totalTime (--total-time)", *options.totalTime, limits::maxDuration, "s");
+        requireAbove(Setting::TotalTime, *options.totalTime, 0.0, limits::maxDuration, Quantity::Hours);
     design::checkCaps(problem, options);
     requireInRange("steeringOrder", options.steeringOrder, limits::minSteeringOrder, limits::maxSteeringOrder);
     requireInRange("stepsPerUnit", options.stepsPerUnit, limits::minStepsPerUnit, limits::maxStepsPerUnit);
     requireInRange("optimizerTolerance", options.optimizerTolerance, limits::minOptimizerTolerance,
                    limits::maxOptimizerTolerance);
     requireInRange("maxIterations", options.maxIterations, limits::minOptimizerIterations, limits::maxOptimizerIterations);
-    requireInRange("maxFunctionEvaluations (--max-evaluations)", static_cast<double>(options.maxFunctionEvaluations),
+    requireInRange(Setting::MaxEvaluations, static_cast<double>(options.maxFunctionEvaluations),
                    limits::minDesignEvaluations, limits::maxDesignEvaluations);
     requireInRange("samplesPerBurn", options.samplesPerBurn, limits::minCurvePoints, limits::maxDesignSamplesPerBurn);
-    requireInRange("parkingPhase", options.parkingPhase, -limits::maxParkingPhase, limits::maxParkingPhase, "rad");
+    requireInRange("parkingPhase", options.parkingPhase, -limits::maxParkingPhase, limits::maxParkingPhase, Quantity::Angle);
 }
 
 ScaledUnits unitsOf(const EscapeProblem& problem)

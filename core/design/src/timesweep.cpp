@@ -25,15 +25,15 @@ constexpr double kLossTolerance = 1e-6;
 void checkTimes(const DesignOptions& options, int minBurns, int maxBurns, const std::vector<double>& times)
 {
     if (options.totalTime || options.maxTotalTime)
-        throw Error("designTimeSweep sets the total time itself: options.totalTime (--total-time) and options.maxTotalTime "
-                    "(--max-total-time) must be unset");
+        throw Error("designTimeSweep sets the total time itself: " + Reason(Setting::TotalTime) + " and " +
+                    Reason(Setting::MaxTotalTime) + " must be unset");
     requireInRange("minBurns", minBurns, limits::minBurns, limits::maxBurns);
     requireInRange("maxBurns", maxBurns, minBurns, limits::maxBurns);
     for (std::size_t k = 0; k < times.size(); ++k) {
-        requirePositive("the swept total time (--time-sweep)", times[k], limits::maxDuration, "s");
+        requireAbove("the swept total time (" + Reason(Setting::TimeSweep) + ")", times[k], 0.0, limits::maxDuration, Quantity::Hours);
         if (k > 0 && !(times[k] > times[k - 1]))
-            throw Error("the swept total times (--time-sweep) must increase: " + std::to_string(times[k]) + " s follows " +
-                        std::to_string(times[k - 1]) + " s");
+            throw Error("the swept total times (" + Reason(Setting::TimeSweep) + ") must increase: " +
+                        significant(times[k], Quantity::Hours, 6) + " follows " + significant(times[k - 1], Quantity::Hours, 6));
     }
 }
 

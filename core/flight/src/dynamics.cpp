@@ -43,9 +43,9 @@ void PoweredTwoBody::operator()(const PoweredState& x, PoweredState& dxdt, doubl
 
 double thrustCentroidOffset(double burnTime, double startAcceleration, double exhaustVelocity)
 {
-    requirePositive("burnTime", burnTime, limits::maxFinite, "s");
-    requirePositive("startAcceleration", startAcceleration, limits::maxFinite, "m/s^2");
-    requirePositive("exhaustVelocity", exhaustVelocity, limits::maxFinite, "m/s");
+    requirePositive("burnTime", burnTime, limits::maxFinite, Quantity::Time);
+    requirePositive("startAcceleration", startAcceleration, limits::maxFinite, Quantity::Acceleration);
+    requirePositive("exhaustVelocity", exhaustVelocity, limits::maxFinite, Quantity::Speed);
     // A-16 for a(t) = F/(m_s - mdot t): int t a dt = (c/mdot)(m_s ln(m_s/m_e) - (m_s - m_e)),
     // int a dt = c ln(m_s/m_e); their ratio is tau_s - c Tb/dV with tau_s = m_s/mdot = c/a_s.
     const double massTime = exhaustVelocity / startAcceleration; // tau_s, s

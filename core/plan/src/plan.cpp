@@ -271,10 +271,10 @@ FlownPlan flyPlan(const EscapeProblem& problem, const std::vector<PlannedBurn>& 
         throw Error("the plan must have " + Reason(count(limits::minBurns)) + " .. " + count(limits::maxBurns) + " burns");
     for (const PlannedBurn& b : plan) {
         if (b.byDeltaV)
-            requirePositive("planned burn delta-V", b.amount, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), "m/s");
+            requirePositive("planned burn delta-V", b.amount, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), Quantity::Speed);
         else
-            requirePositive("planned burn time", b.amount, limits::maxDuration, "s");
-        requireInRange("planned centroid offset", b.centroidOffset, -limits::maxTimingOffset, limits::maxTimingOffset, "s");
+            requirePositive("planned burn time", b.amount, limits::maxDuration, Quantity::Time);
+        requireInRange("planned centroid offset", b.centroidOffset, -limits::maxTimingOffset, limits::maxTimingOffset, Quantity::Time);
     }
     requireInRange("relativeTolerance", options.relativeTolerance, limits::minRelativeTolerance, limits::maxRelativeTolerance);
     requireInRange("maxFunctionEvaluations", static_cast<double>(options.maxFunctionEvaluations),

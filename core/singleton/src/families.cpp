@@ -86,9 +86,9 @@ void validateRequest(const EscapeProblem& problem, const FamiliesRequest& reques
     requireInRange("scan points", request.scanPoints, limits::minFamilyScanPoints, limits::maxFamilyScanPoints);
     if (request.firstImpulseMax != 0.0)
         requireInRange("largest first impulse", request.firstImpulseMax, limits::minFirstImpulseScan,
-                       limits::maxFirstImpulseOverEscapeSpeed * problem.escapeSpeed(), "m/s");
+                       limits::maxFirstImpulseOverEscapeSpeed * problem.escapeSpeed(), Quantity::Speed);
     for (double vinf : request.vinfs)
-        requireInRange(Symbol::Vinf, vinf, limits::minVinf, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), "m/s");
+        requireInRange(Symbol::Vinf, vinf, limits::minVinf, limits::maxVinfOverEscapeSpeed * problem.escapeSpeed(), Quantity::Speed);
 }
 
 // The first-impulse span scanned: up to the request's largest first impulse (or Delta-V_Imax,

@@ -459,7 +459,7 @@ void requireInputs(const EscapeProblem& problem, const Target& target, int burns
         throw Error("burns = " + Reason(count(burns)) + " is out of range: it must be >= " + count(limits::minBurns) + " and <= " +
                     count(limits::maxBurns));
     if (transferTime)
-        requirePositive("transfer time", *transferTime, limits::maxOptimumTransferTime, "s");
+        requirePositive("transfer time", *transferTime, limits::maxOptimumTransferTime, Quantity::Time);
 }
 
 } // namespace
@@ -475,7 +475,7 @@ OptimumReport solveOptimumFrom(const EscapeProblem& problem, const Target& targe
         if (!(std::isfinite(b.impulse) && b.impulse > 0.0))
             throw Error("recursion schedule impulse " + Reason(count(b.index)) + " = " + significant(b.impulse, Quantity::Speed, 4) +
                         ": it must be finite and > 0");
-    requireInRange("recursion " + Reason(Symbol::Lambda), recursion.lambda, -limits::maxLambdaMagnitude, limits::maxLambdaMagnitude, "m");
+    requireInRange("recursion " + Reason(Symbol::Lambda), recursion.lambda, -limits::maxLambdaMagnitude, limits::maxLambdaMagnitude, Quantity::Lambda);
 
     OptimumReport report;
     report.recursion.status = Status::Ok;

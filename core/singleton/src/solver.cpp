@@ -22,7 +22,7 @@ void validateTargetBurns(const EscapeProblem& p, const Target& target, int burns
 
 void validateLambda(double lambda)
 {
-    requireInRange(Symbol::Lambda, lambda, -limits::maxLambdaMagnitude, limits::maxLambdaMagnitude, "m");
+    requireInRange(Symbol::Lambda, lambda, -limits::maxLambdaMagnitude, limits::maxLambdaMagnitude, Quantity::Lambda);
 }
 
 Amount speedAmount(double v) { return decimals(v, Quantity::Speed, 1); }
@@ -317,7 +317,7 @@ ScheduleResult solveForTarget(const EscapeProblem& problem, const Target& goal, 
 std::optional<double> lambdaForFirstImpulse(const EscapeProblem& problem, const Target& goal, int burns, double firstImpulse)
 {
     validateTargetBurns(problem, goal, burns);
-    requirePositive("first impulse", firstImpulse, problem.escapeSpeed(), "m/s");
+    requirePositive("first impulse", firstImpulse, problem.escapeSpeed(), Quantity::Speed);
     if (burns == 1)
         return std::abs(firstImpulse - requiredImpulse(problem, goal)) <= 1e-9 * firstImpulse ? std::optional<double>(0.0)
                                                                                                : std::nullopt;

@@ -234,7 +234,7 @@ BestResult bestForTransferTime(const EscapeProblem& problem, const Target& goal,
 {
     problem.validate();
     validateTarget(problem, goal);
-    requirePositive("transfer time", transferTime, limits::maxTransferTime, "s");
+    requirePositive("transfer time", transferTime, limits::maxTransferTime, Quantity::Time);
     requireInRange("minimum number of burns", minBurns, limits::minBurns, limits::maxBurns);
     requireInRange("maximum number of burns", maxBurns, minBurns, limits::maxBurns);
     BestResult out;

@@ -169,7 +169,7 @@ LambdaDomain lambdaDomain(const EscapeProblem& problem, const Target& goal, int 
 ScheduleResult solveForTransferTime(const EscapeProblem& problem, const Target& goal, int burns, double transferTime)
 {
     validateTargetBurns(problem, goal, burns);
-    requirePositive("transfer time", transferTime, limits::maxTransferTime, "s");
+    requirePositive("transfer time", transferTime, limits::maxTransferTime, Quantity::Time);
     ScheduleResult out;
     if (burns == 1) {
         out.status = Status::OutOfRange;

@@ -42,8 +42,8 @@ void checkOptions(const PropagationOptions& options)
         requireInRange("absoluteTolerance", options.absoluteTolerance, limits::minRelativeTolerance, limits::maxRelativeTolerance);
     requireInRange("samplesPerCoast", options.samplesPerCoast, limits::minSamplesPerArc, limits::maxSamplesPerArc);
     requireInRange("samplesPerBurn", options.samplesPerBurn, limits::minSamplesPerArc, limits::maxSamplesPerArc);
-    requireInRange("timingOffset", options.timingOffset, -limits::maxTimingOffset, limits::maxTimingOffset, "s");
-    requireInRange("departureTime", options.departureTime, limits::minDepartureTime, limits::maxDuration, "s");
+    requireInRange("timingOffset", options.timingOffset, -limits::maxTimingOffset, limits::maxTimingOffset, Quantity::Time);
+    requireInRange("departureTime", options.departureTime, limits::minDepartureTime, limits::maxDuration, Quantity::Time);
     requireInRange("maxFunctionEvaluations", static_cast<double>(options.maxFunctionEvaluations),
                    static_cast<double>(limits::minFunctionEvaluations), static_cast<double>(limits::maxFunctionEvaluations));
 }
@@ -405,9 +405,9 @@ VerificationResult verifySchedule(const EscapeProblem& problem, const Schedule& 
     if (schedule.burns.empty())
         throw Error("schedule has no burns: it must have " + Reason(count(limits::minBurns)) + " .. " + count(limits::maxBurns));
     const Target target = Target::fromC3(schedule.c3);
-    requireAbove("schedule.c3", schedule.c3, minTargetC3(problem), maxTargetC3(problem), "m^2/s^2");
+    requireAbove("schedule.c3", schedule.c3, minTargetC3(problem), maxTargetC3(problem), Quantity::C3);
     for (const Burn& b : schedule.burns) {
-        requirePositive("schedule burn time", b.burnTime, limits::maxDuration, "s");
+        requirePositive("schedule burn time", b.burnTime, limits::maxDuration, Quantity::Time);
         requirePositive("schedule burn start mass fraction", b.startMassFraction, limits::maxMassFraction);
     }
     // A last burn on under limits::minLastBurnMassFraction of m0 is an outcome, not a flight:

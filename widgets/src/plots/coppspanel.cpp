@@ -310,7 +310,7 @@ void CoppsPanel::recompute()
         m_input.validate();
     } catch (const Error& e) {
         m_job.cancel();
-        onAnswer({QString::fromUtf8(e.what()), {}, {}, {}});
+        onAnswer({e.message(), {}, {}, {}});
         return;
     }
     m_job.run([input = m_input](QPromise<model::CoppsAnswer>& promise) { promise.addResult(model::computeCopps(input, meterSamples)); });
@@ -318,7 +318,7 @@ void CoppsPanel::recompute()
 
 void CoppsPanel::onAnswer(model::CoppsAnswer answer)
 {
-    m_inputError = std::move(answer.error);
+    m_inputError = model::reasonText(answer.error, m_units);
     m_estimate = answer.estimate;
     m_integrated = answer.integrated;
     m_meter = std::move(answer.meter);

@@ -268,7 +268,7 @@ void DeparturePanel::onAnswer(const model::DepartureAnswer& answer)
 {
     m_aim = answer.aim;
     m_answer = answer;
-    m_error = answer.error;
+    m_error = model::reasonText(answer.error, m_units);
     m_j2Text = answer.j2Text;
     m_hasResult = true;
     refresh();

@@ -268,8 +268,8 @@ QString DesignChart::statusText() const
     const int n = selectedBurns();
     if (const model::DesignSweepPoint* p = isCurrent() ? m_sweep->point(n) : nullptr) {
         const DesignResult& d = p->design;
-        if (!p->error.isEmpty()) {
-            lines << tr("N = %1: %2").arg(n).arg(p->error);
+        if (!p->error.empty()) {
+            lines << tr("N = %1: %2").arg(n).arg(model::reasonText(p->error, u));
         } else if (d.ok() || !d.burns.empty()) {
             QString text = tr("N = %1 %2: gravity loss %3, propellant %4 %, total time %5 h")
                                .arg(n)
@@ -355,7 +355,7 @@ void DesignChart::fillLossGraphs()
     if (showPoints) {
         for (const auto& [n, p] : m_sweep->points()) {
             const DesignResult& d = p.design;
-            if (p.error.isEmpty() && d.ok()) {
+            if (p.error.empty() && d.ok()) {
                 dn << n;
                 dl << d.gravityLoss / speed;
             }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "perigee/base/reason.h"
 #include "perigee/copps/copps.h"
 
 #include <QString>
@@ -11,7 +12,7 @@ namespace perigee::model {
 // The Copps panel's answer for one input: the memo's estimate, the integrated burn and the
 // Delta-v-remaining meter; or, for an input core refuses, why.
 struct CoppsAnswer {
-    QString error;                  // as perigee::Error said it; empty when the rest is valid
+    Reason error;                   // as perigee::Error said it; empty when the rest is valid
     CoppsEstimate estimate;
     CoppsIntegrated integrated;
     std::vector<MeterSample> meter;

@@ -29,7 +29,7 @@ struct DepartureAnswer {
     EscapeProblem problem;
     std::string bodyKey;
     DepartureOptions options;
-    QString error;    // a broken precondition, as perigee::Error said it
+    Reason error;     // a broken precondition, as perigee::Error said it
     QString j2Text;   // the gravity model flown: "J2 = 0.00108262668 (source)", or why point mass
 };
 

@@ -43,7 +43,7 @@ struct DesignSweepPoint {
     bool singletonShortBurnOk = false;
     double singletonLongestBurn = 0.0;          // s
     double maxBurnTime = 0.0;                   // s, Tb_max
-    QString error;                              // a broken precondition, as perigee::Error said it
+    Reason error;                               // a broken precondition, as perigee::Error said it
     bool shortBurnBroken() const { return singletonExists && !singletonShortBurnOk; }
 };
 

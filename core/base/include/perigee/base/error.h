@@ -28,14 +28,16 @@ private:
 };
 
 // Throws perigee::Error naming `parameter` and its valid range unless lo <= value <= hi
-// and value is finite. `unit` is appended to the range in the message.
-void requireInRange(const char* parameter, double value, double lo, double hi, const char* unit = "");
+// and value is finite. The value and the bounds are SI amounts of `quantity`, so the edge that
+// catches the error writes them in the user's units (Error::message()).
+void requireInRange(const char* parameter, double value, double lo, double hi, Quantity quantity = Quantity::Dimensionless);
 // Same, with an open lower bound: lo < value <= hi.
-void requireAbove(const char* parameter, double value, double lo, double hi, const char* unit = "");
+void requireAbove(const char* parameter, double value, double lo, double hi, Quantity quantity = Quantity::Dimensionless);
 // Same with lo = 0: 0 < value <= hi.
-void requirePositive(const char* parameter, double value, double hi, const char* unit = "");
-// The same checks for a parameter named with a symbol (Symbol::Vinf, "recursion " + Symbol::Lambda).
-void requireInRange(const Reason& parameter, double value, double lo, double hi, const char* unit = "");
-void requireAbove(const Reason& parameter, double value, double lo, double hi, const char* unit = "");
+void requirePositive(const char* parameter, double value, double hi, Quantity quantity = Quantity::Dimensionless);
+// The same checks for a parameter named with a symbol (Symbol::Vinf, "recursion " + Symbol::Lambda)
+// or a setting.
+void requireInRange(const Reason& parameter, double value, double lo, double hi, Quantity quantity = Quantity::Dimensionless);
+void requireAbove(const Reason& parameter, double value, double lo, double hi, Quantity quantity = Quantity::Dimensionless);
 
 } // namespace perigee
