@@ -24,6 +24,10 @@ add_library(perigee_io
   include/perigee/io/fly_report.h
   include/perigee/io/oem.h
   include/perigee/io/j2_model.h
+  src/which_n_report.cpp
+  src/which_n_table_model.cpp
+  src/which_n_columns.h
+  include/perigee/io/which_n_report.h
 )
 add_library(perigee::io ALIAS perigee_io)
 target_include_directories(perigee_io PUBLIC

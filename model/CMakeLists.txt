@@ -13,6 +13,7 @@ add_library(perigee_model
   include/perigee/model/targetspan.h src/targetspan.cpp
   include/perigee/model/targettext.h src/targettext.cpp
   include/perigee/model/trajectoryexport.h src/trajectoryexport.cpp
+  include/perigee/model/whichn.h src/whichn.cpp
   include/perigee/model/workbenchmodel.h src/workbenchmodel.cpp)
 add_library(perigee::model ALIAS perigee_model)
 set_target_properties(perigee_model PROPERTIES AUTOMOC ON OUTPUT_NAME perigee-model)

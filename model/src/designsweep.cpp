@@ -27,6 +27,7 @@ DesignSweepPoint designOne(const DesignSweepRequest& request, int burns)
             point.singletonShortBurnOk = singleton.schedule->shortBurnOk;
             point.singletonLongestBurn = singleton.schedule->longestBurnTime;
             point.maxBurnTime = singleton.schedule->maxBurnTime;
+            point.singletonSchedule = singleton.schedule;
         } else {
             point.maxBurnTime = request.problem.maxBurnTime();
         }

@@ -152,6 +152,7 @@ void MainWindow::buildTabs()
         applySettings(next, -1, tr("Use the best N within the required total time"));
         m_designChart->selectBurns(burns);
     });
+    buildWhichNTab();
     m_familiesChart = new FamiliesChart;
     m_tabs->addTab(m_familiesChart, tr("&Families"));
     m_verificationChart = new VerificationChart;
@@ -281,6 +282,7 @@ void MainWindow::onResultsChanged()
     else
         m_designChart->clearCase(tr("No design: %1").arg(problem));
     updateDesignOffer();
+    updateWhichN();
     m_headline->setText(m_model->headline());
     const std::optional<int> better = m_model->betterBurns();
     if (better)

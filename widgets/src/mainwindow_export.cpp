@@ -61,8 +61,13 @@ QString MainWindow::exportSchedule(const QString& path, io::ReportFormat format)
     if (!r.scheduleOk)
         return tr("There is no valid schedule to export: %1").arg(m_model->problemText());
     const Schedule& s = *r.schedule.schedule;
-    return writeBytes(path, format == io::ReportFormat::Json ? io::scheduleJsonText(r.problem, s, r.settings.units)
-                                                             : io::scheduleCsvText(r.problem, s, r.settings.units));
+    if (format != io::ReportFormat::Json)
+        return writeBytes(path, io::scheduleCsvText(r.problem, s, r.settings.units));
+    // perigee-cli schedule's JSON; in Required-T_s mode with the N the workbench recommends.
+    QJsonObject json = io::scheduleJson(r.problem, s, r.settings.units);
+    if (r.settings.mode == io::ScheduleMode::FixedTransferTime)
+        json[QStringLiteral("best")] = io::whichNBestJson(whichNTable(), r.settings.units);
+    return writeBytes(path, io::jsonText(json));
 }
 
 QByteArray MainWindow::figureData(const QString& stem) const
@@ -145,6 +150,13 @@ QString MainWindow::exportAll(const QString& dirPath, const QSize& figureSize)
         if (!error.isEmpty())
             errors << error;
     }
+    // The Which N table, as its tab's Export CSV writes it, and as JSON.
+    if (const QString error = exportWhichN(dir.filePath(QStringLiteral("which-n.csv"))); !error.isEmpty())
+        errors << error;
+    else if (const QString jsonError = writeBytes(dir.filePath(QStringLiteral("which-n.json")),
+                                                  io::jsonText(io::whichNJson(whichNTable(), m_model->settings().units)));
+             !jsonError.isEmpty())
+        errors << jsonError;
     // Beside each figure, the data it plots (schedule.csv is the schedule's, written above).
     for (const auto& [name, plot] : figures()) {
         Q_UNUSED(plot);

@@ -3,12 +3,14 @@
 #include "perigee/base/problem.h"
 #include "perigee/design/design.h"
 #include "perigee/model/backgroundjob.h"
+#include "perigee/singleton/model.h"
 #include "perigee/singleton/verify.h"
 
 #include <QObject>
 #include <QString>
 
 #include <map>
+#include <optional>
 #include <vector>
 
 namespace perigee::model {
@@ -43,6 +45,7 @@ struct DesignSweepPoint {
     bool singletonShortBurnOk = false;
     double singletonLongestBurn = 0.0;          // s
     double maxBurnTime = 0.0;                   // s, Tb_max
+    std::optional<Schedule> singletonSchedule;  // the schedule itself, where it exists
     QString error;                              // a broken precondition, as perigee::Error said it
     bool shortBurnBroken() const { return singletonExists && !singletonShortBurnOk; }
 };

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "perigee/io/report.h"
+#include "perigee/io/which_n_report.h"
 #include "perigee/model/workbenchmodel.h"
 #include "perigee/widgets/figureexport.h"
 #include "perigee/widgets/resultspresenter.h"
@@ -34,6 +35,7 @@ class CoppsPanel;
 class DesignChart;
 class DeparturePanel;
 class ScheduleTable;
+class WhichNPanel;
 
 // The workbench: parameter dock, the plots, the schedule table, the status line, files,
 // sessions and undo. Every edit goes through the undo stack into the model; the model's one
@@ -72,6 +74,12 @@ public:
     CoppsPanel* coppsPanel() const { return m_coppsPanel; }
     DesignChart* designChart() const { return m_designChart; }
     DeparturePanel* departurePanel() const { return m_departurePanel; }
+    // The Which N tab: one row per N of the Loss against N range (mainwindow_whichn.cpp).
+    WhichNPanel* whichNPanel() const { return m_whichN; }
+    // Its table for the current case: the sweep's points once they belong to it.
+    io::WhichNTable whichNTable() const;
+    // The table as CSV (which-n.csv); empty on success, else the message shown.
+    QString exportWhichN(const QString& path) const;
     // In the banner of a schedule that breaks the short-burn limit: opens the finite-burn
     // design of that N (hidden otherwise).
     QPushButton* designOfferButton() const { return m_designOffer; }
@@ -163,6 +171,10 @@ private:
     void exportTrajectoryDialog();
     void updateTrajectoryAction();
     void showMessage(const QString& text, bool error);
+    // mainwindow_whichn.cpp
+    void buildWhichNTab();
+    void updateWhichN();
+    void exportWhichNDialog();
 
     Options m_options;
     model::WorkbenchModel* m_model;
@@ -176,6 +188,8 @@ private:
     CoppsPanel* m_coppsPanel = nullptr;
     DesignChart* m_designChart = nullptr;
     DeparturePanel* m_departurePanel = nullptr;
+    WhichNPanel* m_whichN = nullptr;
+    bool m_whichNDirty = false;   // the case changed while the Which N tab was hidden
     QPushButton* m_designOffer = nullptr;
     QTabWidget* m_tabs = nullptr;
     ScheduleTable* m_table = nullptr;
