@@ -4,7 +4,9 @@
 #include "gui_harness.h"
 
 #include "perigee/singleton/solver.h"
+#include "perigee/widgets/designchart.h"
 #include "perigee/widgets/parameterpanel.h"
+#include "perigee/widgets/whichnpanel.h"
 
 #include <qcustomplot.h>
 
@@ -15,8 +17,14 @@
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStyle>
+#include <QHeaderView>
+#include <QSortFilterProxyModel>
 #include <QStandardPaths>
+#include <QTabWidget>
+#include <QTableView>
+#include <QUndoStack>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace perigee;
@@ -263,6 +271,49 @@ private slots:
         burns->slider()->setFocus();
         QTest::keyClick(burns->slider(), Qt::Key_Right);
         QCOMPARE(w->model()->settings().burns, 37 <= burns->sliderMaximum() ? 37 : 36);
+    }
+
+    // The Which N table sorts on its numbers and a click on a row makes its N the workbench's,
+    // one undo step, the Loss against N tab following.
+    void whichNSortsAndAClickSelectsN()
+    {
+        auto w = guitest::makeWindow();
+        w->designChart()->setRange(4, 6);   // the case's N = 5 inside: three designs
+        QVERIFY(w->designChart()->waitForSweep());
+        w->findChild<QTabWidget*>(QStringLiteral("plotTabs"))->setCurrentWidget(w->whichNPanel());
+        QTableView* view = w->whichNPanel()->view();
+        const QAbstractItemModel* shown = view->model();
+        QCOMPARE(shown->rowCount(), 3);
+        int lossColumn = -1;
+        for (int c = 0; c < shown->columnCount(); ++c)
+            if (shown->headerData(c, Qt::Horizontal, io::WhichNTableModel::KeyRole).toString() == QLatin1String("design_loss_ft_s"))
+                lossColumn = c;
+        QVERIFY(lossColumn >= 0);
+        // The order the designs' losses give, largest first.
+        std::vector<std::pair<double, int>> byLoss;
+        for (int n = 4; n <= 6; ++n) {
+            const DesignSweepPoint* point = w->designChart()->currentPoint(n);
+            QVERIFY(point && point->design.ok());
+            byLoss.push_back({point->design.gravityLoss, n});
+        }
+        std::sort(byLoss.rbegin(), byLoss.rend());
+        view->horizontalHeader()->setSortIndicator(lossColumn, Qt::DescendingOrder);
+        for (int row = 0; row < 3; ++row)
+            QCOMPARE(shown->index(row, 0).data().toString(), QString::number(byLoss[static_cast<std::size_t>(row)].second));
+
+        const int steps = w->undoStack()->count();
+        int rowOfSix = -1;
+        for (int row = 0; row < 3; ++row)
+            if (shown->index(row, 0).data().toString() == QLatin1String("6"))
+                rowOfSix = row;
+        QTest::mouseClick(view->viewport(), Qt::LeftButton, Qt::NoModifier, view->visualRect(shown->index(rowOfSix, lossColumn)).center());
+        QCOMPARE(w->model()->settings().burns, 6);
+        QCOMPARE(w->undoStack()->count(), steps + 1);
+        QCOMPARE(w->designChart()->selectedBurns(), 6);
+        QCOMPARE(w->whichNPanel()->currentBurns(), 6);
+        QCOMPARE(view->selectionModel()->selectedRows().value(0).data().toString(), QStringLiteral("6"));
+        w->undoStack()->undo();
+        QCOMPARE(w->model()->settings().burns, 5);
     }
 };
 

@@ -294,6 +294,14 @@ private slots:
         }
         QVERIFY(!readAll(dir.filePath(QStringLiteral("schedule.csv"))).isEmpty());
         QVERIFY(readAll(dir.filePath(QStringLiteral("schedule.json"))).startsWith("{"));
+        // The Which N table: a row per N of the Loss against N range, 1 to 10 by default, in
+        // the columns docs/workbench.md lists (thesis units, time-open: no T_s columns).
+        const QStringList lines = QString::fromUtf8(readAll(dir.filePath(QStringLiteral("which-n.csv")))).trimmed().split(QLatin1Char('\n'));
+        QCOMPARE(lines.value(0), QStringLiteral("n,singleton_loss_ft_s,singleton_transfer_time_h,singleton_apogee_altitude_mi,short_burn_ok,"
+                                                "design_loss_ft_s,design_total_time_h,longest_burn_s,design_apogee_altitude_mi,status,binding,note"));
+        QCOMPARE(lines.size(), 1 + 10);
+        QVERIFY(lines.value(5).startsWith(QStringLiteral("5,")));
+        QVERIFY(readAll(dir.filePath(QStringLiteral("which-n.json"))).contains("\"rows\""));
     }
 
     void screenshotRendersTheWindow()

@@ -7,11 +7,14 @@
 // - the design of N = 7, whose intermediate apogee sits on Earth's default 200 000 km cap,
 //   against `design` (the workbench's sweep designs under the same default cap);
 // - the best N within a total time of 24 h of the loss-against-total-time view against
-//   `design --max-total-time 24 --best`.
+//   `design --max-total-time 24 --best`;
+// - the Which N table's rows for N = 7 to 9 at a required T_s of 48 h against `schedule`
+//   (Singleton's time-open schedule), `design` (each N with the sweep's budget) and `best`.
 #include "../cli/cli_harness.h"
 
 #include "perigee/model/designsweep.h"
 #include "perigee/model/designtradeoff.h"
+#include "perigee/model/whichn.h"
 #include "perigee/model/workbenchmodel.h"
 
 #include <QSignalSpy>
@@ -132,6 +135,77 @@ private slots:
         CLI_VERIFY_SAME(best.totalTime / 3600.0, cliBest[QStringLiteral("total_time_h")].toDouble());
         QVERIFY(best.next);
         QCOMPARE(best.next->burnCount, cliBest[QStringLiteral("next_n")].toInt());
+    }
+
+    // N = 7 to 9: Singleton's apogee above Earth's 200 000 km design cap (N = 7, 8) and beyond
+    // its sphere of influence (N = 9); designs on the cap, two of them not converged.
+    void whichNRowsAreTheCliAnswers()
+    {
+        WorkbenchSettings s = marsSettings();
+        s.mode = ScheduleMode::FixedTransferTime;
+        s.transferTime = 48.0 * 3600.0;
+        WorkbenchModel model;
+        model.setBackgroundEnabled(false);
+        model.setSettings(s);
+        DesignSweep sweep;
+        QSignalSpy finished(&sweep, &DesignSweep::finished);
+        DesignSweepRequest request;
+        request.problem = s.problem();
+        request.c3 = s.c3;
+        request.minBurns = 7;
+        request.maxBurns = 9;
+        request.options = sweepOptions();
+        sweep.start(request);
+        QVERIFY(finished.wait(120000));
+        const io::WhichNTable table = whichNTable(model.results(), sweep.points(), 7, 9);
+
+        const QJsonObject best = json(run(marsCase + QStringLiteral("best --c3 10 --transfer-time 48")));
+        QVERIFY(table.bestBurns);
+        QCOMPARE(*table.bestBurns, best[QStringLiteral("n_burns")].toInt());
+        CLI_VERIFY_SAME(table.bestLoss, best[QStringLiteral("gravity_loss")].toDouble());
+        const double sphere = findBody("earth")->sphereOfInfluence - findBody("earth")->radius; // m altitude
+        QCOMPARE(static_cast<int>(table.rows.size()), 3);
+        for (const io::WhichNRow& row : table.rows) {
+            const int n = row.burns;
+            const QJsonObject schedule = json(run(marsCase + QStringLiteral("schedule --c3 10 --burns %1").arg(n)));
+            QVERIFY(row.singletonLoss && row.singletonTransferTime && row.singletonApogeeAltitude);
+            CLI_VERIFY_SAME(*row.singletonLoss, schedule[QStringLiteral("gravity_loss")].toDouble());
+            CLI_VERIFY_SAME(*row.singletonTransferTime / 3600.0, schedule[QStringLiteral("transfer_time_h")].toDouble());
+            // The highest coast apogee, 2a - R above the surface (every coast's perigee is at R).
+            double apogee = 0.0;
+            for (const auto& coast : schedule[QStringLiteral("coasts")].toArray())
+                apogee = std::max(apogee, 2.0 * coast.toObject()[QStringLiteral("sma")].toDouble() * 1e3 - s.parkingRadius() - s.bodyRadius);
+            CLI_VERIFY_NEAR(*row.singletonApogeeAltitude, apogee, 1e-9 * apogee);
+
+            const QJsonObject design = json(run(marsCase + QStringLiteral("design --c3 10 --burns %1 --max-evaluations %2").arg(n).arg(1000000 * n)));
+            const QJsonObject d = design[QStringLiteral("designs")].toArray().at(0).toObject();
+            const double cap = design[QStringLiteral("max_apogee_altitude")].toDouble() * 1e3;
+            QVERIFY(row.designStatus);
+            QCOMPARE(QString::fromLatin1(statusName(*row.designStatus)), d[QStringLiteral("status")].toString());
+            CLI_VERIFY_SAME(*row.designLoss, d[QStringLiteral("gravity_loss")].toDouble());
+            CLI_VERIFY_SAME(*row.designTotalTime / 3600.0, d[QStringLiteral("total_time_h")].toDouble());
+            QStringList active;
+            for (const auto& a : d[QStringLiteral("active_constraints")].toArray())
+                active << a.toString();
+            QCOMPARE(row.binding, active);
+            double longest = 0.0;
+            for (const auto& b : d[QStringLiteral("burns")].toArray())
+                longest = std::max(longest, b.toObject()[QStringLiteral("burn_time_s")].toDouble());
+            CLI_VERIFY_SAME(*row.longestBurn, longest);
+
+            const unsigned singletonFlag = apogee > sphere ? io::SingletonApogeeBeyondSphere : apogee > cap ? io::SingletonApogeeOverCap : 0u;
+            QCOMPARE(row.flags & (io::SingletonApogeeBeyondSphere | io::SingletonApogeeOverCap), singletonFlag);
+            QCOMPARE(row.flags & (io::DesignApogeeBeyondSphere | io::DesignApogeeOverCap), 0u); // the design keeps its cap
+            QVERIFY(!io::whichNNote(table, row, UnitSystem::SI).isEmpty());
+
+            double timed = std::nan("");
+            for (const auto& c : best[QStringLiteral("candidates")].toArray())
+                if (c.toObject()[QStringLiteral("n")].toInt() == n && c.toObject()[QStringLiteral("status")].toString() == QLatin1String("ok"))
+                    timed = c.toObject()[QStringLiteral("gravity_loss")].toDouble();
+            QVERIFY(row.timedLoss);
+            CLI_VERIFY_SAME(*row.timedLoss, timed);
+            QCOMPARE(row.best, n == *table.bestBurns);
+        }
     }
 };
 
