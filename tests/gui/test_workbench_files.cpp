@@ -17,6 +17,8 @@
 #include <QDir>
 #include <QFile>
 #include <QImage>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QStandardPaths>
 #include <QTabWidget>
 #include <QTemporaryDir>
@@ -158,6 +160,33 @@ private slots:
             QVERIFY(!expected.isEmpty());
             QCOMPARE(QString::fromUtf8(readAll(path)), expected);
         }
+    }
+
+    // In Required-T_s mode the schedule's JSON names the N the workbench recommends, the one
+    // perigee-cli best gives, and the Which N table's CSV gains its loss at T_s and best columns.
+    void scheduleJsonCarriesTheBestNForARequiredTime()
+    {
+        auto w = guitest::makeWindow();
+        WorkbenchSettings s = w->model()->settings();
+        s.mode = io::ScheduleMode::FixedTransferTime;
+        s.transferTime = 20.0 * 3600.0;
+        w->applySettings(s, -1, QStringLiteral("test"));
+        QVERIFY(w->model()->results().scheduleOk);
+        const QJsonObject cli = QJsonDocument::fromJson(runCliText({QStringLiteral("--units"), QStringLiteral("thesis"), QStringLiteral("--format"),
+                                                                    QStringLiteral("json"), QStringLiteral("best"), QStringLiteral("--vinf"),
+                                                                    QStringLiteral("5000"), QStringLiteral("--transfer-time"), QStringLiteral("20")})
+                                                             .toUtf8())
+                                    .object();
+        QTemporaryDir dir;
+        QVERIFY(w->exportSchedule(dir.filePath(QStringLiteral("schedule.json")), io::ReportFormat::Json).isEmpty());
+        const QJsonObject best = QJsonDocument::fromJson(readAll(dir.filePath(QStringLiteral("schedule.json")))).object()[QStringLiteral("best")].toObject();
+        QCOMPARE(best[QStringLiteral("n")].toInt(), cli[QStringLiteral("n_burns")].toInt());
+        QVERIFY(std::fabs(best[QStringLiteral("gravity_loss")].toDouble() - cli[QStringLiteral("gravity_loss")].toDouble()) <= 1e-9 * cli[QStringLiteral("gravity_loss")].toDouble());
+        QVERIFY(w->exportWhichN(dir.filePath(QStringLiteral("which-n.csv"))).isEmpty());
+        const QStringList lines = QString::fromUtf8(readAll(dir.filePath(QStringLiteral("which-n.csv")))).trimmed().split(QLatin1Char('\n'));
+        QVERIFY(lines.value(0).startsWith(QStringLiteral("# required_transfer_time_h=20,best_n=%1,").arg(cli[QStringLiteral("n_burns")].toInt())));
+        QVERIFY(lines.value(1).contains(QStringLiteral(",timed_loss_ft_s,best,")));
+        QCOMPARE(lines.size(), 2 + 10);
     }
 
     void figureDataCsvsMatchTheCli()
