@@ -48,6 +48,20 @@ WorkbenchSettings marsSettings()
     return s;
 }
 
+// The workbench's sweep of the Mars case for N = lo to hi, as the Loss against N tab runs it.
+bool designMars(DesignSweep& sweep, int lo, int hi)
+{
+    QSignalSpy finished(&sweep, &DesignSweep::finished);
+    DesignSweepRequest request;
+    request.problem = marsSettings().problem();
+    request.c3 = marsSettings().c3;
+    request.minBurns = lo;
+    request.maxBurns = hi;
+    request.options = sweepOptions();
+    sweep.start(request);
+    return finished.wait(120000);
+}
+
 } // namespace
 
 class TestWorkbenchAnswersCli : public QObject {
@@ -85,16 +99,8 @@ private slots:
         QCOMPARE(cliDesign[QStringLiteral("status")].toString(), QStringLiteral("ok"));
         QCOMPARE(cli[QStringLiteral("max_apogee_altitude")].toDouble(), 200000.0); // km: Earth's default cap
 
-        const WorkbenchSettings s = marsSettings();
         DesignSweep sweep;
-        QSignalSpy finished(&sweep, &DesignSweep::finished);
-        DesignSweepRequest request;
-        request.problem = s.problem();
-        request.c3 = s.c3;
-        request.minBurns = request.maxBurns = 7;
-        request.options = sweepOptions();
-        sweep.start(request);
-        QVERIFY(finished.wait(120000));
+        QVERIFY(designMars(sweep, 7, 7));
         const DesignSweepPoint* point = sweep.point(7);
         QVERIFY(point && point->design.ok());
         QVERIFY(point->design.maxApogeeAltitude);
@@ -148,15 +154,7 @@ private slots:
         model.setBackgroundEnabled(false);
         model.setSettings(s);
         DesignSweep sweep;
-        QSignalSpy finished(&sweep, &DesignSweep::finished);
-        DesignSweepRequest request;
-        request.problem = s.problem();
-        request.c3 = s.c3;
-        request.minBurns = 7;
-        request.maxBurns = 9;
-        request.options = sweepOptions();
-        sweep.start(request);
-        QVERIFY(finished.wait(120000));
+        QVERIFY(designMars(sweep, 7, 9));
         const io::WhichNTable table = whichNTable(model.results(), sweep.points(), 7, 9);
 
         const QJsonObject best = json(run(marsCase + QStringLiteral("best --c3 10 --transfer-time 48")));
