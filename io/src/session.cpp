@@ -28,6 +28,7 @@ constexpr const char* body = "body";
 constexpr const char* mu = "gravitationalParameter_m3_per_s2";
 constexpr const char* bodyRadius = "bodyRadius_m";
 constexpr const char* altitude = "parkingAltitude_m";
+constexpr const char* apogeeAltitude = "parkingApogeeAltitude_m";
 constexpr const char* thrustToWeight = "thrustToWeight";
 constexpr const char* isp = "specificImpulse_s";
 constexpr const char* vinf = "vinf_m_per_s";
@@ -179,7 +180,16 @@ EscapeProblem WorkbenchSettings::problem() const
         p.sphereOfInfluence = body->sphereOfInfluence;
         p.defaultMaxApogeeAltitude = body->defaultMaxApogeeAltitude;
     }
+    // As the CLI's --parking-apogee: an altitude above the body's radius.
+    if (ellipticParking())
+        p.parkingApogeeRadius = bodyRadius + parkingApogeeAltitude;
     return p;
+}
+
+double WorkbenchSettings::maxParkingApogeeAltitude() const
+{
+    const double sphere = problem().sphereOfInfluence;
+    return (sphere > 0.0 ? sphere : limits::maxParkingApogeeRadius) - bodyRadius;
 }
 
 WorkbenchSettings appendixBSettings()
@@ -207,6 +217,14 @@ void validate(const WorkbenchSettings& s)
         throw Error("body = '" + s.bodyKey + "' is not a known body preset (or 'custom')");
     requireAbove("body radius", s.bodyRadius, 0.0, maxBodyRadius, "m");
     requireInRange("parking altitude", s.parkingAltitude, 0.0, limits::maxParkingRadius - s.bodyRadius, "m");
+    // 0 is off; otherwise from the perigee (the circle) to below the sphere of influence.
+    if (s.parkingApogeeAltitude != 0.0) {
+        const double top = s.maxParkingApogeeAltitude();
+        requireInRange("parking apogee altitude", s.parkingApogeeAltitude, s.parkingAltitude, top, "m");
+        if (!(s.parkingApogeeAltitude < top))
+            throw Error("parking apogee altitude = " + std::to_string(s.parkingApogeeAltitude) +
+                        " m must lie below the sphere of influence, at " + std::to_string(top) + " m altitude");
+    }
     s.problem().validate();
     requireInRange(Symbol::Vinf, s.vinf, 0.0, limits::maxVinfOverEscapeSpeed * s.problem().escapeSpeed(), "m/s");
     if (s.targetKind != TargetKind::Vinf)
@@ -231,6 +249,7 @@ QByteArray sessionToJson(const WorkbenchSettings& s)
     o[key::mu] = s.gravitationalParameter;
     o[key::bodyRadius] = s.bodyRadius;
     o[key::altitude] = s.parkingAltitude;
+    o[key::apogeeAltitude] = s.parkingApogeeAltitude;
     o[key::thrustToWeight] = s.thrustToWeight;
     o[key::isp] = s.specificImpulse;
     o[key::target] = targetKindName(s.targetKind);
@@ -282,6 +301,7 @@ SessionLoad sessionFromJson(const QByteArray& json)
         s.gravitationalParameter = r.number(key::mu, true, 0.0);
         s.bodyRadius = r.number(key::bodyRadius, true, 0.0);
         s.parkingAltitude = r.number(key::altitude, true, 0.0);
+        s.parkingApogeeAltitude = r.number(key::apogeeAltitude, false, 0.0); // absent: the circle
         s.thrustToWeight = r.number(key::thrustToWeight, true, 0.0);
         s.specificImpulse = r.number(key::isp, true, 0.0);
         s.vinf = r.number(key::vinf, true, 0.0);

@@ -13,6 +13,8 @@ std::string settingName(Setting setting)
     switch (setting) {
     case Setting::DesignSchedule:
         return QCoreApplication::translate("perigee::widgets::DeparturePanel", "Schedule: Design engine").toStdString();
+    case Setting::ParkingApogee:
+        return QCoreApplication::translate("perigee::widgets::ParameterPanel", "Parking apogee altitude").toStdString();
     case Setting::MaxEvaluations:
     case Setting::SteeringOrder:
     case Setting::MaxApogee:
@@ -21,7 +23,6 @@ std::string settingName(Setting setting)
     case Setting::TotalTime:
     case Setting::PerigeeFloor:
     case Setting::Burns:
-    case Setting::ParkingApogee:
         break;
     }
     return io::reasonText(Reason(setting), UnitSystem::SI).toStdString();

@@ -20,6 +20,7 @@ WorkbenchSettings withBody(WorkbenchSettings s, const CentralBody& body)
     s.gravitationalParameter = body.gravitationalParameter;
     s.bodyRadius = body.radius;
     s.parkingAltitude = body.defaultAltitude;
+    s.parkingApogeeAltitude = 0.0; // the body's opening case is on its circle
     const WorkbenchSettings thesis = io::appendixBSettings();
     if (body.key == thesis.bodyKey) {
         // Singleton's Earth is his whole Appendix B case, engine included.

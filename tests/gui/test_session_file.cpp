@@ -21,6 +21,7 @@ class TestSessionFile : public QObject {
         s.gravitationalParameter = 4.2828375816e13;
         s.bodyRadius = 3396.19e3;
         s.parkingAltitude = 412.5e3;
+        s.parkingApogeeAltitude = 12345.6e3; // an ellipse, well inside Mars's 577 000 km sphere
         s.thrustToWeight = 0.037;
         s.specificImpulse = 3120.0;
         s.vinf = 2345.6;
@@ -89,10 +90,34 @@ private slots:
         QCOMPARE(load.settings.vinf, 1524.0);
         QCOMPARE(load.settings.c3, 1524.0 * 1524.0);
         QCOMPARE(load.settings.target().c3(), 1524.0 * 1524.0);
-        // Written again, it is version 2 with the kind spelled out.
+        // Written again, it is the current version with the kind spelled out.
         const QJsonObject o = QJsonDocument::fromJson(perigee::io::sessionToJson(load.settings)).object();
-        QCOMPARE(o.value(QStringLiteral("version")).toInt(), 2);
+        QCOMPARE(o.value(QStringLiteral("version")).toInt(), perigee::io::sessionFormatVersion);
         QCOMPARE(o.value(QStringLiteral("target")).toString(), QStringLiteral("vinf"));
+    }
+
+    void theParkingOrbitIsCircularUnlessAnApogeeIsGiven()
+    {
+        // Saved and loaded, the ellipse is the problem's: its apogee radius is the body's
+        // radius plus the apogee altitude (as --parking-apogee gives it).
+        const auto elliptic = perigee::io::sessionFromJson(bytes(validObject()));
+        QVERIFY2(elliptic.ok, qPrintable(elliptic.error));
+        QCOMPARE(elliptic.settings.parkingApogeeAltitude, 12345.6e3);
+        QCOMPARE(elliptic.settings.problem().parkingApogeeRadius, 3396.19e3 + 12345.6e3);
+        // A session without the field (every version 2 file) is the circle.
+        QJsonObject o = validObject();
+        o.remove(QStringLiteral("parkingApogeeAltitude_m"));
+        o[QStringLiteral("version")] = 2;
+        const auto circular = perigee::io::sessionFromJson(bytes(o));
+        QVERIFY2(circular.ok, qPrintable(circular.error));
+        QVERIFY(circular.warnings.isEmpty());
+        QCOMPARE(circular.settings.parkingApogeeAltitude, 0.0);
+        QCOMPARE(circular.settings.problem().parkingApogeeRadius, 0.0);
+        // An apogee at the perigee altitude is the circle too.
+        o[QStringLiteral("parkingApogeeAltitude_m")] = 412.5e3;
+        const auto equal = perigee::io::sessionFromJson(bytes(o));
+        QVERIFY2(equal.ok, qPrintable(equal.error));
+        QVERIFY(!equal.settings.problem().ellipticParking());
     }
 
     void boundAndC3TargetsRoundTrip_data()
@@ -180,6 +205,10 @@ private slots:
         QTest::newRow("F/W zero") << with("thrustToWeight", 0.0) << QStringLiteral("thrust-to-weight");
         QTest::newRow("Isp null") << with("specificImpulse_s", QJsonValue()) << QStringLiteral("specificImpulse_s");
         QTest::newRow("mu object") << with("gravitationalParameter_m3_per_s2", QJsonObject{}) << QStringLiteral("gravitationalParameter");
+        QTest::newRow("apogee under the perigee") << with("parkingApogeeAltitude_m", 400.0e3) << QStringLiteral("parking apogee altitude");
+        QTest::newRow("apogee negative") << with("parkingApogeeAltitude_m", -1.0) << QStringLiteral("parking apogee altitude");
+        QTest::newRow("apogee past the sphere") << with("parkingApogeeAltitude_m", 1.0e9) << QStringLiteral("parking apogee altitude");
+        QTest::newRow("apogee as text") << with("parkingApogeeAltitude_m", QStringLiteral("high")) << QStringLiteral("parkingApogeeAltitude_m");
         QTest::newRow("unknown body") << with("body", QStringLiteral("krypton")) << QStringLiteral("body");
         QTest::newRow("long text") << with("mode", QString(100000, QLatin1Char('x'))) << QStringLiteral("mode");
         QTest::newRow("unknown mode") << with("mode", QStringLiteral("warp")) << QStringLiteral("mode");

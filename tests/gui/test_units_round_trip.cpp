@@ -35,6 +35,7 @@ QString settingsDifference(const io::WorkbenchSettings& a, const io::WorkbenchSe
     number("mu", a.gravitationalParameter, b.gravitationalParameter);
     number("bodyRadius", a.bodyRadius, b.bodyRadius);
     number("parkingAltitude", a.parkingAltitude, b.parkingAltitude);
+    number("parkingApogeeAltitude", a.parkingApogeeAltitude, b.parkingApogeeAltitude);
     number("thrustToWeight", a.thrustToWeight, b.thrustToWeight);
     number("specificImpulse", a.specificImpulse, b.specificImpulse);
     number("vinf", a.vinf, b.vinf);
@@ -101,6 +102,7 @@ private slots:
         s.targetKind = static_cast<io::TargetKind>(kind);
         s.mode = static_cast<ScheduleMode>(mode);
         s.parkingAltitude = 407123.456;
+        s.parkingApogeeAltitude = 1234567.891; // an ellipse (below every case's bound target)
         s.thrustToWeight = 0.1234567;
         s.specificImpulse = 901.2345678;
         s.lambda = -1234.56789;
@@ -143,6 +145,7 @@ private slots:
             const double lambdaUnit = si ? 1.0 : kFoot;              // m | ft
             QStringList wrong;
             wrong << shows("altitude", panel->altitude(), original.parkingAltitude / length)
+                  << shows("parking apogee", panel->parkingApogee(), original.parkingApogeeAltitude / length)
                   << shows("F/W", panel->thrustToWeight(), original.thrustToWeight)
                   << shows("Isp", panel->specificImpulse(), original.specificImpulse);
             switch (original.targetKind) {

@@ -89,11 +89,14 @@ private slots:
         QTest::addColumn<QString>("file");
         QTest::addColumn<int>("burns");
         QTest::addColumn<bool>("bound");
-        // The three presets: Appendix B; a lunar transfer (407 km, F/W 0.11, Isp 900 s,
+        // The presets: Appendix B; a lunar transfer (407 km, F/W 0.11, Isp 900 s,
         // C3 = -1.671 km^2/s^2, N = 4); a Mars departure (F/W 0.2, Isp 900 s, C3 = 14.06, N = 3).
         QTest::newRow("Appendix B") << QStringLiteral("appendix-b") << 5 << false;
         QTest::newRow("lunar transfer") << QStringLiteral("lunar-transfer") << 4 << true;
         QTest::newRow("Mars departure") << QStringLiteral("mars-departure") << 3 << false;
+        // The Mars Orbiter Mission from its 248.4 x 23 550 km separation orbit to its last
+        // apogee before departure, 192 874 km, in six burns.
+        QTest::newRow("Mars Orbiter Mission") << QStringLiteral("mars-orbiter-mission") << 6 << true;
     }
 
     void sessionPresetsOpenFeasible()
@@ -113,7 +116,21 @@ private slots:
         QCOMPARE(w->scheduleChart()->burnCount(0), burns);
         QVERIFY(w->currentFile().isEmpty()); // Save asks where
         QVERIFY(!w->isWindowModified());
-        if (bound) {
+        if (file == QLatin1String("mars-orbiter-mission")) {
+            // The parking ellipse to scale (SI: km), perigee on +x: x from -r_a to R, R = 6378.137 +
+            // 248.4 km and r_a = 6378.137 + 23 550 km (Earth's radius, the published altitudes).
+            QCOMPARE(s.parkingApogeeAltitude, 23550.0e3);
+            QCPCurve* parking = w->orbitView()->parkingCurve();
+            QVERIFY(parking && !parking->data()->isEmpty());
+            double xMin = HUGE_VAL, xMax = -HUGE_VAL;
+            for (auto it = parking->data()->constBegin(); it != parking->data()->constEnd(); ++it) {
+                xMin = std::min(xMin, it->key);
+                xMax = std::max(xMax, it->key);
+            }
+            QVERIFY2(std::fabs(xMax - (6378.137 + 248.4)) < 1e-6 && std::fabs(xMin + (6378.137 + 23550.0)) < 1e-6,
+                     qPrintable(QStringLiteral("x from %1 to %2 km").arg(xMin).arg(xMax)));
+        }
+        if (file == QLatin1String("lunar-transfer")) {
             // The titles give the target's C3 and apogee; the orbit view draws the final ellipse.
             QVERIFY(w->parameterPanel()->vinf()->spinBox()->suffix().contains(QStringLiteral("km")));
             QVERIFY(w->orbitView()->hyperbolaCurve());

@@ -8,10 +8,16 @@
 //   against `design` (the workbench's sweep designs under the same default cap);
 // - the best N within a total time of 24 h of the loss-against-total-time view against
 //   `design --max-total-time 24 --best`.
+// And the Mars Orbiter Mission's elliptic start (248.4 x 23 550 km, F/W = 440 N / (1337 kg g0),
+// Isp 314 s) to an apogee of 192 874 km in 6 burns: the model's schedule against `schedule
+// --parking-apogee` and against core's solver on the problem the CLI builds (written out here);
+// its departure refused with the reason naming the workbench's control.
 #include "../cli/cli_harness.h"
 
+#include "perigee/model/departurejob.h"
 #include "perigee/model/designsweep.h"
 #include "perigee/model/designtradeoff.h"
+#include "perigee/model/reasontext.h"
 #include "perigee/model/workbenchmodel.h"
 
 #include <QSignalSpy>
@@ -44,6 +50,10 @@ WorkbenchSettings marsSettings()
     s.vinf = std::sqrt(s.c3);
     return s;
 }
+
+// The Mars Orbiter Mission's separation orbit and vehicle (docs/cli.md).
+constexpr double momPerigeeAltitude = 248.4e3, momApogeeAltitude = 23550.0e3, momTargetApogee = 192874.0e3; // m
+constexpr double momThrustToWeight = 440.0 / (1337.0 * 9.80665);
 
 } // namespace
 
@@ -132,6 +142,52 @@ private slots:
         CLI_VERIFY_SAME(best.totalTime / 3600.0, cliBest[QStringLiteral("total_time_h")].toDouble());
         QVERIFY(best.next);
         QCOMPARE(best.next->burnCount, cliBest[QStringLiteral("next_n")].toInt());
+    }
+
+    void anEllipticStartAsTheCliStartsIt()
+    {
+        const QJsonObject cli = json(run(QStringLiteral("--body earth --altitude 248.4 --parking-apogee 23550 --fw %1 --isp 314 "
+                                                        "--format json schedule --apogee-altitude 192874 --burns 6")
+                                             .arg(momThrustToWeight, 0, 'g', 17)));
+        QVERIFY(cli.contains(QStringLiteral("gravity_loss")));
+
+        // The problem perigee-cli's parseGlobals builds for those options.
+        const CentralBody* earth = findBody("earth");
+        EscapeProblem problem{earth->gravitationalParameter, earth->radius + momPerigeeAltitude, momThrustToWeight, 314.0};
+        problem.bodyRadius = earth->radius;
+        problem.sphereOfInfluence = earth->sphereOfInfluence;
+        problem.defaultMaxApogeeAltitude = earth->defaultMaxApogeeAltitude;
+        problem.parkingApogeeRadius = earth->radius + momApogeeAltitude;
+        // The apogee target with its perigee at R: a = (R + r_a)/2, C3 = -mu/a.
+        const double c3 = -2.0 * earth->gravitationalParameter / (problem.parkingRadius + earth->radius + momTargetApogee);
+        const ScheduleResult core = solveForTarget(problem, Target::fromC3(c3), 6);
+        QVERIFY2(core.ok(), core.reason.text().c_str());
+
+        WorkbenchSettings s = marsSettings();
+        s.parkingAltitude = momPerigeeAltitude;
+        s.parkingApogeeAltitude = momApogeeAltitude;
+        s.thrustToWeight = momThrustToWeight;
+        s.specificImpulse = 314.0;
+        s.targetKind = TargetKind::Apogee;
+        s.c3 = c3;
+        s.burns = 6;
+        WorkbenchModel model;
+        model.setBackgroundEnabled(false);
+        model.setSettings(s);
+        const WorkbenchResults& r = model.results();
+        QVERIFY2(r.scheduleOk, qPrintable(model.problemText()));
+        QVERIFY(r.problem == problem);
+        QCOMPARE(r.schedule.schedule->gravityLoss, core.schedule->gravityLoss);
+        CLI_VERIFY_SAME(r.schedule.schedule->gravityLoss, cli[QStringLiteral("gravity_loss")].toDouble());
+        CLI_VERIFY_SAME(r.schedule.schedule->totalImpulse, cli[QStringLiteral("total_impulse")].toDouble());
+
+        // The aimed departure is the circle's: refused, naming the control that makes it one.
+        DepartureSettings departure;
+        const DepartureAnswer answer = aimForSettings(r.problem, s.bodyKey, departure);
+        QVERIFY2(answer.error.isEmpty(), qPrintable(answer.error));
+        QVERIFY(!answer.aim.ok() && answer.aim.solutions.empty());
+        const QString why = reasonText(answer.aim.reason, s.units);
+        QVERIFY2(why.contains(QStringLiteral("Parking apogee altitude")) && !why.contains(QStringLiteral("--")), qPrintable(why));
     }
 };
 

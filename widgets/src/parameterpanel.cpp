@@ -37,6 +37,7 @@ constexpr double transferTimeMin = 0.5 * constants::hour, transferTimeMax = 2000
 ParameterPanel::ParameterPanel(model::WorkbenchModel* model, QWidget* parent)
     : QWidget(parent), m_model(model), m_body(new QComboBox(this)), m_targetKind(new QComboBox(this)),
       m_altitude(new LinkedParameter(tr("Parking altitude"), true, 1, this)),
+      m_parkingApogee(new LinkedParameter(tr("Parking apogee altitude"), true, 1, this)),
       m_thrustToWeight(new LinkedParameter(tr("Thrust-to-weight F/W"), true, 4, this)),
       m_isp(new LinkedParameter(tr("Specific impulse Isp"), true, 1, this)),
       m_vinf(new LinkedParameter(tr("Excess speed V\u221E"), false, 1, this)),
@@ -80,7 +81,7 @@ void ParameterPanel::addChoices()
     m_tradeoffPoints->setSuffix(tr(" points/curve"));
     m_burnsInfo->setWordWrap(true);
     m_burnsInfo->setObjectName(QStringLiteral("burnsInfo"));
-    for (auto* p : {m_altitude, m_thrustToWeight, m_isp, m_vinf, m_burns, m_lambda, m_transferTime})
+    for (auto* p : {m_altitude, m_parkingApogee, m_thrustToWeight, m_isp, m_vinf, m_burns, m_lambda, m_transferTime})
         p->spinBox()->setObjectName(QStringLiteral("spin"));
 }
 
@@ -94,7 +95,10 @@ void ParameterPanel::setToolTips()
             w->setWhatsThis(text + QStringLiteral("\n") + fine);
         }
     };
-    tip(m_altitude, tr("Height of the circular parking orbit above the body's surface"));
+    tip(m_altitude, tr("Height of the parking orbit above the body's surface: of the circle, or of the ellipse's perigee"));
+    tip(m_parkingApogee, tr("Apogee altitude of an elliptic parking orbit whose perigee is at the parking altitude, where "
+                            "every burn is centred. At its minimum (the parking altitude) the orbit is circular. Up to, not "
+                            "including, the body's sphere of influence."));
     tip(m_thrustToWeight, tr("Initial thrust over the initial weight m0 g0 (g0 = standard gravity)"));
     tip(m_isp, tr("Specific impulse: the exhaust speed over g0"));
     tip(m_vinf, tr("The target orbit: the excess speed V\u221E of an escape, its energy C3, or a bound ellipse's apogee. "
@@ -124,6 +128,7 @@ void ParameterPanel::buildLayout()
     bodyRow->addRow(tr("Central &body"), m_body);
     vl->addLayout(bodyRow);
     vl->addWidget(m_altitude);
+    vl->addWidget(m_parkingApogee);
     vl->addWidget(m_thrustToWeight);
     vl->addWidget(m_isp);
     layout->addWidget(vehicle);
@@ -181,6 +186,13 @@ void ParameterPanel::connectEdits()
     connect(m_altitude, &LinkedParameter::valueEdited, this, [this, mergeId](double v) {
         edit(mergeId(AltitudeField, m_altitude),
              [v](io::WorkbenchSettings& s) { s.parkingAltitude = fromDisplay(s.units, Quantity::Distance, v); });
+    });
+    connect(m_parkingApogee, &LinkedParameter::valueEdited, this, [this, mergeId](double v) {
+        edit(mergeId(ParkingApogeeField, m_parkingApogee), [v](io::WorkbenchSettings& s) {
+            // At or below the perigee (the control's minimum, rounded to its decimals): the circle.
+            const double altitude = fromDisplay(s.units, Quantity::Distance, v);
+            s.parkingApogeeAltitude = altitude > s.parkingAltitude ? altitude : 0.0;
+        });
     });
     connect(m_thrustToWeight, &LinkedParameter::valueEdited, this, [this, mergeId](double v) {
         edit(mergeId(ThrustToWeightField, m_thrustToWeight), [v](io::WorkbenchSettings& s) { s.thrustToWeight = v; });
@@ -256,6 +268,7 @@ void ParameterPanel::refresh()
     m_altitude->setRange(toDisplay(u, Quantity::Distance, altitudeMin), toDisplay(u, Quantity::Distance, altitudeMax));
     m_altitude->setSuffix(unit(Quantity::Distance));
     m_altitude->setValue(toDisplay(u, Quantity::Distance, s.parkingAltitude));
+    refreshParkingApogee();
     m_thrustToWeight->setValue(s.thrustToWeight);
     m_isp->setValue(s.specificImpulse);
     {
@@ -317,6 +330,24 @@ void ParameterPanel::refreshLambdaRange()
         m_lambda->setRange(typedLo, typedHi);
         m_lambda->setFinePoints({0.0});
     }
+}
+
+void ParameterPanel::refreshParkingApogee()
+{
+    // The slider spans the parking altitude (the circle, shown as such) to the sphere of
+    // influence, or a thousand parking radii when that is lower (a custom mu); typing reaches
+    // just below the sphere. An apogee under the perigee (invalid, the banner says why) widens
+    // the range in setValue, and shows as the number it is.
+    const io::WorkbenchSettings& s = m_model->settings();
+    const UnitSystem u = s.units;
+    auto shown = [u](double si) { return toDisplay(u, Quantity::Distance, si); };
+    const double top = std::max(s.parkingAltitude, std::nextafter(s.maxParkingApogeeAltitude(), 0.0));
+    const double sliderTop = std::clamp(1000.0 * s.parkingRadius() - s.bodyRadius, s.parkingAltitude, top);
+    m_parkingApogee->setRange(shown(s.parkingAltitude), shown(sliderTop), shown(s.parkingAltitude), shown(top));
+    m_parkingApogee->setSuffix(QString::fromLatin1(unitName(u, Quantity::Distance)));
+    const bool below = s.parkingApogeeAltitude != 0.0 && s.parkingApogeeAltitude < s.parkingAltitude;
+    m_parkingApogee->spinBox()->setSpecialValueText(below ? QString() : tr("circular"));
+    m_parkingApogee->setValue(shown(s.parkingApogeeAltitude != 0.0 ? s.parkingApogeeAltitude : s.parkingAltitude));
 }
 
 void ParameterPanel::refreshTarget()

@@ -294,6 +294,16 @@ DepartureAim aimDeparture(const EscapeProblem& problem, int burns, const Asympto
     requireInRange("DLA", target.declination, -limits::maxDeclination, limits::maxDeclination, "rad");
     requireInRange("inclination", inclination, limits::minInclination, limits::maxInclination, "rad");
     requireInRange("burns", burns, limits::minBurns, limits::maxBurns);
+    if (problem.ellipticParking()) {
+        // The aim turns burn 1's ignition point about the circle; an ellipse's perigee is fixed
+        // in its orbit, so there the aim is its RAAN and argument of perigee: another problem.
+        DepartureAim refused;
+        refused.status = Status::NoSolution;
+        refused.reason = Reason("the aimed departure solves for burn 1's ignition point on a circular parking orbit; from an "
+                                "ellipse it would solve for the RAAN and the argument of perigee instead, which it does not: "
+                                "make the parking orbit circular (") + Setting::ParkingApogee + ")";
+        return refused;
+    }
     return AimRun(problem, burns, target, inclination, options).run();
 }
 

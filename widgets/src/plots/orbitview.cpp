@@ -1,5 +1,6 @@
 #include "perigee/widgets/orbitview.h"
 
+#include "perigee/model/orbitgeometry.h"
 #include "perigee/model/targettext.h"
 #include "perigee/widgets/plotstyle.h"
 
@@ -19,8 +20,7 @@ namespace {
 // Fixed margins: the axis rect's size does not hang on the tick labels, so the ranges that
 // keepEqualAspect sets do not move the layout it measured.
 const QMargins plotMargins(78, 12, 16, 48);
-constexpr int closedPoints = 241; // odd: E = pi (apogee) is a sample
-constexpr int openPoints = 241;
+constexpr int conicSamples = 241; // odd: E = pi (apogee) is a sample
 constexpr int compactLegendWidth = 560; // px: narrower plots get short legend entries
 const double nan = std::numeric_limits<double>::quiet_NaN();
 
@@ -33,30 +33,13 @@ QCPCurve* makeCurve(QCustomPlot* plot, const QPen& pen, const QString& name)
     return curve;
 }
 
-// Conic with focus at the origin, perigee on +x: r = p / (1 + e cos(theta)), Singleton Fig. 1.1.
-// Closed orbits (e < 1) are sampled uniformly in eccentric anomaly E (x = a (cos E - e),
-// y = b sin E), which spaces points evenly along both ends of a long ellipse, so far fewer
-// points look as smooth as a dense sampling in true anomaly; the open branch in theta.
+// The conic (perigee on +x, model::conicPoints) in display units.
 void fillConic(QCPCurve* curve, double p, double e, double thetaFrom, double thetaTo, double scale)
 {
-    const bool closed = e < 1.0 && thetaTo - thetaFrom >= 2.0 * std::numbers::pi - 1e-12;
-    const int n = closed ? closedPoints : openPoints;
-    QVector<QCPCurveData> data(n);
-    const double a = closed ? p / (1.0 - e * e) : 0.0;
-    const double b = closed ? a * std::sqrt(1.0 - e * e) : 0.0;
-    for (int i = 0; i < n; ++i) {
-        const double u = thetaFrom + (thetaTo - thetaFrom) * i / (n - 1);
-        double x = 0.0, y = 0.0;
-        if (closed) {
-            x = a * (std::cos(u) - e);
-            y = b * std::sin(u);
-        } else {
-            const double r = p / (1.0 + e * std::cos(u));
-            x = r * std::cos(u);
-            y = r * std::sin(u);
-        }
-        data[i] = QCPCurveData(i, x / scale, y / scale);
-    }
+    const QVector<QPointF> points = model::conicPoints({p, e}, thetaFrom, thetaTo, conicSamples);
+    QVector<QCPCurveData> data(points.size());
+    for (int i = 0; i < points.size(); ++i)
+        data[i] = QCPCurveData(i, points[i].x() / scale, points[i].y() / scale);
     curve->data()->set(data, true);
 }
 
@@ -283,8 +266,7 @@ void OrbitView::fillOrbits()
     // A small pane gets short legend entries (the schedule chart prints each coast's a and T).
     m_compactLegend = m_plot->width() < compactLegendWidth;
     const bool full = !m_compactLegend;
-    m_parking->setName(full ? tr("Parking orbit, R = %1").arg(plotstyle::quantity(radius, u, Quantity::Distance, 0)) : tr("Parking orbit"));
-    fillConic(m_parking, radius, 0.0, 0.0, 2.0 * std::numbers::pi, scale);
+    fillParking(full);
     const int coastCount = static_cast<int>(m_schedule.coasts.size());
     for (int k = 0; k < coastCount; ++k) {
         const Coast& c = m_schedule.coasts[static_cast<std::size_t>(k)];
@@ -312,12 +294,29 @@ void OrbitView::fillOrbits()
     const double vinf = std::max(m_schedule.vinf, 0.0);
     const double e = 1.0 + radius * vinf * vinf / mu;
     const double p = radius * (1.0 + e);
-    double reach = 3.0 * radius;
+    double reach = std::max(3.0 * radius, 1.05 * m_problem.parkingApogeeRadius);
     for (const Coast& c : m_schedule.coasts)
         reach = std::max(reach, (2.0 * c.semiMajorAxis - radius) * 1.05); // apogee 2a - R
     const double cosEnd = std::clamp((p / reach - 1.0) / e, -1.0, 1.0);
     m_hyperbola->setName(full ? tr("Departure, V∞ = %1").arg(plotstyle::quantity(vinf, u, Quantity::Speed, 0)) : tr("Departure"));
     fillConic(m_hyperbola, p, e, 0.0, std::acos(cosEnd), scale);
+}
+
+// The parking circle, or the parking ellipse with its perigee on +x where the burns are.
+void OrbitView::fillParking(bool fullName)
+{
+    const UnitSystem u = m_units;
+    const model::PerigeeConic parking = model::parkingConic(m_problem);
+    QString name = tr("Parking orbit");
+    if (fullName && m_problem.ellipticParking())
+        name = tr("Parking orbit, %1 \u00D7 %2 altitude")
+                   .arg(plotstyle::quantity(m_problem.parkingRadius - m_problem.bodyRadius, u, Quantity::Distance, 1),
+                        plotstyle::quantity(m_problem.parkingApogeeRadius - m_problem.bodyRadius, u, Quantity::Distance, 0));
+    else if (fullName)
+        name = tr("Parking orbit, R = %1").arg(plotstyle::quantity(m_problem.parkingRadius, u, Quantity::Distance, 0));
+    m_parking->setName(name);
+    fillConic(m_parking, parking.semiLatusRectum, parking.eccentricity, 0.0, 2.0 * std::numbers::pi,
+              unitFactor(u, Quantity::Distance));
 }
 
 void OrbitView::rebuild()
@@ -341,7 +340,6 @@ void OrbitView::rebuild()
     m_coasts.clear();
     m_arcs.clear();
     const UnitSystem u = m_units;
-    const double scale = unitFactor(u, Quantity::Distance);
     m_plot->xAxis->setLabel(plotstyle::axisLabel(QStringLiteral("x"), u, Quantity::Distance));
     m_plot->yAxis->setLabel(plotstyle::axisLabel(QStringLiteral("y"), u, Quantity::Distance));
 
@@ -361,9 +359,7 @@ void OrbitView::rebuild()
         m_parking = makeCurve(m_plot, QPen(QColor(60, 60, 60), 1.6), QString());
         m_parking->setBrush(QColor(230, 236, 245));
         m_compactLegend = m_plot->width() < compactLegendWidth;
-        m_parking->setName(m_compactLegend ? tr("Parking orbit")
-                                           : tr("Parking orbit, R = %1").arg(plotstyle::quantity(m_problem.parkingRadius, u, Quantity::Distance, 0)));
-        fillConic(m_parking, m_problem.parkingRadius, 0.0, 0.0, 2.0 * std::numbers::pi, scale);
+        fillParking(!m_compactLegend);
     }
 
     if (!m_samples.empty())

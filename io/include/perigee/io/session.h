@@ -35,7 +35,10 @@ struct WorkbenchSettings {
     std::string bodyKey = "thesis-earth";   // a perigee::centralBodies() key, or "custom"
     double gravitationalParameter = 0.0;    // mu, m^3/s^2
     double bodyRadius = 0.0;                // m
-    double parkingAltitude = 0.0;           // m above bodyRadius
+    double parkingAltitude = 0.0;           // m above bodyRadius (the perigee of an elliptic parking orbit)
+    // The parking orbit's apogee, m above bodyRadius; 0 (off) or at most parkingAltitude: the
+    // circle. Above it, an ellipse with its perigee at parkingAltitude (EscapeProblem::parkingApogeeRadius).
+    double parkingApogeeAltitude = 0.0;
     double thrustToWeight = 0.0;            // F/W
     double specificImpulse = 0.0;           // s
     TargetKind targetKind = TargetKind::Vinf;
@@ -53,6 +56,10 @@ struct WorkbenchSettings {
     int coppsBurn = 1;                      // burn the Copps panel looks at, 1-based
 
     double parkingRadius() const { return bodyRadius + parkingAltitude; }
+    bool ellipticParking() const { return parkingApogeeAltitude > parkingAltitude; }
+    // The highest parking apogee altitude the problem takes (exclusive): the body's sphere of
+    // influence, or limits::maxParkingApogeeRadius without one, as an altitude.
+    double maxParkingApogeeAltitude() const;
     EscapeProblem problem() const;
     // The target the solvers get: V_inf, or C3 for the C3 and apogee kinds.
     Target target() const { return targetKind == TargetKind::Vinf ? Target::fromVinf(vinf) : Target::fromC3(c3); }
@@ -66,7 +73,8 @@ WorkbenchSettings appendixBSettings();
 void validate(const WorkbenchSettings& settings);
 
 // Version 2 added the target kind ("target", "c3_m2_per_s2"); a version 1 file is a V_inf target.
-inline constexpr int sessionFormatVersion = 2;
+// Version 3 added the elliptic parking orbit ("parkingApogeeAltitude_m"); without it, the circle.
+inline constexpr int sessionFormatVersion = 3;
 inline constexpr qint64 maxSessionFileBytes = 1 << 20; // anything larger is not a session
 
 struct SessionLoad {

@@ -10,10 +10,10 @@ namespace perigee::model {
 
 struct WorkbenchResults;
 
-// A central body chosen: its mu, radius and default altitude, opening on a feasible case for
-// it. Singleton's own Earth opens on his Appendix B request; any other body keeps the engine
-// and opens on core's openingCase (V_inf and N, time-open). An engine the problem refuses
-// keeps the target, N and mode (the banner says why).
+// A central body chosen: its mu, radius and default altitude (a circular parking orbit),
+// opening on a feasible case for it. Singleton's own Earth opens on his Appendix B request;
+// any other body keeps the engine and opens on core's openingCase (V_inf and N, time-open).
+// An engine the problem refuses keeps the target, N and mode (the banner says why).
 io::WorkbenchSettings withBody(io::WorkbenchSettings settings, const CentralBody& body);
 
 // The target control's value, in settings.units and in the terms of settings.targetKind: a

@@ -16,10 +16,11 @@ class QCPCurve;
 namespace perigee::widgets {
 
 // The flight path in the style of Singleton Figure 1.1, at equal aspect (one km is as long on
-// both axes, kept on every resize and export): the parking circle, the N-1 coast ellipses
-// (coaxial, perigee on +x, motion counter-clockwise) and the departure hyperbola from the
-// analytic schedule; the burn arcs of an integrated trajectory drawn over them in another
-// colour. Drag to pan, wheel to zoom: the perigee drift of each burn shows when zoomed in.
+// both axes, kept on every resize and export): the parking orbit (a circle, or an ellipse), the
+// N-1 coast ellipses (coaxial, perigee on +x where every burn is centred, motion
+// counter-clockwise) and the departure hyperbola from the analytic schedule; the burn arcs of
+// an integrated trajectory drawn over them in another colour. Drag to pan, wheel to zoom: the
+// perigee drift of each burn shows when zoomed in.
 class OrbitView : public PlotBase {
     Q_OBJECT
 public:
@@ -32,7 +33,7 @@ public:
     // Integrated trajectory (perigee::verifySchedule's observer samples); burn arcs are the
     // runs of samples with thrusting = true. An empty vector removes the arcs.
     void setTrajectory(const std::vector<TrajectorySample>& samples);
-    // A flight with no analytic schedule (a finite-burn design): the parking circle and the
+    // A flight with no analytic schedule (a finite-burn design): the parking orbit and the
     // samples' burn arcs and coasts only.
     void setFlight(const EscapeProblem& problem, const std::vector<TrajectorySample>& samples, UnitSystem units);
     void clear();
@@ -64,6 +65,7 @@ private:
     void frameAll();
     bool updateInPlace();
     void fillOrbits();
+    void fillParking(bool fullName);
     double burnCentroidAngle() const;
     void drawTrajectory();
 

@@ -27,7 +27,7 @@ public:
     enum Field {
         BodyField = 1, AltitudeField, ThrustToWeightField, IspField, VinfField, BurnsField, ModeField,
         LambdaField, TransferTimeField, UnitsField, SteeringField, TradeoffPointsField, TradeoffRangeField,
-        TargetKindField,
+        TargetKindField, ParkingApogeeField,
     };
 
     explicit ParameterPanel(model::WorkbenchModel* model, QWidget* parent = nullptr);
@@ -41,6 +41,8 @@ public:
     LinkedParameter* thrustToWeight() const { return m_thrustToWeight; }
     LinkedParameter* specificImpulse() const { return m_isp; }
     LinkedParameter* altitude() const { return m_altitude; }
+    // The parking orbit's apogee altitude: at the parking altitude (its minimum), the circle.
+    LinkedParameter* parkingApogee() const { return m_parkingApogee; }
     QComboBox* bodyCombo() const { return m_body; }
     QComboBox* modeCombo() const { return m_mode; }
     QComboBox* unitsCombo() const { return m_units; }
@@ -58,6 +60,7 @@ private:
     void refreshResults();   // offered N, solved lambda
     void refreshTarget();    // the target control for the kind, its range from the N reach
     void refreshLambdaRange(); // the lambda slider over the current N's lambda domain
+    void refreshParkingApogee(); // from the parking altitude to the sphere of influence
     void addChoices();
     void setToolTips();
     void buildLayout();
@@ -70,6 +73,7 @@ private:
     QComboBox* m_body;
     QComboBox* m_targetKind;
     LinkedParameter* m_altitude;
+    LinkedParameter* m_parkingApogee;
     LinkedParameter* m_thrustToWeight;
     LinkedParameter* m_isp;
     LinkedParameter* m_vinf;

@@ -187,7 +187,8 @@ struct DepartureAim {
 // schedule reaches sqrt(C3) in `burns` burns; Infeasible when Singleton's schedule breaks his
 // short-burn limit (use Design); the design engine's status when it has no design;
 // NoSolution/NotConverged from the flights, or when the flown answer misses the target by
-// more than limits::departureAimTolerance / departureC3Tolerance.
+// more than limits::departureAimTolerance / departureC3Tolerance; NoSolution, its reason
+// naming Setting::ParkingApogee, from an elliptic parking orbit (nothing is flown).
 // Throws perigee::Error for C3 <= 0, |DLA| > pi/2, i outside [0, pi], burns outside
 // [1, limits::maxBurns], a bad problem or options.
 DepartureAim aimDeparture(const EscapeProblem& problem, int burns, const AsymptoteTarget& target, double inclination,
