@@ -82,6 +82,31 @@ private slots:
         QCOMPARE(w->undoStack()->count(), 3); // V_inf, mode, lambda: one step each
     }
 
+    void parkingApogeeMakesTheEllipseAndItsMinimumTheCircle()
+    {
+        // Appendix B (thesis units, mi): the control opens on the circle, at the parking altitude.
+        auto w = guitest::makeWindow();
+        LinkedParameter* apogee = w->parameterPanel()->parkingApogee();
+        QCOMPARE(apogee->spinBox()->text(), QStringLiteral("circular"));
+        typeInto(apogee->spinBox(), QStringLiteral("20000"));
+        const double mile = 1609.344;
+        QCOMPARE(w->model()->settings().parkingApogeeAltitude, 20000.0 * mile);
+        QCOMPARE(w->model()->results().problem.parkingApogeeRadius, w->model()->settings().bodyRadius + 20000.0 * mile);
+        QCOMPARE(w->undoStack()->count(), 1);
+        // The slider's left end is the circle again, one more undo step.
+        apogee->slider()->setFocus();
+        QTest::keyClick(apogee->slider(), Qt::Key_Home);
+        QCOMPARE(w->model()->settings().parkingApogeeAltitude, 0.0);
+        QVERIFY(!w->model()->results().problem.ellipticParking());
+        QCOMPARE(w->undoStack()->count(), 2);
+        w->undoStack()->undo();
+        QCOMPARE(w->model()->settings().parkingApogeeAltitude, 20000.0 * mile);
+        // A parking altitude above the apogee is no orbit: the banner names the control.
+        typeInto(w->parameterPanel()->altitude()->spinBox(), QStringLiteral("25000"));
+        QVERIFY(!w->model()->results().inputsValid);
+        QVERIFY2(w->model()->problemText().contains(QStringLiteral("parking apogee altitude")), qPrintable(w->model()->problemText()));
+    }
+
     void typingIntoSpinBoxRecomputes()
     {
         auto w = guitest::makeWindow();

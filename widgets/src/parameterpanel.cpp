@@ -188,10 +188,11 @@ void ParameterPanel::connectEdits()
              [v](io::WorkbenchSettings& s) { s.parkingAltitude = fromDisplay(s.units, Quantity::Distance, v); });
     });
     connect(m_parkingApogee, &LinkedParameter::valueEdited, this, [this, mergeId](double v) {
-        edit(mergeId(ParkingApogeeField, m_parkingApogee), [v](io::WorkbenchSettings& s) {
-            // At or below the perigee (the control's minimum, rounded to its decimals): the circle.
-            const double altitude = fromDisplay(s.units, Quantity::Distance, v);
-            s.parkingApogeeAltitude = altitude > s.parkingAltitude ? altitude : 0.0;
+        // The control's minimum is the parking altitude rounded to its decimals: there and
+        // below, the circle.
+        const bool circular = v <= m_parkingApogee->spinBox()->minimum();
+        edit(mergeId(ParkingApogeeField, m_parkingApogee), [v, circular](io::WorkbenchSettings& s) {
+            s.parkingApogeeAltitude = circular ? 0.0 : fromDisplay(s.units, Quantity::Distance, v);
         });
     });
     connect(m_thrustToWeight, &LinkedParameter::valueEdited, this, [this, mergeId](double v) {
