@@ -6,12 +6,14 @@
 // predict for the same impulse there; a design from the ellipse needs the impulse the test's
 // vis-viva gives, sqrt(VE^2 + C3) - v_p. Singleton's schedule from the ellipse (V0 read as v_p,
 // docs/solvers.md) has that impulse, coasts of Kepler's period at v_p + x_k, and flown from
-// the ellipse's perigee it loses what Robbins predicts.
+// the ellipse's perigee it loses what Robbins predicts. The aimed departure, which turns burn
+// 1's ignition point about a circle, refuses the ellipse, naming the setting.
 
 #include "perigee/base/constants.h"
 #include "perigee/base/error.h"
 #include "perigee/base/problem.h"
 #include "perigee/base/target.h"
+#include "perigee/departure/departure.h"
 #include "perigee/design/design.h"
 #include "perigee/plan/plan.h"
 #include "perigee/singleton/solver.h"
@@ -195,6 +197,15 @@ private slots:
         qInfo("from the ellipse: integrated %.5f m/s, Robbins %.5f m/s", flown.integratedLoss, s.gravityLoss);
         QVERIFY2(std::abs(flown.integratedLoss - s.gravityLoss) < 0.02 * s.gravityLoss,
                  qPrintable(QString::number(flown.integratedLoss / s.gravityLoss)));
+    }
+
+    void theAimedDepartureRefusesTheEllipse()
+    {
+        const AsymptoteTarget target{Target::fromC3(14.06e6), 0.7, 0.35};
+        const DepartureAim aim = aimDeparture(momProblem(23550e3), 3, target, 0.5);
+        QCOMPARE(aim.status, Status::NoSolution);
+        QVERIFY(aim.solutions.empty() && !aim.planned());
+        QVERIFY2(aim.reason.text().find(settingFieldName(Setting::ParkingApogee)) != std::string::npos, aim.reason.text().c_str());
     }
 
     void apogeeOutOfRangeNamesTheOption()
