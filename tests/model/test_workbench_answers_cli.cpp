@@ -214,6 +214,8 @@ private slots:
             CLI_VERIFY_SAME(*row.timedLoss, timed);
             QCOMPARE(row.best, n == *table.bestBurns);
         }
+    }
+
     void anEllipticStartAsTheCliStartsIt()
     {
         const QJsonObject cli = json(run(QStringLiteral("--body earth --altitude 248.4 --parking-apogee 23550 --fw %1 --isp 314 "
@@ -254,7 +256,7 @@ private slots:
         // The aimed departure is the circle's: refused, naming the control that makes it one.
         DepartureSettings departure;
         const DepartureAnswer answer = aimForSettings(r.problem, s.bodyKey, departure);
-        QVERIFY2(answer.error.isEmpty(), qPrintable(answer.error));
+        QVERIFY2(answer.error.empty(), answer.error.text().c_str());
         QVERIFY(!answer.aim.ok() && answer.aim.solutions.empty());
         const QString why = reasonText(answer.aim.reason, s.units);
         QVERIFY2(why.contains(QStringLiteral("Parking apogee altitude")) && !why.contains(QStringLiteral("--")), qPrintable(why));
