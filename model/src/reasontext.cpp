@@ -15,6 +15,8 @@ std::string settingName(Setting setting)
         return QCoreApplication::translate("perigee::widgets::DeparturePanel", "Schedule: Design engine").toStdString();
     case Setting::ParkingApogee:
         return QCoreApplication::translate("perigee::widgets::ParameterPanel", "Parking apogee altitude").toStdString();
+    case Setting::Burns:
+        return QCoreApplication::translate("perigee::widgets::ParameterPanel", "Burns N").toStdString();
     case Setting::MaxEvaluations:
     case Setting::SteeringOrder:
     case Setting::MaxApogee:
@@ -22,7 +24,6 @@ std::string settingName(Setting setting)
     case Setting::MaxBurnTime:
     case Setting::TotalTime:
     case Setting::PerigeeFloor:
-    case Setting::Burns:
     case Setting::TimeSweep:
         break;
     }

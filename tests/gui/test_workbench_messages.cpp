@@ -2,9 +2,11 @@
 // status bar and the log with Options::messageBoxes off (the headless commands, tests) or while
 // the window is hidden. The trigger is Copy with no valid schedule (Edit > Copy schedule table).
 
+#include "perigee/model/reasontext.h"
 #include "perigee/widgets/mainwindow.h"
 
 #include <QApplication>
+#include <QLabel>
 #include <QMessageBox>
 #include <QStatusBar>
 #include <QTimer>
@@ -127,6 +129,25 @@ private slots:
         QVERIFY2(s.units == UnitSystem::Thesis, "the window opens in thesis units");
         const QString value = lambda ? QStringLiteral("3.28084e+13 ft is out of range") : QStringLiteral("1e+07 ft/s is out of range");
         QVERIFY2(problem.mid(shown.size()).startsWith(value), qPrintable(problem));
+    }
+
+    // A reason's setting is named as the workbench's control where it has one (the N spin box
+    // and the parking apogee are labelled so in the parameter panel), and as the CLI option
+    // where the user can set it only there.
+    void aReasonNamesTheWorkbenchControl()
+    {
+        auto w = windowWithoutSchedule(false, false);
+        const QString why = perigee::model::reasonText("use more burns (" + perigee::Reason(perigee::Setting::Burns) + ") or a lower " +
+                                                           perigee::Reason(perigee::Setting::ParkingApogee),
+                                                       perigee::UnitSystem::SI);
+        QCOMPARE(why, QStringLiteral("use more burns (Burns N) or a lower Parking apogee altitude"));
+        QStringList labels;
+        for (const QLabel* label : w->findChildren<QLabel*>())
+            labels << label->text();
+        QVERIFY2(labels.contains(QStringLiteral("Burns N")) && labels.contains(QStringLiteral("Parking apogee altitude")),
+                 qPrintable(labels.join(QStringLiteral(" | "))));
+        QCOMPARE(perigee::model::reasonText(perigee::Reason(perigee::Setting::MaxEvaluations), perigee::UnitSystem::SI),
+                 QStringLiteral("--max-evaluations"));
     }
 };
 
