@@ -6,6 +6,7 @@
 #include "perigee/widgets/mainwindow.h"
 
 #include <QApplication>
+#include <cmath>
 #include <QLabel>
 #include <QMessageBox>
 #include <QStatusBar>
@@ -148,6 +149,32 @@ private slots:
                  qPrintable(labels.join(QStringLiteral(" | "))));
         QCOMPARE(perigee::model::reasonText(perigee::Reason(perigee::Setting::MaxEvaluations), perigee::UnitSystem::SI),
                  QStringLiteral("--max-evaluations"));
+    }
+
+    // The C3 control's label gives the orbit the value means, since C3 in ft²/s² is a nine-digit
+    // number: V∞ = sqrt(C3) for an escape (14.06 km²/s²: 3749.67 m/s = 12302 ft/s), the apogee
+    // altitude 2a - R - R_body with a = -mu/C3 for a bound target.
+    void theC3LabelSaysWhatItMeans()
+    {
+        auto w = windowWithoutSchedule(false, false);
+        auto c3Label = [&w]() {
+            for (const QLabel* label : w->findChildren<QLabel*>())
+                if (label->text().startsWith(QStringLiteral("Energy C3")))
+                    return label->text();
+            return QString();
+        };
+        WorkbenchSettings s = w->model()->settings();
+        s.units = UnitSystem::Thesis;
+        s.targetKind = io::TargetKind::C3;
+        s.c3 = 14.06e6;
+        w->model()->setSettings(s);
+        QCOMPARE(c3Label(), QStringLiteral("Energy C3 (V\u221E = %1 ft/s)").arg(std::sqrt(14.06e6) / 0.3048, 0, 'f', 0));
+        s.units = UnitSystem::SI;
+        s.c3 = -1.671e6;
+        w->model()->setSettings(s);
+        const double a = s.problem().gravitationalParameter / 1.671e6;
+        const double apogee = 2.0 * a - s.parkingRadius() - s.bodyRadius;
+        QCOMPARE(c3Label(), QStringLiteral("Energy C3 (apogee %1 km)").arg(apogee / 1e3, 0, 'f', 0));
     }
 };
 

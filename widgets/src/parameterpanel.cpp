@@ -351,6 +351,18 @@ void ParameterPanel::refreshParkingApogee()
     m_parkingApogee->setValue(shown(s.parkingApogeeAltitude != 0.0 ? s.parkingApogeeAltitude : s.parkingAltitude));
 }
 
+// What a C3 target means, in the user's units: "V∞ = 12302 ft/s", "apogee 405696 km" or
+// "parabolic"; "< 0: bound ellipse" while the value is out of range.
+QString ParameterPanel::c3Meaning(const io::WorkbenchSettings& s) const
+{
+    const Target target = s.target();
+    if (!m_model->results().inputsValid)
+        return tr("< 0: bound ellipse");
+    if (target.c3() == 0.0)
+        return tr("parabolic");
+    return model::targetDescription(s.problem(), target, target.isBound() ? io::TargetKind::Apogee : io::TargetKind::Vinf, s.units);
+}
+
 void ParameterPanel::refreshTarget()
 {
     const io::WorkbenchSettings& s = m_model->settings();
@@ -365,7 +377,8 @@ void ParameterPanel::refreshTarget()
         break;
     case io::TargetKind::C3:
         m_vinf->setLogarithmic(false);
-        m_vinf->setLabel(tr("Energy C3 (< 0: bound ellipse)"));
+        // C3 in ft²/s² runs to nine digits: the label gives the orbit it means beside it.
+        m_vinf->setLabel(tr("Energy C3 (%1)").arg(c3Meaning(s)));
         m_vinf->setDecimals(u == UnitSystem::SI ? 3 : 0);
         break;
     case io::TargetKind::Apogee:

@@ -58,7 +58,8 @@ signals:
 private:
     void refresh();          // settings -> widgets, under signal blockers
     void refreshResults();   // offered N, solved lambda
-    void refreshTarget();    // the target control for the kind, its range from the N reach
+    void refreshTarget();
+    QString c3Meaning(const io::WorkbenchSettings& s) const;    // the target control for the kind, its range from the N reach
     void refreshLambdaRange(); // the lambda slider over the current N's lambda domain
     void refreshParkingApogee(); // from the parking altitude to the sphere of influence
     void addChoices();
