@@ -85,6 +85,7 @@ inline std::string cliSettingName(Setting setting)
     case Setting::PerigeeFloor: return "--perigee-floor";
     case Setting::Burns: return "--burns";
     case Setting::ParkingApogee: return "--parking-apogee";
+    case Setting::SpecificImpulse: return "--isp";
     }
     return settingFieldName(setting);
 }

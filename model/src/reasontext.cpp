@@ -13,6 +13,8 @@ std::string settingName(Setting setting)
     switch (setting) {
     case Setting::DesignSchedule:
         return QCoreApplication::translate("perigee::widgets::DeparturePanel", "Schedule: Design engine").toStdString();
+    case Setting::SpecificImpulse:
+        return QCoreApplication::translate("perigee::widgets::ParameterPanel", "Specific impulse Isp").toStdString();
     case Setting::MaxEvaluations:
     case Setting::SteeringOrder:
     case Setting::MaxApogee:

@@ -55,7 +55,7 @@ int runVerify(const Context& context, QTextStream& out, QTextStream& /*err*/)
             observer = [&trajectory, law, &context](const TrajectorySample& sample) {
                 trajectory += io::trajectoryCsvRow(law, sample, context.units);
             };
-        results.push_back(verifySchedule(context.problem, schedule, options, observer));
+        results.push_back(verifySchedule(context.problem, schedule, target, options, observer));
     }
     if (wantTrajectory)
         writeFile(context.text("trajectory"), trajectory, "trajectory");

@@ -18,6 +18,7 @@ const char* settingFieldName(Setting setting)
     case Setting::PerigeeFloor: return "perigeeFloorAltitude";
     case Setting::Burns: return "burns";
     case Setting::ParkingApogee: return "parkingApogeeRadius";
+    case Setting::SpecificImpulse: return "specificImpulse";
     }
     return "";
 }

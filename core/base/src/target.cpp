@@ -12,7 +12,7 @@ Target Target::fromApogeeRadius(const EscapeProblem& problem, double apogeeRadiu
     problem.validate();
     requireInRange("apogee radius", apogeeRadius, problem.parkingRadius, limits::maxApogeeRadius, "m");
     const double a = 0.5 * (problem.parkingRadius + apogeeRadius);
-    return Target(-problem.gravitationalParameter / a); // vis-viva: v^2 - 2 mu/r = -mu/a
+    return Target(-problem.gravitationalParameter / a, apogeeRadius); // vis-viva: v^2 - 2 mu/r = -mu/a
 }
 
 std::optional<double> Target::vinf() const

@@ -103,8 +103,8 @@ flight::BurnRun runBurn(const PoweredZonal& rhs, flight::Integration& integratio
     flight::BurnSpec spec;
     spec.start = start;
     spec.duration = duration;
-    spec.toTargetEnergy = toTargetEnergy;
-    spec.targetEnergy = targetEnergy;
+    spec.toCutOff = toTargetEnergy;
+    spec.cutOff.energy = targetEnergy;
     spec.centroidTime = rhs.steering.centroidTime;
     spec.sampleSpacing = sampleSpacing;
     out = flight::integrateBurn(rhs, integration, spec, energyAt);

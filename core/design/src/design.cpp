@@ -65,13 +65,15 @@ double defaultFloorAltitude(const EscapeProblem& problem, const DesignOptions& o
     return options.perigeeFloorAltitude.value_or(std::min(100.0 * constants::kilometre, 0.5 * (problem.parkingRadius - problem.bodyRadius)));
 }
 
-Context contextOf(const EscapeProblem& problem, double c3, const DesignOptions& options)
+Context contextOf(const EscapeProblem& problem, const Target& target, const DesignOptions& options)
 {
     const ScaledUnits sc = unitsOf(problem);
     Context ctx;
     ctx.a0 = problem.initialAcceleration() * sc.time / sc.speed;
     ctx.c = problem.exhaustVelocity() / sc.speed;
-    ctx.targetEnergy = 0.5 * c3 / (sc.speed * sc.speed);
+    ctx.targetEnergy = 0.5 * target.c3() / (sc.speed * sc.speed);
+    if (const std::optional<double> apogee = target.apogeeRadius())
+        ctx.targetApogee = *apogee / sc.length;
     ctx.floorRadius = (problem.bodyRadius + defaultFloorAltitude(problem, options)) / sc.length;
     if (const std::optional<double> cap = design::apogeeCapAltitude(problem, options))
         ctx.apogeeCap = (problem.bodyRadius + *cap) / sc.length;
@@ -95,12 +97,15 @@ Context contextOf(const EscapeProblem& problem, double c3, const DesignOptions& 
 // One design's run: the problem, its scaled context and the result being filled.
 class DesignRun {
 public:
-    DesignRun(const EscapeProblem& problem, double c3, int burns, const DesignOptions& options, const DesignResult* from = nullptr)
-        : m_problem(problem), m_options(options), m_units(unitsOf(problem)), m_ctx(contextOf(problem, c3, options)),
-          m_burns(burns), m_c3(c3), m_from(from)
+    DesignRun(const EscapeProblem& problem, const Target& target, int burns, const DesignOptions& options,
+              const DesignResult* from = nullptr)
+        : m_problem(problem), m_options(options), m_units(unitsOf(problem)), m_ctx(contextOf(problem, target, options)),
+          m_burns(burns), m_target(target), m_from(from)
     {
+        const double c3 = target.c3();
         m_result.burnCount = burns;
         m_result.c3 = c3;
+        m_result.apogeeRadius = target.apogeeRadius();
         m_result.totalImpulse = std::sqrt(2.0 * problem.circularSpeed() * problem.circularSpeed() + c3) - problem.parkingPerigeeSpeed();
         m_result.perigeeFloorAltitude = defaultFloorAltitude(problem, options);
         m_result.maxApogeeAltitude = design::apogeeCapAltitude(problem, options);
@@ -191,7 +196,7 @@ private:
         if (m_from && design::tryDesignStart(m_ctx, *m_from, m_options.steeringOrder, m_units, m_result, start))
             return start;
         if (start.failure.empty() && m_options.computeBaselines)
-            design::trySingletonStart(m_ctx, m_problem, m_c3, m_burns, m_options.steeringOrder, m_units, m_result, start);
+            design::trySingletonStart(m_ctx, m_problem, m_target, m_burns, m_options.steeringOrder, m_units, m_result, start);
         return start;
     }
 
@@ -269,15 +274,16 @@ private:
             const BurnControl& c = controls[static_cast<std::size_t>(k)];
             DesignedBurn d = designedBurn(k, b, c);
             const Osculating2 after = design::osculate(b.end);
-            d.gravityLoss = d.deliveredDv - (flight::costToGo(m_ctx.targetEnergy, energyBefore, perigeeBefore) -
-                                             flight::costToGo(m_ctx.targetEnergy, after.energy, after.perigee)) * v0;
+            const flight::CutOff target{m_ctx.targetEnergy, m_ctx.targetApogee};
+            d.gravityLoss = d.deliveredDv - (flight::costToGo(target, energyBefore, perigeeBefore) -
+                                             flight::costToGo(target, after.energy, after.perigee)) * v0;
             perigeeBefore = after.perigee;
             energyBefore = after.energy;
             m_result.burns.push_back(std::move(d));
         }
         const State& x = best.burns.back().end;
         m_result.finalState = {Eigen::Vector3d(x[0], x[1], 0.0) * m_units.length, Eigen::Vector3d(x[2], x[3], 0.0) * v0};
-        // The last burn ends on the target energy: a C3 = 0 target rounds to either side of it.
+        // The last burn ends on the target energy or apogee: a C3 = 0 target rounds to either side.
         if (m_ctx.targetEnergy < 0.0)
             m_result.finalOrbit = kepler::boundOrbitOf(m_problem.gravitationalParameter, m_result.finalState);
     }
@@ -297,7 +303,7 @@ private:
         const Osculating2 after = design::osculate(b.end);
         d.perigeeRadius = after.perigee * sc.length;
         d.perigeeAltitude = d.perigeeRadius - m_problem.bodyRadius;
-        // The last burn ends on the target energy: open (no apogee) unless C3 < 0.
+        // The last burn ends on the target energy or apogee: open (no apogee) unless C3 < 0.
         const bool closed = k + 1 < m_burns ? after.energy < 0.0 : m_ctx.targetEnergy < 0.0;
         if (closed && std::isfinite(after.apogee) && after.apogee > 0.0) {
             d.apogeeRadius = after.apogee * sc.length;
@@ -377,7 +383,7 @@ private:
     const ScaledUnits m_units;
     Context m_ctx;
     int m_burns = 0;
-    double m_c3 = 0.0;
+    Target m_target;
     const DesignResult* m_from = nullptr; // designDepartureFrom's start
     double m_impulse = 0.0;    // Delta-V_I, scaled
     double m_rocketTime = 0.0; // the rocket equation's time for it, scaled
@@ -413,10 +419,9 @@ void sampleFinalOrbit(Context& ctx, const Shot& shot, int coastSamples, std::vec
 DesignEvaluation evaluateDesign(const EscapeProblem& problem, const Target& target, const std::vector<BurnControl>& controls,
                                 const DesignOptions& options)
 {
-    const double c3 = target.c3();
-    checkOptions(problem, c3, static_cast<int>(controls.size()), options);
+    checkOptions(problem, target.c3(), static_cast<int>(controls.size()), options);
     const ScaledUnits sc = unitsOf(problem);
-    Context ctx = contextOf(problem, c3, options);
+    Context ctx = contextOf(problem, target, options);
     DesignEvaluation out;
     Shot shot;
     try {
@@ -454,7 +459,8 @@ std::vector<TrajectorySample> designedTrajectory(const EscapeProblem& problem, c
     checkOptions(problem, design.c3, static_cast<int>(design.burns.size()), options);
     requireInRange("coastSamples", coastSamples, limits::minCurvePoints, limits::maxCurvePoints);
     const ScaledUnits sc = unitsOf(problem);
-    Context ctx = contextOf(problem, design.c3, options);
+    Context ctx = contextOf(problem, design.apogeeRadius ? Target::fromApogeeRadius(problem, *design.apogeeRadius) : Target::fromC3(design.c3),
+                            options);
     std::vector<std::tuple<double, State, bool>> path;
     ctx.path = &path;
     ctx.coastSamples = coastSamples;
@@ -487,7 +493,7 @@ std::vector<TrajectorySample> designedTrajectory(const EscapeProblem& problem, c
 DesignResult designDeparture(const EscapeProblem& problem, const Target& target, int burns, const DesignOptions& options)
 {
     checkOptions(problem, target.c3(), burns, options);
-    return DesignRun(problem, target.c3(), burns, options).run();
+    return DesignRun(problem, target, burns, options).run();
 }
 
 DesignResult designDepartureFrom(const EscapeProblem& problem, const Target& target, const DesignResult& start,
@@ -495,7 +501,7 @@ DesignResult designDepartureFrom(const EscapeProblem& problem, const Target& tar
 {
     const int burns = start.burnCount;
     checkOptions(problem, target.c3(), burns, options);
-    return DesignRun(problem, target.c3(), burns, options, &start).run();
+    return DesignRun(problem, target, burns, options, &start).run();
 }
 
 } // namespace perigee

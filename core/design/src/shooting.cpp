@@ -95,10 +95,10 @@ public:
         m_trace.end = x;
     }
 
-    // To the target energy: steps of L/n (at most an eighth of the mass time m c/a0) until the
-    // energy passes the target, the last step's length its root. An empty string when it got
-    // there, else why not.
-    std::string toTargetEnergy(double scale)
+    // To the cut-off (flight::CutOff: the target energy, or an apogee target's apogee): steps
+    // of L/n (at most an eighth of the mass time m c/a0) until its gap passes 0, the last step's
+    // length its root. An empty string when it got there, else why not.
+    std::string toCutOff(double scale)
     {
         State x = m_trace.start;
         start(x);
@@ -107,17 +107,20 @@ public:
         const double uniform = scale / static_cast<double>(n);
         // The mass would reach zero at m_s c/a0; stop at 99.9 % of that.
         const double burnout = m_trace.ignition + 0.999 * x[4] * m_ctx.c / m_ctx.a0;
-        const double targetEnergy = m_ctx.targetEnergy;
-        auto gapOf = [targetEnergy](const State& s) { return energyOf(s) - targetEnergy; };
+        const flight::CutOff cutOff{m_ctx.targetEnergy, m_ctx.targetApogee};
+        auto gapOf = [cutOff](const State& s) {
+            const double h = s[0] * s[3] - s[1] * s[2];
+            return cutOff.gap(energyOf(s), h * h);
+        };
         const double gap = gapOf(x);
         if (gap >= 0.0)
-            return "the orbit is already at the target energy";
+            return "the orbit is already at " + std::string(cutOff.what());
         auto stepFor = [&](const State& s, double t) { return std::min({uniform, 0.125 * s[4] / massRate, burnout - t}); };
         const detail::UntilEvent run = detail::integrateOnGridUntilEvent(m_stepper, m_system, x, m_trace.ignition, gap, stepFor,
                                                                          gapOf, [this](double time, const State& s) { record(time, s); },
                                                   [this] { charge(); });
         if (run.stop != detail::Stop::Event)
-            return "the target energy was not reached before the propellant ran out";
+            return std::string(cutOff.what()) + " was not reached before the propellant ran out";
         m_trace.end = x;
         m_trace.endTime = run.time;
         return {};
@@ -219,7 +222,7 @@ public:
         const double scale = m_tangent ? control.burnTime : control.pitchTimeScale;
         if (!last) {
             burn.forDuration(scale, control.burnTime);
-        } else if (const std::string why = burn.toTargetEnergy(scale); !why.empty()) {
+        } else if (const std::string why = burn.toCutOff(scale); !why.empty()) {
             return failed("burn " + Reason(count(k + 1)) + ": " + why);
         }
         return {};

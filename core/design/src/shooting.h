@@ -39,7 +39,10 @@ State coast(const State& s, double dt);
 struct Context {
     double a0 = 0.0;          // scaled F/m0
     double c = 1.0;           // scaled exhaust velocity
+    // The target's energy with its perigee at R (the impulsive reference) and, for an apogee
+    // target, its apogee radius (scaled), on which the last burn then cuts off (flight::CutOff).
     double targetEnergy = 0.0;
+    double targetApogee = std::numeric_limits<double>::infinity();
     double floorRadius = 0.0; // scaled
     // The caps, scaled; infinite where none: the apogee radius after burns 1..N-1, the total
     // time, each burn's duration.

@@ -121,15 +121,14 @@ WarmStart tangentStart(Context& ctx, int burns, int order, double rocketTime, do
     return out;
 }
 
-void trySingletonStart(Context& ctx, const EscapeProblem& problem, double c3, int burns, int order,
+void trySingletonStart(Context& ctx, const EscapeProblem& problem, const Target& target, int burns, int order,
                        const ScaledUnits& units, DesignResult& result, WarmStart& start)
 {
-    const Target target = Target::fromC3(c3);
     const ScheduleResult singleton = solveForTarget(problem, target, burns, 0.0);
     if (singleton.status != Status::Ok || !singleton.schedule || !singleton.schedule->shortBurnOk)
         return;
     result.robbinsLoss = singleton.schedule->gravityLoss;
-    const VerificationResult verified = verifySchedule(problem, *singleton.schedule);
+    const VerificationResult verified = verifySchedule(problem, *singleton.schedule, target);
     if (verified.ok())
         result.verifyLoss = verified.integratedLoss;
     const double lamdot = primerRate(problem, target) * units.time;

@@ -24,7 +24,7 @@ WarmStart tangentStart(Context& ctx, int burns, int order, double rocketTime, do
 
 // Replaces `start` by Singleton's schedule with the primer law when that flies and loses less
 // (result.start = "singleton"); sets result.robbinsLoss and verifyLoss where his schedule holds.
-void trySingletonStart(Context& ctx, const EscapeProblem& problem, double c3, int burns, int order,
+void trySingletonStart(Context& ctx, const EscapeProblem& problem, const Target& target, int burns, int order,
                        const ScaledUnits& units, DesignResult& result, WarmStart& start);
 
 // Replaces `start` by the controls of `design` (an SI design of ctx's N burns, its pitch of

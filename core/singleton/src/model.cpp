@@ -155,7 +155,7 @@ Reason lastBurnMassReason(const Schedule& schedule)
     const Burn& last = schedule.burns.back();
     return "burn " + Reason(count(last.index)) + " would start on " + ratio(last.startMassFraction, 3) +
            " of the initial mass, under " + ratio(limits::minLastBurnMassFraction, 3) +
-           " (a vehicle over 99 % propellant): a higher Isp (--isp) or a lower target";
+           " (a vehicle over 99 % propellant): a higher Isp (" + Setting::SpecificImpulse + ") or a lower target";
 }
 
 double recursionRadicand(const EscapeProblem& problem, double lambda, double previousImpulse, double totalImpulse)

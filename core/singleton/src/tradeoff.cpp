@@ -138,7 +138,7 @@ void setCurveStatus(TradeoffCurve& curve, double timeHigh)
         curve.status = Status::Infeasible;
         curve.reason = "every short-burn schedule of the " + Reason(count(curve.burns)) +
                        "-burn curve starts its last burn on less than " + ratio(limits::minLastBurnMassFraction, 3) +
-                       " of the initial mass (a vehicle over 99 % propellant): a higher Isp (--isp) or a lower target";
+                       " of the initial mass (a vehicle over 99 % propellant): a higher Isp (" + Setting::SpecificImpulse + ") or a lower target";
     }
 }
 

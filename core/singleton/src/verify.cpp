@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <tuple>
 #include <utility>
@@ -101,9 +102,8 @@ VerificationResult fail(VerificationResult result, Status status, Reason reason,
 struct BurnPlan {
     double startTime = 0.0;
     PoweredState start{};
-    double duration = 0.0;         // fixed duration, or the first guess when toTargetEnergy
-    bool toTargetEnergy = false;
-    double targetEnergy = 0.0;
+    double duration = 0.0;         // fixed duration, or the first guess when toCutOff
+    bool toCutOff = false;
     ThrustSteering steering;
     double sampleSpacing = 0.0;    // > 0: record dense-output samples this far apart
 };
@@ -115,7 +115,7 @@ struct BurnPlan {
 class ScheduleFlight {
 public:
     ScheduleFlight(const EscapeProblem& problem, const Schedule& schedule, const Target& target,
-                   const PropagationOptions& options, const TrajectoryObserver& observer)
+                   std::optional<double> apogeeRadius, const PropagationOptions& options, const TrajectoryObserver& observer)
         : m_problem(problem), m_schedule(schedule), m_options(options), m_observer(observer), m_target(target)
     {
         m_result.steering = options.steering;
@@ -128,8 +128,10 @@ public:
         m_integration.absoluteTolerance = options.absoluteTolerance > 0.0 ? options.absoluteTolerance : options.relativeTolerance;
         m_primer = primerRate(problem, m_target) * m_units.time;
         // C3/2 in scaled units; for an escape written from V_inf as before, to the last bit.
-        m_targetEnergy = m_target.isBound() ? 0.5 * schedule.c3 / (m_units.speed * m_units.speed)
-                                            : 0.5 * std::pow(schedule.vinf / m_units.speed, 2);
+        m_cutOff.energy = m_target.isBound() ? 0.5 * schedule.c3 / (m_units.speed * m_units.speed)
+                                             : 0.5 * std::pow(schedule.vinf / m_units.speed, 2);
+        if (apogeeRadius)
+            m_cutOff.apogee = *apogeeRadius / m_units.length;
         if (problem.ellipticParking())
             startOnEllipse(problem.parkingPerigeeSpeed() / m_units.speed);
     }
@@ -169,13 +171,13 @@ public:
         c.before = kepler::osculate(1.0, c.rPrev, c.vPrev);
         if (k > 0 && !(c.before.energy < 0.0))
             return {Status::NoSolution, "the orbit escaped after burn " + Reason(count(k)) + " of " + count(burns)};
-        if (k > 0 && !(c.before.energy < m_targetEnergy))
-            return {Status::NoSolution, "the orbit reached the target energy after burn " + Reason(count(k)) + " of " +
+        if (k > 0 && !(m_cutOff.gap(c.before.energy, c.before.angularMomentum.squaredNorm()) < 0.0))
+            return {Status::NoSolution, "the orbit reached " + Reason(m_cutOff.what()) + " after burn " + count(k) + " of " +
                                             count(burns)};
         placement.duration = c.scheduled->burnTime / m_units.time;
         if (last && k > 0) {
             // First guess for the last burn: the impulse still owed plus Robbins' loss for it.
-            const double owed = flight::costToGo(m_targetEnergy, c.before.energy, c.before.perigeeRadius) +
+            const double owed = flight::costToGo(m_cutOff, c.before.energy, c.before.perigeeRadius) +
                                 predictBurn(m_problem, *c.scheduled, m_target, m_options.steering).loss / m_units.speed;
             placement.duration = flight::burnTimeFor(owed, m_exhaust, c.startAcceleration);
         }
@@ -205,8 +207,7 @@ public:
         BurnContext& c = m_burn;
         BurnPlan& plan = c.plan;
         plan = {};
-        plan.toTargetEnergy = last;
-        plan.targetEnergy = m_targetEnergy;
+        plan.toCutOff = last;
         plan.sampleSpacing = m_observer && m_options.samplesPerBurn > 0 ? placement.duration / m_options.samplesPerBurn : 0.0;
         auto fly = [&](const flight::Placement& p) {
             plan.startTime = p.startTime;
@@ -261,8 +262,8 @@ private:
         flight::BurnSpec spec;
         spec.start = plan.start;
         spec.duration = plan.duration;
-        spec.toTargetEnergy = plan.toTargetEnergy;
-        spec.targetEnergy = plan.targetEnergy;
+        spec.toCutOff = plan.toCutOff;
+        spec.cutOff = m_cutOff;
         spec.centroidTime = steering.centroidTime;
         spec.sampleSpacing = plan.sampleSpacing;
         spec.sampleTimeOffset = plan.startTime;
@@ -294,8 +295,8 @@ private:
         bv.burnTime = run.duration * m_units.time;
         bv.impulse = m_exhaust * std::log(startMass / run.end[6]) * m_units.speed;
         const double perigeeBefore = k == 0 && !m_elliptic ? 1.0 : before.perigeeRadius;
-        bv.impulsiveEquivalent = (flight::costToGo(m_targetEnergy, before.energy, perigeeBefore) -
-                                  flight::costToGo(m_targetEnergy, after.energy, after.perigeeRadius)) *
+        bv.impulsiveEquivalent = (flight::costToGo(m_cutOff, before.energy, perigeeBefore) -
+                                  flight::costToGo(m_cutOff, after.energy, after.perigeeRadius)) *
                                  m_units.speed;
         bv.integratedLoss = bv.impulse - bv.impulsiveEquivalent;
         const BurnPrediction prediction = predictBurn(m_problem, scheduled, m_target, m_options.steering);
@@ -377,7 +378,7 @@ private:
     double m_exhaust = 0.0;             // scaled c
     double m_initialAcceleration = 0.0; // scaled a0
     double m_primer = 0.0;              // scaled |lambda-dot|
-    double m_targetEnergy = 0.0;
+    flight::CutOff m_cutOff; // the last burn's: the target energy, or an apogee target's r_A
     bool m_elliptic = false;            // an elliptic parking orbit (startOnEllipse)
     flight::Integration m_integration;
     flight::FlightPoint m_at{{1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0}, 0.0}; // the parking circle at t = 0
@@ -400,6 +401,12 @@ private:
 VerificationResult verifySchedule(const EscapeProblem& problem, const Schedule& schedule,
                                   const PropagationOptions& options, const TrajectoryObserver& observer)
 {
+    return verifySchedule(problem, schedule, Target::fromC3(schedule.c3), options, observer);
+}
+
+VerificationResult verifySchedule(const EscapeProblem& problem, const Schedule& schedule, const Target& goal,
+                                  const PropagationOptions& options, const TrajectoryObserver& observer)
+{
     problem.validate();
     checkOptions(options);
     if (schedule.burns.empty())
@@ -420,7 +427,7 @@ VerificationResult verifySchedule(const EscapeProblem& problem, const Schedule& 
         out.reason = lastBurnMassReason(flagged);
         return out;
     }
-    return ScheduleFlight(problem, schedule, target, options, observer).fly();
+    return ScheduleFlight(problem, schedule, target, goal.apogeeRadius(), options, observer).fly();
 }
 
 } // namespace perigee

@@ -22,6 +22,7 @@ enum class Setting {
     PerigeeFloor,   // the design's lowest osculating perigee
     Burns,          // the burn count N
     ParkingApogee,  // the elliptic parking orbit's apogee
+    SpecificImpulse, // the engine's specific impulse Isp
 };
 
 // Core's own name of a setting: its options field, e.g. "maxFunctionEvaluations".

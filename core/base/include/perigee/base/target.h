@@ -24,14 +24,21 @@ public:
     // C3 = -mu/a, a = (R + r_a)/2 (vis-viva).
     static Target fromApogeeRadius(const EscapeProblem& problem, double apogeeRadius);
 
+    // The energy of the target orbit with its perigee at R: the impulsive reference (one
+    // tangential impulse at R reaches it) and, for a C3 or V_inf target, the flown cut-off.
     double c3() const { return m_c3; }
     bool isBound() const { return m_c3 < 0.0; }
     // sqrt(C3) for C3 >= 0; empty for a bound target.
     std::optional<double> vinf() const;
+    // The apogee radius [m] of a target given as one (fromApogeeRadius), else empty. A flight to
+    // it cuts its last burn off when the osculating apogee reaches this radius: the finite burns
+    // raise the perigee above R, so the flown orbit ends above c3() with the apogee asked for.
+    std::optional<double> apogeeRadius() const { return m_apogeeRadius; }
 
 private:
-    explicit Target(double c3) : m_c3(c3) {}
+    explicit Target(double c3, std::optional<double> apogeeRadius = std::nullopt) : m_c3(c3), m_apogeeRadius(apogeeRadius) {}
     double m_c3 = 0.0;
+    std::optional<double> m_apogeeRadius;
 };
 
 // Range of the target energy: above the parking circle's own energy, -mu/R (where

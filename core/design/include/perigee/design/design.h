@@ -109,8 +109,11 @@ struct DesignResult {
     Status status = Status::NoSolution;
     Reason reason;
     int burnCount = 0;
-    double c3 = 0.0;                       // m^2/s^2, the target
-    double totalImpulse = 0.0;             // Delta-V_I = sqrt(VE^2 + C3) - V0, m/s
+    double c3 = 0.0;                       // m^2/s^2, the target's with its perigee at R
+    // m: an apogee target's radius (Target::apogeeRadius), on which the last burn cut off; the
+    // flown final orbit then has this apogee and the raised perigee, so its C3 lies above c3.
+    std::optional<double> apogeeRadius;
+    double totalImpulse = 0.0;             // Delta-V_I = sqrt(VE^2 + C3) - v_p, m/s (either target kind)
     double gravityLoss = 0.0;              // c ln(m0/mf) - Delta-V_I, m/s
     double propellantFraction = 0.0;       // 1 - mf/m0
     double totalTime = 0.0;                // s, burn 1 ignition to the end of burn N

@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -50,13 +51,37 @@ struct Integration {
     long evaluations = 0;
 };
 
+// What a flight's last burn cuts off on, scaled (mu = 1): the osculating energy reaching the
+// target's, or for an apogee target (Target::apogeeRadius) the osculating apogee reaching r_A.
+struct CutOff {
+    double energy = 0.0; // E_t = C3/2 of the target with its perigee at R: the impulsive reference
+    double apogee = std::numeric_limits<double>::infinity(); // r_A; infinite: an energy cut-off
+
+    bool onApogee() const { return std::isfinite(apogee); }
+    // < 0 before the cut-off, 0 on it, smooth in the state (energy E, angular momentum h): E - E_t;
+    // for an apogee, half the squared radial speed the orbit would have at r = r_A,
+    // E + 1/r_A - h^2/(2 r_A^2), which passes 0 from below as the apogee passes r_A (the perigee
+    // below r_A) and stays defined on open orbits.
+    double gap(double flownEnergy, double angularMomentumSquared) const
+    {
+        if (!onApogee())
+            return flownEnergy - energy;
+        return flownEnergy + 1.0 / apogee - 0.5 * angularMomentumSquared / (apogee * apogee);
+    }
+    // The energy a perigee impulse at r_p aims at: E_t, or for an apogee the ellipse from r_p to
+    // r_A, -1/(r_p + r_A) (vis-viva), which is E_t at r_p = R.
+    double energyAt(double perigee) const { return onApogee() ? -1.0 / (perigee + apogee) : energy; }
+    // What the last burn had not reached when the propellant ran out, for its reason.
+    const char* what() const { return onApogee() ? "the target apogee" : "the target energy"; }
+};
+
 // One burn in its own time tau = t - ignition: late in a long flight the absolute time's
 // rounding would otherwise limit where the cut-off can be put.
 struct BurnSpec {
     PoweredState start{};
-    double duration = 0.0;         // fixed duration, or the first guess when toTargetEnergy
-    bool toTargetEnergy = false;
-    double targetEnergy = 0.0;
+    double duration = 0.0;         // fixed duration, or the first guess when toCutOff
+    bool toCutOff = false;
+    CutOff cutOff;
     double centroidTime = 0.0;     // tau of the thrust centroid, whose state is recorded
     double sampleSpacing = 0.0;    // > 0: record dense-output samples this far apart
     double sampleTimeOffset = 0.0; // added to the samples' tau (the ignition's flight time)
@@ -74,8 +99,8 @@ struct BurnRun {
 };
 
 // Integrates `rhs` (PoweredTwoBody or PoweredZonal, steering times in tau) with Dormand-Prince
-// 5(4) for the fixed duration, or until energy(x) reaches spec.targetEnergy (TOMS 748 on the
-// dense output) before the propellant runs out.
+// 5(4) for the fixed duration, or until spec.cutOff's gap of energy(x) reaches 0 (TOMS 748 on
+// the dense output) before the propellant runs out.
 template <class Rhs, class Energy>
 BurnRun integrateBurn(const Rhs& rhs, Integration& integration, const BurnSpec& spec, Energy&& energy)
 {
@@ -84,7 +109,7 @@ BurnRun integrateBurn(const Rhs& rhs, Integration& integration, const BurnSpec& 
                                              odeint::runge_kutta_dopri5<PoweredState>());
     // The mass reaches zero at m_s c/a0; stop well before (the burn cannot finish).
     const double burnout = spec.start[6] * rhs.exhaustVelocity / rhs.initialAcceleration;
-    const double limit = spec.toTargetEnergy ? std::min(4.0 * spec.duration, 0.999 * burnout) : spec.duration;
+    const double limit = spec.toCutOff ? std::min(4.0 * spec.duration, 0.999 * burnout) : spec.duration;
     stepper.initialize(spec.start, 0.0, std::min(0.05, spec.duration / 8.0));
     const double tc = spec.centroidTime;
     bool haveCentroid = false;
@@ -104,10 +129,12 @@ BurnRun integrateBurn(const Rhs& rhs, Integration& integration, const BurnSpec& 
             }
     };
     auto overBudget = [&] { return integration.evaluations > integration.maxEvaluations; };
-    auto energyGap = [&](const PoweredState& x) { return energy(x) - spec.targetEnergy; };
+    auto cutOffGap = [&](const PoweredState& x) {
+        return spec.cutOff.gap(energy(x), spec.cutOff.onApogee() ? positionOf(x).cross(velocityOf(x)).squaredNorm() : 0.0);
+    };
     const auto system = detail::counted(rhs, integration.evaluations);
-    const auto run = spec.toTargetEnergy
-                         ? detail::integrateUntilEvent<PoweredState>(stepper, system, limit, energyGap, observe, overBudget)
+    const auto run = spec.toCutOff
+                         ? detail::integrateUntilEvent<PoweredState>(stepper, system, limit, cutOffGap, observe, overBudget)
                          : detail::integrateUntilEvent<PoweredState>(stepper, system, limit, detail::NoEvent{}, observe,
                                                                      overBudget);
     if (run.stop == detail::Stop::Aborted) {
@@ -115,8 +142,8 @@ BurnRun integrateBurn(const Rhs& rhs, Integration& integration, const BurnSpec& 
         out.stoppedAt = run.time;
         return out;
     }
-    if (spec.toTargetEnergy && run.stop == detail::Stop::Limit) {
-        out.reason = "the target energy was not reached before the propellant ran out";
+    if (spec.toCutOff && run.stop == detail::Stop::Limit) {
+        out.reason = std::string(spec.cutOff.what()) + " was not reached before the propellant ran out";
         return out;
     }
     stepper.calc_state(run.time, out.end);
@@ -137,6 +164,12 @@ BurnRun integrateBurn(const Rhs& rhs, Integration& integration, const BurnSpec& 
 inline double costToGo(double targetEnergy, double energy, double perigee)
 {
     return std::sqrt(2.0 * (targetEnergy + 1.0 / perigee)) - std::sqrt(std::max(0.0, 2.0 * (energy + 1.0 / perigee)));
+}
+// The same to a cut-off: for an apogee, the perigee impulse that puts the apogee on r_A, 0 once
+// the flown apogee is there (the flown perigee r_p then has E = -1/(r_p + r_A)).
+inline double costToGo(const CutOff& target, double energy, double perigee)
+{
+    return costToGo(target.energyAt(perigee), energy, perigee);
 }
 
 // The burn time that delivers `impulse` from a start acceleration (the rocket equation).

@@ -3,6 +3,7 @@
 #include "perigee/base/limits.h"
 #include "perigee/base/outcome.h"
 #include "perigee/base/reason.h"
+#include "perigee/base/target.h"
 #include "perigee/flight/steering.h"
 #include "perigee/flight/trajectory.h"
 #include "perigee/singleton/model.h"
@@ -70,5 +71,12 @@ struct VerificationResult {
 VerificationResult verifySchedule(const EscapeProblem& problem, const Schedule& schedule,
                                   const PropagationOptions& options = {},
                                   const TrajectoryObserver& observer = {});
+// The same, flown to `target` (the one the schedule was solved for): for an apogee target
+// (Target::apogeeRadius) burn N ends when the osculating apogee reaches it, so that the flown
+// orbit has the apogee asked for with the perigee the burns raised (finalC3 then lies above
+// schedule.c3); the impulsive reference, and each burn's impulsiveEquivalent, aim at that
+// apogee from the perigee they leave. Any other target flies as verifySchedule above.
+VerificationResult verifySchedule(const EscapeProblem& problem, const Schedule& schedule, const Target& target,
+                                  const PropagationOptions& options = {}, const TrajectoryObserver& observer = {});
 
 } // namespace perigee
