@@ -14,6 +14,14 @@
 //   in the perigee, which the fixed energy passes one for one to the apogee), and its apsides sum
 //   to 2a = -2 mu/C3 of the target (the last burn ends on the energy), so the finite burn's
 //   perigee rise above R comes off the target ellipse's apogee; the rise is over 1000 km here.
+// - an apogee target (Target::fromApogeeRadius, the same lunar ellipse) is met by the flown
+//   apogee: the test's re-integration of the design's burn, and the test's own tangent-thrust
+//   integration of the burn verifySchedule returns, end with their apogee on the target to
+//   within 1 km (the energy cut-off above falls over 1000 km short); the loss is
+//   c ln(m0/mf) - Delta-V_I with Delta-V_I the one perigee impulse at R to the target apogee,
+//   and the burn's share of it is the whole (the cost-to-go to that apogee ends at 0);
+// - towards impulsive thrust (F/W 0.5, 1, 2) the energy cut-off's apogee shortfall and the two
+//   cut-offs' loss difference shrink about fourfold per doubling (the perigee rise goes as Tb^2).
 // Earth, 407 km, F/W 0.15, Isp 900 s, C3 10 km^2/s^2, N = 3: the uncapped design's burn 2 ends
 // on an apogee near 30 000 km altitude, its burns last about 700 s, its total time 11.7 h.
 #include "design_support.h"
@@ -24,8 +32,11 @@
 #include <QtTest>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 using namespace perigee;
 using namespace perigee::designtest;
@@ -46,6 +57,43 @@ const DesignResult& uncapped()
 bool active(const DesignResult& r, const std::string& name)
 {
     return std::find(r.activeConstraints.begin(), r.activeConstraints.end(), name) != r.activeConstraints.end();
+}
+
+// The lunar ellipse of C3 = -1.671 km^2/s^2 with its perigee at R: r_a = 2a - R, a = -mu/C3.
+double lunarApogeeRadius(const EscapeProblem& p) { return 2.0 * p.gravitationalParameter / 1.671e6 - p.parkingRadius; }
+
+// The one tangential impulse at R that raises the circle's apogee to rA (vis-viva at R).
+double impulseToApogee(const EscapeProblem& p, double rA)
+{
+    const double mu = p.gravitationalParameter;
+    const double r = p.parkingRadius;
+    return std::sqrt(2.0 * mu * rA / (r * (r + rA))) - std::sqrt(mu / r);
+}
+
+// The test's own flight of one tangent-steered burn of `duration` from the parking circle at
+// (R, 0), (0, V0) (verifySchedule's start): Dormand-Prince at 1e-13; its osculating apogee
+// h^2/(mu (1 - e)) and final mass fraction.
+std::pair<double, double> tangentBurnApogee(const EscapeProblem& p, double duration)
+{
+    namespace odeint = boost::numeric::odeint;
+    using S = std::array<double, 5>;
+    const double mu = p.gravitationalParameter;
+    const double a0 = p.initialAcceleration();
+    const double c = p.exhaustVelocity();
+    S x{p.parkingRadius, 0.0, 0.0, p.circularSpeed(), 1.0};
+    auto rhs = [&](const S& s, S& ds, double) {
+        const double r = std::hypot(s[0], s[1]);
+        const double v = std::hypot(s[2], s[3]);
+        const double acc = a0 / s[4];
+        ds = {s[2], s[3], -mu * s[0] / (r * r * r) + acc * s[2] / v, -mu * s[1] / (r * r * r) + acc * s[3] / v, -a0 / c};
+    };
+    odeint::integrate_adaptive(odeint::make_controlled(1e-13, 1e-13, odeint::runge_kutta_dopri5<S>()), rhs, x, 0.0, duration,
+                               duration / 200.0);
+    const double r = std::hypot(x[0], x[1]);
+    const double h = x[0] * x[3] - x[1] * x[2];
+    const double energy = 0.5 * (x[2] * x[2] + x[3] * x[3]) - mu / r;
+    const double e = std::sqrt(1.0 + 2.0 * energy * h * h / (mu * mu));
+    return {h * h / (mu * (1.0 - e)), x[4]};
 }
 
 double highestIntermediateApogee(const Replay& x)
@@ -99,6 +147,66 @@ private slots:
         QVERIFY(std::abs(f.perigeeRadius + f.apogeeRadius - 2.0 * a) < 1e-9 * a);
         QVERIFY(std::abs(f.period - 2.0 * constants::pi * std::sqrt(a * a * a / mu)) < 1e-9 * f.period);
         QVERIFY(f.perigeeRadius > p.parkingRadius + 1000.0 * km);
+    }
+
+    void designMeetsAnApogeeTargetAsFlown()
+    {
+        const EscapeProblem p = earth407(0.11);
+        const double rA = lunarApogeeRadius(p);
+        const Target target = Target::fromApogeeRadius(p, rA);
+        const double dvi = impulseToApogee(p, rA);
+
+        const DesignResult r = designDeparture(p, target, 1);
+        QVERIFY2(r.ok(), r.reason.text().c_str());
+        const Replay x = replay(p, r);
+        QVERIFY2(std::abs(x.apogeeRadiusAfter.back() - rA) < 1.0 * km,
+                 qPrintable(QString("design: replayed apogee %1 km from the target").arg((x.apogeeRadiusAfter.back() - rA) / km)));
+        QVERIFY(x.perigeeRadiusAfter.back() > p.parkingRadius + 1000.0 * km);
+        const double c = p.exhaustVelocity();
+        QVERIFY(std::abs(r.totalImpulse - dvi) < 1e-6);
+        QVERIFY(std::abs(r.gravityLoss - (-c * std::log(x.finalMass) - dvi)) < 1e-6 * r.gravityLoss);
+        QVERIFY2(std::abs(r.burns.front().gravityLoss - r.gravityLoss) < 1e-6,
+                 qPrintable(QString("burn %1, total %2 m/s").arg(r.burns.front().gravityLoss).arg(r.gravityLoss)));
+    }
+
+    void verifyMeetsAnApogeeTargetAsFlown()
+    {
+        const EscapeProblem p = earth407(0.11);
+        const double rA = lunarApogeeRadius(p);
+        const Target target = Target::fromApogeeRadius(p, rA);
+        const double dvi = impulseToApogee(p, rA);
+        const double c = p.exhaustVelocity();
+        PropagationOptions o;
+        o.steering = SteeringLaw::Tangent;
+        const VerificationResult v = verifySchedule(p, evaluateSchedule(p, std::vector<double>{dvi}), target, o);
+        QVERIFY2(v.ok(), v.reason.text().c_str());
+        const auto [apogee, finalMass] = tangentBurnApogee(p, v.burns.front().burnTime);
+        QVERIFY2(std::abs(apogee - rA) < 1.0 * km, qPrintable(QString("verify: flown apogee %1 km from the target").arg((apogee - rA) / km)));
+        QVERIFY(std::abs(v.integratedLoss - (-c * std::log(finalMass) - dvi)) < 1e-6 * v.integratedLoss);
+    }
+
+    void apogeeCutOffTendsToTheEnergyCutOff()
+    {
+        double previousShortfall = 0.0;
+        double previousDifference = 0.0;
+        for (const double fw : {0.5, 1.0, 2.0}) {
+            const EscapeProblem p = earth407(fw);
+            const double rA = lunarApogeeRadius(p);
+            const DesignResult onApogee = designDeparture(p, Target::fromApogeeRadius(p, rA), 1);
+            const DesignResult onEnergy = designDeparture(p, Target::fromC3(-1.671e6), 1);
+            QVERIFY(onApogee.ok() && onEnergy.ok());
+            const double shortfall = rA - replay(p, onEnergy).apogeeRadiusAfter.back();
+            const double difference = onApogee.gravityLoss - onEnergy.gravityLoss;
+            qInfo("F/W %.1f: the energy cut-off's apogee %.3f km short, the apogee cut-off loses %.5f m/s more", fw,
+                  shortfall / km, difference);
+            QVERIFY(shortfall > 0.0 && difference > 0.0);
+            if (previousShortfall > 0.0) {
+                QVERIFY(shortfall < previousShortfall / 3.0);
+                QVERIFY(difference < previousDifference / 3.0);
+            }
+            previousShortfall = shortfall;
+            previousDifference = difference;
+        }
     }
 
     void timeAndBurnCapsHold()
