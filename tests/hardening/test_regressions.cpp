@@ -252,7 +252,8 @@ void TestHardeningRegressions::verifyRefusesALastBurnOnTooLittleMass()
     const VerificationResult v = verifySchedule(p, schedule, PropagationOptions{}, [&](const TrajectorySample&) { ++samples; });
     QCOMPARE(v.status, Status::Infeasible);
     QCOMPARE(samples, 0L);
-    QVERIFY2(v.reason.text().find("--isp") != std::string::npos, v.reason.text().c_str());
+    const auto& parts = v.reason.parts();
+    QVERIFY2(std::find(parts.begin(), parts.end(), Reason::Part(Setting::SpecificImpulse)) != parts.end(), v.reason.text().c_str());
 }
 
 // The budget binds on an ordinary schedule too: a budget of half what the full Appendix B run
