@@ -67,7 +67,7 @@ struct BurnControl {
     // s: ignition minus the perigee passage of the coast before the burn (burns 2..N; the
     // centroid offset reported in DesignedBurn follows from it and the burn time).
     double ignitionOffset = 0.0;
-    // s: duration (burns 1..N-1; the last burn ends on the target-energy event).
+    // s: duration (burns 1..N-1; the last burn ends on the target's cut-off event).
     double burnTime = 0.0;
     // pitch(t) = sum_j pitch[j] s^j [rad, toward the outward radial], s = 2 t/pitchTimeScale - 1,
     // t the time since ignition (flown as the PitchProgramme of pitchProgrammeOf).
@@ -153,9 +153,10 @@ struct DesignResult {
 
 // The least-loss N-burn departure from the parking orbit (the circle, or the ellipse of
 // EscapeProblem::parkingApogeeRadius with burn 1's thrust centroid on its perigee) to the
-// target's energy C3 (v^2/2 - mu/r = C3/2). Throws perigee::Error on a bad problem, C3 outside
-// (minTargetC3, maxTargetC3] = (parking C3, 200 mu/R], burns outside 1 .. limits::maxBurns or
-// options out of range. Expected failures (unreachable, infeasible, not converged, over budget) are a Status and reason.
+// target: its energy C3 (v^2/2 - mu/r = C3/2), or for an apogee target (Target::apogeeRadius)
+// its apogee, the last burn cut off when the osculating apogee reaches it. Throws
+// perigee::Error on a bad problem, C3 outside (minTargetC3, maxTargetC3] = (parking C3,
+// 200 mu/R], burns outside 1 .. limits::maxBurns or options out of range. Expected failures (unreachable, infeasible, not converged, over budget) are a Status and reason.
 DesignResult designDeparture(const EscapeProblem& problem, const Target& target, int burns, const DesignOptions& options = {});
 
 // designDeparture for start.burnCount burns, started from the controls of `start` (a design of

@@ -18,8 +18,8 @@
 // Finite-burn truth: the integrated trajectory of a schedule in a two-body field with a
 // constant-thrust engine (thrust F, mass flow F/c). Burns are integrated with Boost.Odeint
 // (Dormand-Prince 5(4) with its dense output); coasts follow Kepler's solution exactly and
-// are never integrated. Events (burn end at the target energy, the osculating perigee at the
-// thrust centroid) are located by Boost.Math TOMS 748 on the dense output.
+// are never integrated. Events (burn end at the target energy or apogee, the osculating
+// perigee at the thrust centroid) are located by Boost.Math TOMS 748 on the dense output.
 // Everything here is SI: m, m/s, s; mass is the fraction m/m0 of the initial mass.
 namespace perigee {
 
