@@ -86,6 +86,7 @@ inline std::string cliSettingName(Setting setting)
     case Setting::Burns: return "--burns";
     case Setting::ParkingApogee: return "--parking-apogee";
     case Setting::TimeSweep: return "--time-sweep";
+    case Setting::SpecificImpulse: return "--isp";
     }
     return settingFieldName(setting);
 }

@@ -17,6 +17,8 @@ std::string settingName(Setting setting)
         return QCoreApplication::translate("perigee::widgets::ParameterPanel", "Parking apogee altitude").toStdString();
     case Setting::Burns:
         return QCoreApplication::translate("perigee::widgets::ParameterPanel", "Burns N").toStdString();
+    case Setting::SpecificImpulse:
+        return QCoreApplication::translate("perigee::widgets::ParameterPanel", "Specific impulse Isp").toStdString();
     case Setting::MaxEvaluations:
     case Setting::SteeringOrder:
     case Setting::MaxApogee:

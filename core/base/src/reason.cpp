@@ -19,6 +19,7 @@ const char* settingFieldName(Setting setting)
     case Setting::Burns: return "burns";
     case Setting::ParkingApogee: return "parkingApogeeRadius";
     case Setting::TimeSweep: return "times";
+    case Setting::SpecificImpulse: return "specificImpulse";
     }
     return "";
 }

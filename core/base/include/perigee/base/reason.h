@@ -23,6 +23,7 @@ enum class Setting {
     Burns,          // the burn count N
     ParkingApogee,  // the elliptic parking orbit's apogee
     TimeSweep,      // the total times a design tradeoff sweeps
+    SpecificImpulse, // the engine's specific impulse Isp
 };
 
 // Core's own name of a setting: its options field, e.g. "maxFunctionEvaluations".

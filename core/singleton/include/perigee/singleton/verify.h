@@ -3,6 +3,7 @@
 #include "perigee/base/limits.h"
 #include "perigee/base/outcome.h"
 #include "perigee/base/reason.h"
+#include "perigee/base/target.h"
 #include "perigee/flight/steering.h"
 #include "perigee/flight/trajectory.h"
 #include "perigee/singleton/model.h"
@@ -17,8 +18,8 @@
 // Finite-burn truth: the integrated trajectory of a schedule in a two-body field with a
 // constant-thrust engine (thrust F, mass flow F/c). Burns are integrated with Boost.Odeint
 // (Dormand-Prince 5(4) with its dense output); coasts follow Kepler's solution exactly and
-// are never integrated. Events (burn end at the target energy, the osculating perigee at the
-// thrust centroid) are located by Boost.Math TOMS 748 on the dense output.
+// are never integrated. Events (burn end at the target energy or apogee, the osculating
+// perigee at the thrust centroid) are located by Boost.Math TOMS 748 on the dense output.
 // Everything here is SI: m, m/s, s; mass is the fraction m/m0 of the initial mass.
 namespace perigee {
 
@@ -70,5 +71,12 @@ struct VerificationResult {
 VerificationResult verifySchedule(const EscapeProblem& problem, const Schedule& schedule,
                                   const PropagationOptions& options = {},
                                   const TrajectoryObserver& observer = {});
+// The same, flown to `target` (the one the schedule was solved for): for an apogee target
+// (Target::apogeeRadius) burn N ends when the osculating apogee reaches it, so that the flown
+// orbit has the apogee asked for with the perigee the burns raised (finalC3 then lies above
+// schedule.c3); the impulsive reference, and each burn's impulsiveEquivalent, aim at that
+// apogee from the perigee they leave. Any other target flies as verifySchedule above.
+VerificationResult verifySchedule(const EscapeProblem& problem, const Schedule& schedule, const Target& target,
+                                  const PropagationOptions& options = {}, const TrajectoryObserver& observer = {});
 
 } // namespace perigee
