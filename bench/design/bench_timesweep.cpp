@@ -18,7 +18,7 @@ model::DesignTradeoffRequest marsView()
     r.problem = {earth->gravitationalParameter, earth->radius + 407.0e3, 0.15, 900.0, earth->radius};
     r.problem.sphereOfInfluence = earth->sphereOfInfluence;
     r.problem.defaultMaxApogeeAltitude = earth->defaultMaxApogeeAltitude;
-    r.c3 = 10.0e6;
+    r.target = perigee::Target::fromC3(10.0e6);
     r.minBurns = 1;
     r.maxBurns = 6;
     r.sweepTime = 48.0 * 3600.0;

@@ -82,7 +82,7 @@ private slots:
     {
         DesignSweepRequest request;
         request.problem = perigee::io::appendixBSettings().problem();
-        request.c3 = perigee::io::appendixBSettings().target().c3();
+        request.target = perigee::io::appendixBSettings().target();
         request.minBurns = 1;
         request.maxBurns = 10;
         request.options = sweepOptions();

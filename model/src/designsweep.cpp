@@ -18,10 +18,10 @@ DesignSweepPoint designOne(const DesignSweepRequest& request, int burns)
     try {
         DesignOptions options = request.options;
         options.maxFunctionEvaluations = std::max(options.maxFunctionEvaluations, sweepOptions(burns).maxFunctionEvaluations);
-        point.design = designDeparture(request.problem, Target::fromC3(request.c3), burns, options);
+        point.design = designDeparture(request.problem, request.target, burns, options);
         if (!point.design.burns.empty())
             point.trajectory = designedTrajectory(request.problem, point.design, options);
-        const ScheduleResult singleton = solveForTarget(request.problem, Target::fromC3(request.c3), burns, 0.0);
+        const ScheduleResult singleton = solveForTarget(request.problem, request.target, burns, 0.0);
         if (singleton.schedule) {
             point.singletonExists = true;
             point.singletonShortBurnOk = singleton.schedule->shortBurnOk;

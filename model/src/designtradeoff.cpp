@@ -26,7 +26,7 @@ bool DesignTradeoffRequest::sameSweep(const DesignTradeoffRequest& other) const
 DesignTradeoffResult computeDesignTradeoff(const DesignTradeoffRequest& request, const DesignProgress& progress,
                                            const std::vector<DesignTimeSweep>* cached)
 {
-    const Target target = Target::fromC3(request.c3);
+    const Target& target = request.target;
     const int burns = request.maxBurns - request.minBurns + 1;
     const int sweepTotal = cached ? 0 : burns * (request.times + 1);
     const int total = sweepTotal + burns + 1;

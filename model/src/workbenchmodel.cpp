@@ -318,7 +318,7 @@ void WorkbenchModel::startBackground()
                 TrajectoryObserver observer;
                 if (law == settings.steering)
                     observer = [&out](const TrajectorySample& sample) { out.trajectory.push_back(sample); };
-                out.verification.push_back(verifySchedule(problem, *schedule, options, observer));
+                out.verification.push_back(verifySchedule(problem, *schedule, settings.target(), options, observer));
                 promise.setProgressValue(++done);
             }
         }

@@ -61,7 +61,7 @@ bool designMars(DesignSweep& sweep, int lo, int hi)
     QSignalSpy finished(&sweep, &DesignSweep::finished);
     DesignSweepRequest request;
     request.problem = marsSettings().problem();
-    request.c3 = marsSettings().c3;
+    request.target = marsSettings().target();
     request.minBurns = lo;
     request.maxBurns = hi;
     request.options = sweepOptions();
@@ -136,7 +136,7 @@ private slots:
         QSignalSpy finished(&tradeoff, &DesignTradeoff::finished);
         DesignTradeoffRequest request;
         request.problem = s.problem();
-        request.c3 = s.c3;
+        request.target = s.target();
         request.minBurns = 3;
         request.maxBurns = 6;
         request.sweepTime = 24.0 * 3600.0;

@@ -72,7 +72,7 @@ private slots:
         chart.resize(1300, 480);
         chart.show();
         const EscapeProblem p = thesisCase();
-        chart.setCase(p, thesisC3, 5);
+        chart.setCase(p, Target::fromC3(thesisC3), 5);
         QCOMPARE(chart.sweptMinBurns(), 1);
         QCOMPARE(chart.sweptMaxBurns(), 10);
         QVERIFY(chart.waitForSweep());
@@ -121,7 +121,7 @@ private slots:
         chart.resize(1300, 480);
         chart.show();
         const EscapeProblem p = thesisCase();
-        chart.setCase(p, thesisC3, 5);
+        chart.setCase(p, Target::fromC3(thesisC3), 5);
         QVERIFY(chart.waitForSweep());
         QList<int> expected;
         for (int n = 1; n <= 10; ++n) {
@@ -157,7 +157,7 @@ private slots:
         const EscapeProblem a = thesisCase();
         EscapeProblem b = a;
         b.thrustToWeight = 0.4;
-        chart.setCase(a, thesisC3, 2);
+        chart.setCase(a, Target::fromC3(thesisC3), 2);
         QList<double> deliveredFor;
         bool changed = false;
         bool wasRunning = false;
@@ -170,7 +170,7 @@ private slots:
             changed = true;
             wasRunning = chart.sweep()->isRunning();
             before = static_cast<int>(deliveredFor.size());
-            chart.setCase(b, thesisC3, 2);
+            chart.setCase(b, Target::fromC3(thesisC3), 2);
         });
         chart.resume(); // start now, not after the pause
         QTRY_VERIFY_WITH_TIMEOUT(changed, 30000);
@@ -202,7 +202,7 @@ private slots:
         chart.show();
         QVERIFY(QTest::qWaitForWindowExposed(&chart));
         chart.setRange(1, 5);
-        chart.setCase(thesisCase(), thesisC3, 5);
+        chart.setCase(thesisCase(), Target::fromC3(thesisC3), 5);
         QVERIFY(chart.waitForSweep());
         QCustomPlot* plot = chart.lossPlot();
         plot->replot();
@@ -253,7 +253,7 @@ private slots:
         // The workbench offers N up to 40, design optimises up to limits::maxDesignBurns: the
         // view says so rather than designing or hanging.
         DesignChart chart;
-        chart.setCase(thesisCase(), thesisC3, limits::maxDesignBurns + 6);
+        chart.setCase(thesisCase(), Target::fromC3(thesisC3), limits::maxDesignBurns + 6);
         QCOMPARE(chart.sweptMaxBurns(), DesignChart::defaultMaxBurns);
         QVERIFY(chart.statusText().contains(QStringLiteral("1 to %1").arg(limits::maxDesignBurns)));
     }

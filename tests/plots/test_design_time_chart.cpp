@@ -51,7 +51,7 @@ private slots:
         chart.findChild<QSpinBox*>(QStringLiteral("designTimeMaxBurns"))->setValue(5);
         chart.findChild<QDoubleSpinBox*>(QStringLiteral("designTimeSweepTo"))->setValue(24.0);
         chart.requiredTimeBox()->setValue(24.0);
-        chart.setCase(marsCase(), 10.0e6);
+        chart.setCase(marsCase(), Target::fromC3(10.0e6));
         chart.show();
         QVERIFY(chart.waitForTradeoff());
         QVERIFY(chart.isCurrent());
@@ -91,7 +91,7 @@ private slots:
         QVERIFY(chart.statusLabel()->text().contains(QStringLiteral("N = %1").arg(core.best->burns)));
 
         // Another case: the old curves dimmed, no best offered, and Cancel stops the new one.
-        chart.setCase(marsCase(), 12.0e6);
+        chart.setCase(marsCase(), Target::fromC3(12.0e6));
         QVERIFY(!chart.isCurrent());
         QVERIFY(chart.isStale());
         QVERIFY(!chart.useButton()->isEnabled());

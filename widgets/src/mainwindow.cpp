@@ -278,7 +278,7 @@ void MainWindow::onResultsChanged()
     m_problem->setText(problem);
     m_problem->setVisible(!problem.isEmpty());
     if (r.inputsValid)
-        m_designChart->setCase(r.problem, r.settings.target().c3(), r.settings.burns);
+        m_designChart->setCase(r.problem, r.settings.target(), r.settings.burns);
     else
         m_designChart->clearCase(tr("No design: %1").arg(problem));
     updateDesignOffer();

@@ -98,7 +98,7 @@ QByteArray MainWindow::figureData(const QString& stem) const
         if (!m_designChart->isCurrent() || m_designChart->sweep()->points().empty())
             return {};
         io::DesignReport report;
-        report.c3 = m_designChart->sweep()->request().c3;
+        report.c3 = m_designChart->sweep()->request().target.c3();
         for (const auto& [n, point] : m_designChart->sweep()->points())
             if (point.error.empty())
                 report.designs.push_back(point.design);

@@ -131,7 +131,7 @@ model::DesignSweepRequest DesignChart::wantedRequest() const
 {
     model::DesignSweepRequest r;
     r.problem = m_problem;
-    r.c3 = m_c3;
+    r.target = m_target;
     r.minBurns = sweptMinBurns();
     r.maxBurns = sweptMaxBurns();
     r.options = model::sweepOptions();
@@ -145,14 +145,14 @@ bool DesignChart::isCurrent() const
 
 const model::DesignSweepPoint* DesignChart::currentPoint(int burns) const { return isCurrent() ? m_sweep->point(burns) : nullptr; }
 
-void DesignChart::setCase(const EscapeProblem& problem, double c3, int caseBurns)
+void DesignChart::setCase(const EscapeProblem& problem, const Target& target, int caseBurns)
 {
     m_problem = problem;
-    m_c3 = c3;
+    m_target = target;
     m_caseBurns = caseBurns;
     m_hasCase = true;
     m_why.clear();
-    m_timeChart->setCase(problem, c3);
+    m_timeChart->setCase(problem, target);
     schedule();
 }
 

@@ -170,7 +170,7 @@ model::DesignTradeoffRequest DesignTimeChart::wantedRequest() const
 {
     model::DesignTradeoffRequest r;
     r.problem = m_problem;
-    r.c3 = m_c3;
+    r.target = m_target;
     r.minBurns = m_minBox->value();
     r.maxBurns = std::max(m_minBox->value(), m_maxBox->value());
     r.sweepTime = m_sweepTo->value() * hour;
@@ -200,10 +200,10 @@ bool DesignTimeChart::waitForTradeoff(int timeoutMs)
     return m_tradeoff->waitForFinished(timeoutMs);
 }
 
-void DesignTimeChart::setCase(const EscapeProblem& problem, double c3)
+void DesignTimeChart::setCase(const EscapeProblem& problem, const Target& target)
 {
     m_problem = problem;
-    m_c3 = c3;
+    m_target = target;
     m_hasCase = true;
     m_why.clear();
     schedule();

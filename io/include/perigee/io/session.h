@@ -62,7 +62,9 @@ struct WorkbenchSettings {
     double maxParkingApogeeAltitude() const;
     EscapeProblem problem() const;
     // The target the solvers get: V_inf, or C3 for the C3 and apogee kinds.
-    Target target() const { return targetKind == TargetKind::Vinf ? Target::fromVinf(vinf) : Target::fromC3(c3); }
+    // The target as core takes it: an apogee target carries its apogee radius (2a - R, a = -mu/C3),
+    // which a finite-burn flight cuts its last burn off on, as `--apogee-altitude` does.
+    Target target() const;
     bool operator==(const WorkbenchSettings&) const = default;
 };
 

@@ -16,10 +16,10 @@
 namespace perigee::model {
 
 // What the loss-against-N sweep designs: one finite-burn optimum (core's designDeparture) per
-// N from minBurns to maxBurns, for one problem and target energy.
+// N from minBurns to maxBurns, for one problem and target.
 struct DesignSweepRequest {
     EscapeProblem problem;
-    double c3 = 0.0;            // m^2/s^2
+    Target target = Target::fromC3(0.0);
     int minBurns = 1;
     int maxBurns = 10;
     DesignOptions options;      // the workbench's: sweepOptions()

@@ -16,10 +16,10 @@ namespace perigee::model {
 // What the loss-against-total-time view asks core: the tradeoff of N = minBurns..maxBurns at
 // `times` allowed total times sweepTime k / times, k = 1..times, plus each time-open design
 // (designTimeSweep), and the best N within requiredTime (designBestWithin, the question
-// `perigee-cli design --max-total-time H --best` asks). SI: s, m^2/s^2.
+// `perigee-cli design --max-total-time H --best` asks). SI: s.
 struct DesignTradeoffRequest {
     EscapeProblem problem;
-    double c3 = 0.0;
+    Target target = Target::fromC3(0.0);
     int minBurns = 1;
     int maxBurns = 6;
     double sweepTime = 48.0 * 3600.0;

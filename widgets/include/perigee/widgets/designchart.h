@@ -44,7 +44,7 @@ public:
     // The workbench's problem and target energy [m^2/s^2]; caseBurns is the settings' N: the
     // range widens to hold it (up to limits::maxDesignBurns) and it is selected unless the user
     // picked another N.
-    void setCase(const EscapeProblem& problem, double c3, int caseBurns);
+    void setCase(const EscapeProblem& problem, const Target& target, int caseBurns);
     // No valid problem: nothing designed, `why` shown.
     void clearCase(const QString& why);
     // The N range asked for (before widening to the case's N), 1 .. limits::maxDesignBurns.
@@ -125,7 +125,7 @@ private:
     QTimer m_delay;
     bool m_hasCase = false;
     EscapeProblem m_problem;
-    double m_c3 = 0.0;
+    Target m_target = Target::fromC3(0.0);
     int m_caseBurns = 1;
     std::optional<int> m_picked;       // an N the user chose; else the case's N
     int m_shownTrajectory = 0;         // N whose flight the orbit view holds (0: none)

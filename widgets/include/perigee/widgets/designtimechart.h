@@ -31,7 +31,7 @@ public:
     explicit DesignTimeChart(QWidget* parent = nullptr);
     ~DesignTimeChart() override;
 
-    void setCase(const EscapeProblem& problem, double c3);
+    void setCase(const EscapeProblem& problem, const Target& target);
     void clearCase(const QString& why);
     model::DesignTradeoff* tradeoff() const { return m_tradeoff; }
     // The shown result belongs to the current case and controls.
@@ -70,7 +70,7 @@ private:
     QTimer m_delay;
     bool m_hasCase = false;
     EscapeProblem m_problem;
-    double m_c3 = 0.0;
+    Target m_target = Target::fromC3(0.0);
     QString m_why;
     QString m_progressText;
 

@@ -34,6 +34,7 @@ public:
     // it cuts its last burn off when the osculating apogee reaches this radius: the finite burns
     // raise the perigee above R, so the flown orbit ends above c3() with the apogee asked for.
     std::optional<double> apogeeRadius() const { return m_apogeeRadius; }
+    bool operator==(const Target&) const = default;
 
 private:
     explicit Target(double c3, std::optional<double> apogeeRadius = std::nullopt) : m_c3(c3), m_apogeeRadius(apogeeRadius) {}
