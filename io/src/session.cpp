@@ -44,6 +44,11 @@ constexpr const char* tradeoffMin = "tradeoffMinBurns";
 constexpr const char* tradeoffMax = "tradeoffMaxBurns";
 constexpr const char* tradeoffPoints = "tradeoffPoints";
 constexpr const char* coppsBurn = "coppsBurn";
+constexpr const char* departureInclination = "departureInclination_rad";
+constexpr const char* departureRla = "departureRightAscension_rad";
+constexpr const char* departureDla = "departureDeclination_rad";
+constexpr const char* departureJ2 = "departureJ2";
+constexpr const char* departureSchedule = "departureSchedule";
 } // namespace key
 
 // Bounds of the fields that core's limits do not cover (SI).
@@ -107,6 +112,16 @@ public:
         return s.toStdString();
     }
 
+    bool boolean(const char* name, bool required, bool fallback)
+    {
+        const QJsonValue value = field(name, required);
+        if (value.isUndefined())
+            return fallback;
+        if (!value.isBool())
+            throw Error(std::string("session field '") + name + "' must be true or false");
+        return value.toBool();
+    }
+
     QStringList unknownKeys() const
     {
         QStringList unknown;
@@ -132,6 +147,33 @@ private:
     const QJsonObject& m_object;
     std::set<std::string> m_seen;
 };
+
+DepartureSchedule departureScheduleFromString(const std::string& text)
+{
+    for (DepartureSchedule d : {DepartureSchedule::Singleton, DepartureSchedule::Design})
+        if (text == departureScheduleName(d))
+            return d;
+    throw Error("session field 'departureSchedule' = '" + text + "' is not a departure schedule: use singleton or design");
+}
+
+void writeDeparture(QJsonObject& o, const DepartureSettings& d)
+{
+    o[key::departureInclination] = d.inclination;
+    o[key::departureRla] = d.rightAscension;
+    o[key::departureDla] = d.declination;
+    o[key::departureJ2] = d.j2;
+    o[key::departureSchedule] = departureScheduleName(d.schedule);
+}
+
+DepartureSettings readDeparture(Reader& r, DepartureSettings d)
+{
+    d.inclination = r.number(key::departureInclination, false, d.inclination);
+    d.rightAscension = r.number(key::departureRla, false, d.rightAscension);
+    d.declination = r.number(key::departureDla, false, d.declination);
+    d.j2 = r.boolean(key::departureJ2, false, d.j2);
+    d.schedule = departureScheduleFromString(r.text(key::departureSchedule, false, departureScheduleName(d.schedule)));
+    return d;
+}
 
 ScheduleMode modeFromString(const std::string& text)
 {
@@ -236,6 +278,9 @@ void validate(const WorkbenchSettings& s)
     requireInRange("tradeoff maximum N", s.tradeoffMaxBurns, s.tradeoffMinBurns, limits::maxBurns);
     requireInRange("tradeoff points per curve", s.tradeoffPoints, 4, maxTradeoffPoints);
     requireInRange("Copps burn", s.coppsBurn, 1, limits::maxBurns);
+    requireInRange("departure inclination i", s.departure.inclination, 0.0, constants::pi, Quantity::Angle);
+    requireInRange("departure RLA", s.departure.rightAscension, 0.0, 2.0 * constants::pi, Quantity::Angle);
+    requireInRange("departure DLA", s.departure.declination, -0.5 * constants::pi, 0.5 * constants::pi, Quantity::Angle);
 }
 
 QByteArray sessionToJson(const WorkbenchSettings& s)
@@ -263,6 +308,7 @@ QByteArray sessionToJson(const WorkbenchSettings& s)
     o[key::tradeoffMax] = s.tradeoffMaxBurns;
     o[key::tradeoffPoints] = s.tradeoffPoints;
     o[key::coppsBurn] = s.coppsBurn;
+    writeDeparture(o, s.departure);
     return QJsonDocument(o).toJson(QJsonDocument::Indented);
 }
 
@@ -324,6 +370,7 @@ SessionLoad sessionFromJson(const QByteArray& json)
         s.tradeoffMaxBurns = r.integer(key::tradeoffMax, false, s.tradeoffMaxBurns);
         s.tradeoffPoints = r.integer(key::tradeoffPoints, false, s.tradeoffPoints);
         s.coppsBurn = r.integer(key::coppsBurn, false, s.coppsBurn);
+        s.departure = readDeparture(r, s.departure);
         validate(s);
 
         if (out.version > sessionFormatVersion)

@@ -7,7 +7,8 @@
 
 namespace perigee::model {
 
-DepartureAnswer aimForSettings(const EscapeProblem& problem, const std::string& bodyKey, const DepartureSettings& s)
+DepartureAnswer aimForSettings(const EscapeProblem& problem, const std::string& bodyKey, const Target& target, int burns,
+                               const DepartureSettings& s)
 {
     DepartureAnswer answer;
     DepartureOptions options;
@@ -24,7 +25,7 @@ DepartureAnswer aimForSettings(const EscapeProblem& problem, const std::string& 
     answer.bodyKey = bodyKey;
     answer.options = options;
     try {
-        answer.aim = aimDeparture(problem, s.burns, {Target::fromC3(s.c3), s.rightAscension, s.declination}, s.inclination, options);
+        answer.aim = aimDeparture(problem, burns, {target, s.rightAscension, s.declination}, s.inclination, options);
     } catch (const Error& e) {
         answer.error = e.message();
     }

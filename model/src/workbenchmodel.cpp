@@ -145,9 +145,16 @@ void WorkbenchModel::setSettings(const WorkbenchSettings& settings)
 {
     if (settings == m_settings)
         return;
+    WorkbenchSettings sameDeparture = settings;
+    sameDeparture.departure = m_settings.departure;
+    const bool departureOnly = sameDeparture == m_settings;
     m_settings = settings;
+    // The departure is aimed by its own panel: no schedule, family or design depends on it.
+    if (departureOnly)
+        m_results.settings = m_settings;
     emit settingsChanged();
-    recompute();
+    if (!departureOnly)
+        recompute();
 }
 
 void WorkbenchModel::recompute()

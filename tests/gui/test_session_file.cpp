@@ -35,6 +35,12 @@ class TestSessionFile : public QObject {
         s.tradeoffMaxBurns = 12;
         s.tradeoffPoints = 55;
         s.coppsBurn = 4;
+        // Every departure field off its default.
+        s.departure.inclination = 0.9;
+        s.departure.rightAscension = 5.5;
+        s.departure.declination = -0.7;
+        s.departure.j2 = false;
+        s.departure.schedule = perigee::DepartureSchedule::Design;
         return s;
     }
 
@@ -118,6 +124,26 @@ private slots:
         const auto equal = perigee::io::sessionFromJson(bytes(o));
         QVERIFY2(equal.ok, qPrintable(equal.error));
         QVERIFY(!equal.settings.problem().ellipticParking());
+    }
+
+    void aSessionWithoutTheDepartureHasItsDefaults()
+    {
+        // Version 3 files (every preset before the departure was saved) have no departure fields.
+        QJsonObject o = validObject();
+        for (const char* key : {"departureInclination_rad", "departureRightAscension_rad", "departureDeclination_rad", "departureJ2",
+                                "departureSchedule"})
+        {
+            QVERIFY2(o.contains(QLatin1String(key)), key);
+            o.remove(QLatin1String(key));
+        }
+        o[QStringLiteral("version")] = 3;
+        const auto load = perigee::io::sessionFromJson(bytes(o));
+        QVERIFY2(load.ok, qPrintable(load.error));
+        QVERIFY(load.warnings.isEmpty());
+        QVERIFY(load.settings.departure == perigee::io::DepartureSettings{});
+        WorkbenchSettings expected = unusual();
+        expected.departure = {};
+        QVERIFY(load.settings == expected);
     }
 
     void boundAndC3TargetsRoundTrip_data()
@@ -209,6 +235,11 @@ private slots:
         QTest::newRow("apogee negative") << with("parkingApogeeAltitude_m", -1.0) << QStringLiteral("parking apogee altitude");
         QTest::newRow("apogee past the sphere") << with("parkingApogeeAltitude_m", 1.0e9) << QStringLiteral("parking apogee altitude");
         QTest::newRow("apogee as text") << with("parkingApogeeAltitude_m", QStringLiteral("high")) << QStringLiteral("parkingApogeeAltitude_m");
+        QTest::newRow("departure inclination past 180 deg") << with("departureInclination_rad", 3.2) << QStringLiteral("departure inclination i");
+        QTest::newRow("departure DLA past the pole") << with("departureDeclination_rad", -1.6) << QStringLiteral("departure DLA");
+        QTest::newRow("departure RLA negative") << with("departureRightAscension_rad", -0.1) << QStringLiteral("departure RLA");
+        QTest::newRow("departure J2 as a number") << with("departureJ2", 1) << QStringLiteral("departureJ2");
+        QTest::newRow("departure schedule unknown") << with("departureSchedule", QStringLiteral("fast")) << QStringLiteral("departureSchedule");
         QTest::newRow("unknown body") << with("body", QStringLiteral("krypton")) << QStringLiteral("body");
         QTest::newRow("long text") << with("mode", QString(100000, QLatin1Char('x'))) << QStringLiteral("mode");
         QTest::newRow("unknown mode") << with("mode", QStringLiteral("warp")) << QStringLiteral("mode");

@@ -4,6 +4,7 @@
 #include "gui_harness.h"
 
 #include "perigee/singleton/solver.h"
+#include "perigee/widgets/departurepanel.h"
 #include "perigee/widgets/designchart.h"
 #include "perigee/widgets/parameterpanel.h"
 #include "perigee/widgets/whichnpanel.h"
@@ -11,6 +12,7 @@
 #include <qcustomplot.h>
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QMouseEvent>
@@ -126,6 +128,38 @@ private slots:
         QVERIFY(core.ok());
         compareWithCore(w->scheduleChart(), *core.schedule, kFoot);
         QCOMPARE(w->parameterPanel()->vinf()->slider()->value() > 0, true);
+    }
+
+    // The Departure tab's controls edit the workbench settings: one undo step per edit, a
+    // dragged inclination one step, no schedule recomputed, and undo puts the control back.
+    void departureEditsAreUndoSteps()
+    {
+        auto w = guitest::makeWindow();
+        DeparturePanel* panel = w->departurePanel();
+        QSignalSpy results(w->model(), &WorkbenchModel::resultsChanged);
+        auto* rla = panel->findChild<QDoubleSpinBox*>(QStringLiteral("departureRla"));
+        auto* j2 = panel->findChild<QCheckBox*>(QStringLiteral("departureJ2"));
+        auto* slider = panel->findChild<QSlider*>(QStringLiteral("departureInclinationSlider"));
+        QVERIFY(rla && j2 && slider);
+        rla->setValue(75.0);
+        QCOMPARE(w->undoStack()->count(), 1);
+        QCOMPARE(w->model()->settings().departure.rightAscension, 75.0 * constants::pi / 180.0);
+        j2->setChecked(false);
+        QCOMPARE(w->undoStack()->count(), 2);
+        QVERIFY(!w->model()->settings().departure.j2);
+        for (int tenths : {300, 310, 320})
+            slider->setValue(tenths);
+        QCOMPARE(w->undoStack()->count(), 3); // the drag is one step
+        QCOMPARE(w->model()->settings().departure.inclination, 32.0 * constants::pi / 180.0);
+        QCOMPARE(results.count(), 0); // nothing but the departure depends on these
+        w->undoStack()->undo();
+        w->undoStack()->undo();
+        QVERIFY(w->model()->settings().departure.j2 && j2->isChecked());
+        QCOMPARE(panel->settings(), w->model()->settings().departure);
+        w->undoStack()->undo();
+        QCOMPARE(w->model()->settings().departure, io::DepartureSettings{});
+        QCOMPARE(rla->value(), 40.0);
+        QVERIFY(panel->waitForResults());
     }
 
     void sliderRecomputesOnEveryStepAndMergesUndo()

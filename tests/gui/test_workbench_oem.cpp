@@ -122,20 +122,23 @@ private slots:
         auto w = guitest::makeWindow();
         w->findChild<QTabWidget*>(QStringLiteral("plotTabs"))->setCurrentWidget(w->departurePanel());
         QCOMPARE(w->trajectoryShown(), MainWindow::Trajectory::Departure);
+        // C3 = 14.06 km^2/s^2 on three burns breaks the short-burn limit with the Appendix B
+        // vehicle: no flown solution, and the action says so.
+        io::WorkbenchSettings s = w->model()->settings();
+        s.targetKind = io::TargetKind::C3;
+        s.c3 = 14.06e6;
+        s.burns = 3;
+        w->model()->setSettings(s);
         QVERIFY(w->departurePanel()->waitForResults());
         QApplication::processEvents();
-        // The panel's default (C3 = 14.06 km^2/s^2 on three burns) breaks the short-burn limit
-        // with the Appendix B vehicle: no flown solution, and the action says so.
         QAction* action = w->exportTrajectoryAction();
         QVERIFY(!action->isEnabled());
         QCOMPARE(action->toolTip(), w->trajectoryExportProblem(MainWindow::Trajectory::Departure));
         QVERIFY(!action->toolTip().isEmpty());
         QCOMPARE(w->departurePanel()->exportTrajectoryButton()->defaultAction(), action);
         QVERIFY(!w->departurePanel()->exportTrajectoryButton()->isEnabled());
-        model::DepartureSettings d = w->departurePanel()->settings();
-        d.c3 = 1524.0 * 1524.0; // Appendix B's V_inf = 5000 ft/s on his five burns
-        d.burns = 5;
-        w->departurePanel()->setSettings(d);
+        // Appendix B's V_inf = 5000 ft/s on his five burns, the workbench's own target.
+        w->model()->setSettings(io::appendixBSettings());
         QVERIFY(w->departurePanel()->waitForResults());
         QApplication::processEvents();
         QVERIFY2(action->isEnabled(), qPrintable(action->toolTip() + w->departurePanel()->statusText()));

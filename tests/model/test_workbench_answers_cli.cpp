@@ -255,7 +255,7 @@ private slots:
 
         // The aimed departure is the circle's: refused, naming the control that makes it one.
         DepartureSettings departure;
-        const DepartureAnswer answer = aimForSettings(r.problem, s.bodyKey, departure);
+        const DepartureAnswer answer = aimForSettings(r.problem, s.bodyKey, Target::fromC3(14.06e6), 3, departure);
         QVERIFY2(answer.error.empty(), answer.error.text().c_str());
         QVERIFY(!answer.aim.ok() && answer.aim.solutions.empty());
         const QString why = reasonText(answer.aim.reason, s.units);

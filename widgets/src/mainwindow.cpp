@@ -159,15 +159,22 @@ void MainWindow::buildTabs()
     m_tabs->addTab(m_verificationChart, tr("&Verification"));
     m_coppsPanel = new CoppsPanel;
     m_tabs->addTab(m_coppsPanel, tr("&Copps estimator"));
-    // The Departure tab: the departure panel takes the vehicle of every valid result.
+    // The Departure tab: the departure panel takes the vehicle and target of every valid result.
     m_departurePanel = new DeparturePanel;
     m_tabs->addTab(m_departurePanel, tr("&Departure"));
     auto feedDeparture = [this] {
         const model::WorkbenchResults& r = m_model->results();
         if (r.inputsValid)
-            m_departurePanel->setVehicle(r.problem, r.settings.bodyKey, r.settings.units);
+            m_departurePanel->setWorkbench(r.problem, r.settings);
     };
     connect(m_model, &model::WorkbenchModel::resultsChanged, m_departurePanel, feedDeparture);
+    // A departure edit alone changes no result: the model says it with settingsChanged only.
+    connect(m_model, &model::WorkbenchModel::settingsChanged, m_departurePanel, feedDeparture);
+    connect(m_departurePanel, &DeparturePanel::settingsEdited, this, [this](const io::DepartureSettings& departure, int field) {
+        io::WorkbenchSettings next = m_model->settings();
+        next.departure = departure;
+        applySettings(next, field, tr("Change departure"));
+    });
     feedDeparture();
     m_table = new ScheduleTable;
     m_table->setObjectName(QStringLiteral("scheduleTable"));

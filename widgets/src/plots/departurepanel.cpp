@@ -4,6 +4,7 @@
 #include "perigee/base/error.h"
 #include "perigee/flight/dynamics.h"
 #include "perigee/model/reasontext.h"
+#include "perigee/model/targettext.h"
 #include "perigee/widgets/plotstyle.h"
 
 #include <qcustomplot.h>
@@ -16,7 +17,6 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QSlider>
-#include <QSpinBox>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -111,20 +111,12 @@ QWidget* DeparturePanel::buildControls()
     m_dla = angleSpin(-90.0, 90.0);
     m_dla->setObjectName(QStringLiteral("departureDla"));
     form->addRow(tr("DLA:"), m_dla);
-    m_c3 = new QDoubleSpinBox;
-    m_c3->setDecimals(4);
-    m_c3->setRange(0.0001, 1.0e9);
-    m_c3->setSingleStep(0.5);
-    m_c3->setObjectName(QStringLiteral("departureC3"));
-    m_c3Unit = new QLabel;
-    auto* c3Row = new QHBoxLayout;
-    c3Row->addWidget(m_c3, 1);
-    c3Row->addWidget(m_c3Unit);
-    form->addRow(tr("C3:"), c3Row);
-    m_burns = new QSpinBox;
-    m_burns->setRange(1, 20);
-    m_burns->setObjectName(QStringLiteral("departureBurns"));
-    form->addRow(tr("Burns N:"), m_burns);
+    m_target = new QLabel;
+    m_target->setObjectName(QStringLiteral("departureTarget"));
+    m_target->setWordWrap(true);
+    m_target->setToolTip(tr("The workbench's target and Burns N, set with the Target and Burns N controls: the departure "
+                            "flies the same escape. C3 = V∞², the energy left on the asymptote."));
+    form->addRow(tr("Target:"), m_target);
     m_schedule = new QComboBox;
     m_schedule->setObjectName(QStringLiteral("departureSchedule"));
     m_schedule->addItem(tr("Singleton (short burns)"), static_cast<int>(DepartureSchedule::Singleton));
@@ -172,12 +164,12 @@ void DeparturePanel::buildPlots()
 
 void DeparturePanel::connectControls()
 {
-    auto edited = [this] {
+    auto edited = [this](int field) {
         if (m_updating)
             return;
         readControls();
-        emit settingsEdited();
         launch();
+        emit settingsEdited(m_settings, field);
     };
     connect(m_inclinationSlider, &QSlider::valueChanged, this, [this, edited](int value) {
         if (m_updating)
@@ -185,7 +177,7 @@ void DeparturePanel::connectControls()
         m_updating = true;
         m_inclination->setValue(value / 10.0);
         m_updating = false;
-        edited();
+        edited(InclinationField);
     });
     connect(m_inclination, &QDoubleSpinBox::valueChanged, this, [this, edited](double value) {
         if (m_updating)
@@ -193,31 +185,44 @@ void DeparturePanel::connectControls()
         m_updating = true;
         m_inclinationSlider->setValue(static_cast<int>(std::lround(value * 10.0)));
         m_updating = false;
-        edited();
+        edited(InclinationField);
     });
-    for (QDoubleSpinBox* s : {m_rla, m_dla, m_c3})
-        connect(s, &QDoubleSpinBox::valueChanged, this, edited);
-    connect(m_burns, &QSpinBox::valueChanged, this, edited);
-    connect(m_j2, &QCheckBox::toggled, this, edited);
-    connect(m_schedule, &QComboBox::currentIndexChanged, this, edited);
+    connect(m_rla, &QDoubleSpinBox::valueChanged, this, [edited] { edited(RightAscensionField); });
+    connect(m_dla, &QDoubleSpinBox::valueChanged, this, [edited] { edited(DeclinationField); });
+    connect(m_j2, &QCheckBox::toggled, this, [edited] { edited(J2Field); });
+    connect(m_schedule, &QComboBox::currentIndexChanged, this, [edited] { edited(ScheduleField); });
 }
 
 DeparturePanel::~DeparturePanel() = default;
 
-void DeparturePanel::setVehicle(const EscapeProblem& problem, const std::string& bodyKey, UnitSystem units)
+void DeparturePanel::setWorkbench(const EscapeProblem& problem, const io::WorkbenchSettings& workbench)
 {
-    const bool same = m_hasVehicle && problem == m_problem && bodyKey == m_bodyKey;
+    // An edit of this panel comes back with the aim already launched for it.
+    const bool same = m_hasVehicle && problem == m_problem && workbench.bodyKey == m_workbench.bodyKey &&
+                      workbench.target().c3() == m_workbench.target().c3() && workbench.burns == m_workbench.burns &&
+                      workbench.departure == m_settings;
     m_problem = problem;
-    m_bodyKey = bodyKey;
+    m_workbench = workbench;
+    m_settings = workbench.departure;
     m_hasVehicle = true;
-    if (units != m_units) {
-        m_units = units;
-        writeControls();
-    }
+    m_units = workbench.units;
+    writeControls();
     if (!same)
         launch();
     else
         refresh();
+}
+
+QString DeparturePanel::targetText() const
+{
+    if (!m_hasVehicle)
+        return tr("none yet");
+    const Target target = m_workbench.target();
+    const io::TargetKind other = target.c3() > 0.0 ? io::TargetKind::Vinf : io::TargetKind::Apogee;
+    return tr("%1 (%2), N = %3")
+        .arg(model::targetDescription(m_problem, target, io::TargetKind::C3, m_units),
+             model::targetDescription(m_problem, target, other, m_units))
+        .arg(m_workbench.burns);
 }
 
 void DeparturePanel::setSettings(const DepartureSettings& settings)
@@ -234,8 +239,6 @@ void DeparturePanel::readControls()
     m_settings.inclination = m_inclination->value() * kDegree;
     m_settings.rightAscension = m_rla->value() * kDegree;
     m_settings.declination = m_dla->value() * kDegree;
-    m_settings.c3 = fromDisplay(m_units, Quantity::C3, m_c3->value());
-    m_settings.burns = m_burns->value();
     m_settings.j2 = m_j2->isChecked();
     m_settings.schedule = static_cast<DepartureSchedule>(m_schedule->currentData().toInt());
 }
@@ -247,9 +250,7 @@ void DeparturePanel::writeControls()
     m_inclinationSlider->setValue(static_cast<int>(std::lround(m_settings.inclination / kDegree * 10.0)));
     m_rla->setValue(raDeg(m_settings.rightAscension));
     m_dla->setValue(m_settings.declination / kDegree);
-    m_c3->setValue(toDisplay(m_units, Quantity::C3, m_settings.c3));
-    m_c3Unit->setText(QString::fromLatin1(unitName(m_units, Quantity::C3)));
-    m_burns->setValue(m_settings.burns);
+    m_target->setText(targetText());
     m_j2->setChecked(m_settings.j2);
     m_schedule->setCurrentIndex(std::max(0, m_schedule->findData(static_cast<int>(m_settings.schedule))));
     m_updating = false;
@@ -259,13 +260,24 @@ void DeparturePanel::launch()
 {
     if (!m_hasVehicle)
         return;
-    m_job.run([problem = m_problem, bodyKey = m_bodyKey, settings = m_settings](QPromise<model::DepartureAnswer>& promise) {
-        promise.addResult(model::aimForSettings(problem, bodyKey, settings));
+    if (refusesBoundTarget()) {
+        // Nothing to aim: an earlier aim no longer answers this target.
+        m_job.cancel();
+        m_hasResult = false;
+        refresh();
+        emit resultsChanged();
+        return;
+    }
+    m_job.run([problem = m_problem, bodyKey = m_workbench.bodyKey, target = m_workbench.target(), burns = m_workbench.burns,
+               settings = m_settings](QPromise<model::DepartureAnswer>& promise) {
+        promise.addResult(model::aimForSettings(problem, bodyKey, target, burns, settings));
     });
 }
 
 void DeparturePanel::onAnswer(const model::DepartureAnswer& answer)
 {
+    if (refusesBoundTarget())
+        return; // aimed before the target became bound
     m_aim = answer.aim;
     m_answer = answer;
     m_error = model::reasonText(answer.error, m_units);
@@ -279,6 +291,10 @@ QString DeparturePanel::statusText() const
 {
     if (!m_hasVehicle)
         return tr("Waiting for a valid parking orbit and vehicle.");
+    if (refusesBoundTarget())
+        return tr("Aiming an asymptote needs an escape (C3 > 0): the workbench's target is bound (%1). Set the Target "
+                  "control to an escape to aim a departure.")
+            .arg(targetText());
     if (!m_hasResult)
         return tr("Aiming…");
     if (!m_error.isEmpty())

@@ -2,7 +2,9 @@
 
 #include "perigee/base/problem.h"
 #include "perigee/base/target.h"
+#include "perigee/base/constants.h"
 #include "perigee/base/units.h"
+#include "perigee/departure/departure.h"
 #include "perigee/singleton/verify.h"
 
 #include <QByteArray>
@@ -31,6 +33,18 @@ enum class TargetKind {
 };
 const char* targetKindName(TargetKind kind); // "vinf" | "c3" | "apogee"
 
+// The Departure tab's asymptote direction and parking plane (radians); its energy and N are
+// the workbench's target and Burns N.
+struct DepartureSettings {
+    double inclination = 28.5 * constants::pi / 180.0;   // i of the parking plane, 0 .. pi
+    double rightAscension = 40.0 * constants::pi / 180.0; // RLA, 0 .. 2 pi
+    double declination = 20.0 * constants::pi / 180.0;    // DLA, -pi/2 .. pi/2
+    bool j2 = true;                                       // the body's model, when it has one
+    DepartureSchedule schedule = DepartureSchedule::Singleton; // which burns are flown
+
+    bool operator==(const DepartureSettings&) const = default;
+};
+
 struct WorkbenchSettings {
     std::string bodyKey = "thesis-earth";   // a perigee::centralBodies() key, or "custom"
     double gravitationalParameter = 0.0;    // mu, m^3/s^2
@@ -54,6 +68,7 @@ struct WorkbenchSettings {
     int tradeoffMaxBurns = limits::defaultMaxBurns;
     int tradeoffPoints = 80;                // points per curve of the fine (background) family
     int coppsBurn = 1;                      // burn the Copps panel looks at, 1-based
+    DepartureSettings departure;            // the Departure tab's aim
 
     double parkingRadius() const { return bodyRadius + parkingAltitude; }
     bool ellipticParking() const { return parkingApogeeAltitude > parkingAltitude; }
@@ -74,7 +89,8 @@ void validate(const WorkbenchSettings& settings);
 
 // Version 2 added the target kind ("target", "c3_m2_per_s2"); a version 1 file is a V_inf target.
 // Version 3 added the elliptic parking orbit ("parkingApogeeAltitude_m"); without it, the circle.
-inline constexpr int sessionFormatVersion = 3;
+// Version 4 added the departure ("departure*" fields); without them, the DepartureSettings defaults.
+inline constexpr int sessionFormatVersion = 4;
 inline constexpr qint64 maxSessionFileBytes = 1 << 20; // anything larger is not a session
 
 struct SessionLoad {

@@ -2,6 +2,7 @@
 
 #include "perigee/base/problem.h"
 #include "perigee/departure/departure.h"
+#include "perigee/io/session.h"
 
 #include <QString>
 
@@ -9,18 +10,9 @@
 
 namespace perigee::model {
 
-// What the departure panel asks (SI, radians).
-struct DepartureSettings {
-    double inclination = 28.5 * 3.14159265358979323846 / 180.0;
-    double rightAscension = 40.0 * 3.14159265358979323846 / 180.0; // RLA
-    double declination = 20.0 * 3.14159265358979323846 / 180.0;    // DLA
-    double c3 = 14.06e6;                                             // m^2/s^2
-    int burns = 3;
-    bool j2 = true;                                                  // the body's model, when it has one
-    DepartureSchedule schedule = DepartureSchedule::Singleton;      // which burns are flown
-
-    bool operator==(const DepartureSettings&) const = default;
-};
+// What the departure panel asks besides the workbench's target and N: part of the workbench
+// settings (saved in the session, edited through the undo stack).
+using io::DepartureSettings;
 
 // One aimed departure as the panel shows it.
 struct DepartureAnswer {
@@ -33,9 +25,11 @@ struct DepartureAnswer {
     QString j2Text;   // the gravity model flown: "J2 = 0.00108262668 (source)", or why point mass
 };
 
-// aimDeparture for the settings from the problem's parking orbit, in the J2 field of the body
-// `bodyKey` (findOblateness) when settings.j2 asks for it and the body has a model. Runs for
-// seconds: the panel calls it on a BackgroundJob.
-DepartureAnswer aimForSettings(const EscapeProblem& problem, const std::string& bodyKey, const DepartureSettings& settings);
+// aimDeparture to the workbench's target (an escape: C3 > 0) on its N burns, for the settings,
+// from the problem's parking orbit, in the J2 field of the body `bodyKey` (findOblateness) when
+// settings.j2 asks for it and the body has a model. Runs for seconds: the panel calls it on a
+// BackgroundJob.
+DepartureAnswer aimForSettings(const EscapeProblem& problem, const std::string& bodyKey, const Target& target, int burns,
+                               const DepartureSettings& settings);
 
 } // namespace perigee::model

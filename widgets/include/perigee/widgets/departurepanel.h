@@ -2,6 +2,7 @@
 
 #include "perigee/base/problem.h"
 #include "perigee/departure/departure.h"
+#include "perigee/io/session.h"
 #include "perigee/model/backgroundjob.h"
 #include "perigee/model/departurejob.h"
 #include "perigee/widgets/plotbase.h"
@@ -14,7 +15,6 @@ class QCustomPlot;
 class QDoubleSpinBox;
 class QLabel;
 class QSlider;
-class QSpinBox;
 class QToolButton;
 
 namespace perigee::widgets {
@@ -22,8 +22,9 @@ namespace perigee::widgets {
 // What the panel's controls edit: the model's departure request.
 using model::DepartureSettings;
 
-// Aims the departure at an asymptote (C3, RLA, DLA) from the workbench's vehicle and parking
-// orbit, J2 on or off, flying Singleton's schedule or the design engine's burns (a selector). A
+// Aims the departure at an asymptote (RLA, DLA) of the workbench's own target (its C3) on the
+// workbench's N burns, from its vehicle and parking orbit; a bound target (C3 <= 0) is refused
+// with the reason and nothing is aimed. J2 on or off, flying Singleton's schedule or the design engine's burns (a selector). A
 // sky map (RA against Dec) shows the parking plane's great circle for each branch, the target
 // asymptote, the achieved ones, where the no-J2 plan goes when flown with J2, and the apse line
 // after each burn; the status line gives RAAN and ignition point. aimDeparture runs on a
@@ -32,15 +33,22 @@ using model::DepartureSettings;
 class DeparturePanel : public PlotBase {
     Q_OBJECT
 public:
+    // SettingsCommand ids of its edits (apart from ParameterPanel's): a dragged slider is one step.
+    enum Field { InclinationField = 101, RightAscensionField, DeclinationField, J2Field, ScheduleField };
+
     explicit DeparturePanel(QWidget* parent = nullptr);
     ~DeparturePanel() override;
 
-    // The workbench's problem (mu, R, F/W, Isp) and its body (for J2).
-    void setVehicle(const EscapeProblem& problem, const std::string& bodyKey, UnitSystem units);
+    // The workbench's problem (mu, R, F/W, Isp) and its settings: the body (for J2), the
+    // target, Burns N, the units and the departure's own settings (workbench.departure).
+    void setWorkbench(const EscapeProblem& problem, const io::WorkbenchSettings& workbench);
+    // Without a workbench (tests): the departure settings alone, aimed at once.
     void setSettings(const DepartureSettings& settings);
     const DepartureSettings& settings() const { return m_settings; }
 
     bool hasResult() const { return m_hasResult; }
+    // The workbench's target is bound: no asymptote to aim (the status says why).
+    bool refusesBoundTarget() const { return m_hasVehicle && !(m_workbench.target().c3() > 0.0); }
     const DepartureAim& aim() const { return m_aim; }
     // The aim shown and what it was aimed for (none before the first).
     const model::DepartureAnswer* answer() const { return m_hasResult ? &m_answer : nullptr; }
@@ -58,7 +66,8 @@ public:
     QStringList plotNames() const override { return {QStringLiteral("departure-sky"), QStringLiteral("departure-target")}; }
 
 signals:
-    void settingsEdited();   // a control changed the settings
+    // A control changed the departure settings: the window makes it one undo step.
+    void settingsEdited(const perigee::io::DepartureSettings& settings, int field);
     void resultsChanged();   // a new aim is shown
 
 protected:
@@ -71,11 +80,12 @@ private:
     void readControls();
     void writeControls();
     void launch();
+    QString targetText() const;
     void onAnswer(const model::DepartureAnswer& answer);
 
     DepartureSettings m_settings;
     EscapeProblem m_problem;
-    std::string m_bodyKey;
+    io::WorkbenchSettings m_workbench;
     bool m_hasVehicle = false;
     bool m_updating = false;
     bool m_hasResult = false;
@@ -88,9 +98,7 @@ private:
     QDoubleSpinBox* m_inclination = nullptr;
     QDoubleSpinBox* m_rla = nullptr;
     QDoubleSpinBox* m_dla = nullptr;
-    QDoubleSpinBox* m_c3 = nullptr;
-    QLabel* m_c3Unit = nullptr;
-    QSpinBox* m_burns = nullptr;
+    QLabel* m_target = nullptr;
     QCheckBox* m_j2 = nullptr;
     QComboBox* m_schedule = nullptr;
     QToolButton* m_exportTrajectory = nullptr;
