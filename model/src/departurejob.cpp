@@ -32,4 +32,23 @@ DepartureAnswer aimForSettings(const EscapeProblem& problem, const std::string& 
     return answer;
 }
 
+double departureDeltaV(const DepartureFlight& flight)
+{
+    double sum = 0.0;
+    for (const DepartureBurn& b : flight.burns)
+        sum += b.impulse;
+    return sum;
+}
+
+std::optional<BranchSaving> branchSaving(const DepartureAim& aim)
+{
+    const AimedDeparture* cheapest = cheapestSolution(aim);
+    if (!cheapest)
+        return std::nullopt;
+    for (const AimedDeparture& other : aim.solutions)
+        if (&other != cheapest && other.ok())
+            return BranchSaving{cheapest->branch, other.branch, other.flight.integratedLoss - cheapest->flight.integratedLoss};
+    return std::nullopt;
+}
+
 } // namespace perigee::model

@@ -51,6 +51,27 @@ private slots:
                  qPrintable(status));
         QVERIFY(status.contains(QStringLiteral("miss if J2 ignored")));
         QVERIFY(panel.findChild<QLabel*>(QStringLiteral("departureTarget"))->text().contains(QStringLiteral("C3 = 14.06")));
+        // Each branch's loss, Δv and burn table are core's; the cheaper branch is named with
+        // its saving, both from the direct aim.
+        const QString branches = panel.branchesText();
+        QVERIFY(direct.solutions.size() == 2 && direct.solutions[0].ok() && direct.solutions[1].ok());
+        for (const AimedDeparture& d : direct.solutions) {
+            double dv = 0.0;
+            for (const DepartureBurn& b : d.flight.burns) {
+                dv += b.impulse;
+                QVERIFY2(branches.contains(QString::number(b.burnTime, 'f', 1)), qPrintable(branches));
+                QVERIFY2(branches.contains(QString::number(b.inclination / degree, 'f', 3)), qPrintable(branches));
+            }
+            QVERIFY2(branches.contains(QStringLiteral("<b>%1</b>: gravity loss %2 m/s, Δv %3 m/s")
+                                           .arg(QString::fromLatin1(departureBranchName(d.branch)))
+                                           .arg(d.flight.integratedLoss, 0, 'f', 2)
+                                           .arg(dv, 0, 'f', 2)),
+                     qPrintable(branches));
+        }
+        const auto& [a, b] = std::pair(direct.solutions[0].flight.integratedLoss, direct.solutions[1].flight.integratedLoss);
+        const QString cheaper = QString::fromLatin1(departureBranchName(direct.solutions[a <= b ? 0 : 1].branch));
+        QVERIFY2(branches.contains(QStringLiteral("The %1 branch costs less: %2 m/s less").arg(cheaper).arg(std::abs(a - b), 0, 'f', 2)),
+                 qPrintable(branches));
         // Per branch: plane, achieved, no-J2 miss, apse lines; and the target.
         QCOMPARE(panel.plot()->graphCount(), 9);
         QCOMPARE(panel.zoomPlot()->graphCount(), 5); // achieved and no-J2 per branch, the target

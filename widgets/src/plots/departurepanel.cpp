@@ -16,6 +16,7 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QScrollArea>
 #include <QSlider>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -63,6 +64,19 @@ void addPoints(QCustomPlot* plot, const QString& name, const QVector<double>& ra
     g->setData(ra, dec, true);
 }
 
+QString symbolsToolTip()
+{
+    return DeparturePanel::tr(
+        "<p>RLA, DLA: right ascension and declination of the outgoing asymptote (the direction the escape "
+        "leaves in, body equatorial frame).<br>i: inclination of the parking plane; RAAN: right ascension of "
+        "its ascending node.<br>u: argument of latitude of burn 1's ignition, from the ascending node along "
+        "the motion.<br>Ascending / descending: the two planes through the asymptote, reached moving north or "
+        "south.<br>T: burn 1's ignition to the end of the last burn.<br>Ignition: a burn's start after burn 1's "
+        "ignition; Tb: its duration; RAAN and i after it: the osculating plane.<br>Gravity loss: Δv less the "
+        "one impulse that reaches the same C3; Δv: the sum of c ln(m_start/m_end) over the burns.<br>No J2: the "
+        "point-mass answer; miss if J2 ignored: where that answer goes when flown with J2.</p>");
+}
+
 } // namespace
 
 DeparturePanel::DeparturePanel(QWidget* parent) : PlotBase(parent)
@@ -77,8 +91,25 @@ DeparturePanel::DeparturePanel(QWidget* parent) : PlotBase(parent)
     m_status->setWordWrap(true);
     m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_status->setMinimumWidth(260);
-    left->addWidget(m_status);
-    left->addStretch(1);
+    m_status->setToolTip(symbolsToolTip());
+    m_branches = new QLabel;
+    m_branches->setObjectName(QStringLiteral("departureBranches"));
+    m_branches->setTextFormat(Qt::RichText);
+    m_branches->setWordWrap(true);
+    m_branches->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_branches->setToolTip(symbolsToolTip());
+    // The answer grows with N: it scrolls under the form, so the tab keeps the window's height.
+    auto* answer = new QWidget;
+    auto* answerLayout = new QVBoxLayout(answer);
+    answerLayout->setContentsMargins(0, 0, 0, 0);
+    answerLayout->addWidget(m_status);
+    answerLayout->addWidget(m_branches);
+    answerLayout->addStretch(1);
+    auto* scroll = new QScrollArea;
+    scroll->setWidget(answer);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    left->addWidget(scroll, 1);
 
     buildPlots();
     // Sky map and zoom side by side: the tab must not raise the window's minimum height.
@@ -104,13 +135,17 @@ QWidget* DeparturePanel::buildControls()
     incRow->addWidget(m_inclinationSlider, 1);
     incRow->addWidget(m_inclination);
     form->addRow(tr("Inclination i:"), incRow);
+    m_inclination->setToolTip(tr("i: the parking orbit's inclination to the body's equator"));
+    m_inclinationSlider->setToolTip(m_inclination->toolTip());
     m_rla = angleSpin(0.0, 360.0);
     m_rla->setWrapping(true);
     m_rla->setObjectName(QStringLiteral("departureRla"));
     form->addRow(tr("RLA:"), m_rla);
+    m_rla->setToolTip(tr("RLA: right ascension of the outgoing asymptote (body equatorial frame)"));
     m_dla = angleSpin(-90.0, 90.0);
     m_dla->setObjectName(QStringLiteral("departureDla"));
     form->addRow(tr("DLA:"), m_dla);
+    m_dla->setToolTip(tr("DLA: declination of the outgoing asymptote; reachable when |DLA| <= min(i, 180° - i)"));
     m_target = new QLabel;
     m_target->setObjectName(QStringLiteral("departureTarget"));
     m_target->setWordWrap(true);
@@ -140,7 +175,7 @@ void DeparturePanel::buildPlots()
     m_plot->setObjectName(QStringLiteral("departureSkyPlot"));
     m_plot->setMinimumSize(360, 180);
     plotstyle::applyBaseStyle(m_plot);
-    plotstyle::setTitle(m_plot, tr("Sky map of the departure (body equatorial frame)"));
+    plotstyle::setTitle(m_plot, tr("Sky map (body equatorial frame)"));
     m_plot->xAxis->setLabel(tr("right ascension (deg)"));
     m_plot->yAxis->setLabel(tr("declination (deg)"));
     m_plot->xAxis->setRange(0.0, 360.0);
@@ -327,9 +362,41 @@ QString DeparturePanel::statusText() const
     return lines.join(QLatin1Char('\n'));
 }
 
+QString DeparturePanel::branchesText() const
+{
+    if (!m_hasResult || !m_error.isEmpty() || refusesBoundTarget())
+        return {};
+    const QString speedUnit = QString::fromLatin1(unitName(m_units, Quantity::Speed));
+    auto speed = [&](double v) { return QStringLiteral("%1 %2").arg(toDisplay(m_units, Quantity::Speed, v), 0, 'f', 2).arg(speedUnit); };
+    QString html;
+    for (const AimedDeparture& s : m_aim.solutions) {
+        if (!s.ok())
+            continue;
+        html += tr("<p><b>%1</b>: gravity loss %2, Δv %3, T %4 h; after each burn:</p>")
+                    .arg(branchName(s.branch), speed(s.flight.integratedLoss), speed(model::departureDeltaV(s.flight)))
+                    .arg(s.flight.totalTime / constants::hour, 0, 'f', 2);
+        html += tr("<table cellspacing=\"0\" cellpadding=\"2\"><tr><th>k</th><th>ignition (s)</th><th>Tb (s)</th>"
+                   "<th>RAAN (°)</th><th>i (°)</th></tr>");
+        for (const DepartureBurn& b : s.flight.burns)
+            html += QStringLiteral("<tr><td>%1</td><td align=\"right\">%2</td><td align=\"right\">%3</td><td align=\"right\">%4</td>"
+                                   "<td align=\"right\">%5</td></tr>")
+                        .arg(b.index)
+                        .arg(b.startTime, 0, 'f', 1)
+                        .arg(b.burnTime, 0, 'f', 1)
+                        .arg(raDeg(b.raan), 0, 'f', 3)
+                        .arg(b.inclination / kDegree, 0, 'f', 3);
+        html += QStringLiteral("</table>");
+    }
+    if (const std::optional<model::BranchSaving> saving = model::branchSaving(m_aim))
+        html += tr("<p>The %1 branch costs less: %2 less gravity loss than the %3.</p>")
+                    .arg(branchName(saving->cheaper), speed(saving->lossSaved), branchName(saving->dearer));
+    return html;
+}
+
 void DeparturePanel::rebuild()
 {
     m_status->setText(statusText());
+    m_branches->setText(branchesText());
     m_plot->clearGraphs();
     m_plot->clearItems();
     m_zoom->clearGraphs();

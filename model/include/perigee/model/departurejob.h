@@ -6,6 +6,7 @@
 
 #include <QString>
 
+#include <optional>
 #include <string>
 
 namespace perigee::model {
@@ -31,5 +32,17 @@ struct DepartureAnswer {
 // BackgroundJob.
 DepartureAnswer aimForSettings(const EscapeProblem& problem, const std::string& bodyKey, const Target& target, int burns,
                                const DepartureSettings& settings);
+
+// The flown branch's Δv: the sum of its burns' impulses c ln(m_start/m_end), m/s.
+double departureDeltaV(const DepartureFlight& flight);
+
+// Which flown branch costs less (least gravity loss, core's cheapestSolution) and by how much
+// less loss than the other flown branch; none unless two branches flew.
+struct BranchSaving {
+    DepartureBranch cheaper = DepartureBranch::Ascending;
+    DepartureBranch dearer = DepartureBranch::Descending;
+    double lossSaved = 0.0; // m/s, >= 0
+};
+std::optional<BranchSaving> branchSaving(const DepartureAim& aim);
 
 } // namespace perigee::model

@@ -56,6 +56,9 @@ public:
     // Runs the event loop until the aim in progress has arrived (headless use, exports, tests).
     bool waitForResults(int timeoutMs = 30000) { return m_job.waitForFinished(timeoutMs); }
     QString statusText() const;
+    // Per flown branch: its gravity loss, Δv and burn table (ignition, duration, RAAN and
+    // inclination after each burn), then which branch costs less; rich text, core's numbers.
+    QString branchesText() const;
 
     // Under the form; the window gives it File > Export trajectory.
     QToolButton* exportTrajectoryButton() const { return m_exportTrajectory; }
@@ -103,6 +106,7 @@ private:
     QComboBox* m_schedule = nullptr;
     QToolButton* m_exportTrajectory = nullptr;
     QLabel* m_status = nullptr;
+    QLabel* m_branches = nullptr;
     QCustomPlot* m_plot = nullptr;
     QCustomPlot* m_zoom = nullptr;
     model::BackgroundJob<model::DepartureAnswer> m_job{this};
