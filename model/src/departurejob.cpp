@@ -7,7 +7,8 @@
 
 namespace perigee::model {
 
-DepartureAnswer aimForSettings(const EscapeProblem& problem, const std::string& bodyKey, const DepartureSettings& s)
+DepartureAnswer aimForSettings(const EscapeProblem& problem, const std::string& bodyKey, const Target& target, int burns,
+                               const DepartureSettings& s)
 {
     DepartureAnswer answer;
     DepartureOptions options;
@@ -24,11 +25,30 @@ DepartureAnswer aimForSettings(const EscapeProblem& problem, const std::string& 
     answer.bodyKey = bodyKey;
     answer.options = options;
     try {
-        answer.aim = aimDeparture(problem, s.burns, {Target::fromC3(s.c3), s.rightAscension, s.declination}, s.inclination, options);
+        answer.aim = aimDeparture(problem, burns, {target, s.rightAscension, s.declination}, s.inclination, options);
     } catch (const Error& e) {
         answer.error = e.message();
     }
     return answer;
+}
+
+double departureDeltaV(const DepartureFlight& flight)
+{
+    double sum = 0.0;
+    for (const DepartureBurn& b : flight.burns)
+        sum += b.impulse;
+    return sum;
+}
+
+std::optional<BranchSaving> branchSaving(const DepartureAim& aim)
+{
+    const AimedDeparture* cheapest = cheapestSolution(aim);
+    if (!cheapest)
+        return std::nullopt;
+    for (const AimedDeparture& other : aim.solutions)
+        if (&other != cheapest && other.ok())
+            return BranchSaving{cheapest->branch, other.branch, other.flight.integratedLoss - cheapest->flight.integratedLoss};
+    return std::nullopt;
 }
 
 } // namespace perigee::model

@@ -4,6 +4,7 @@
 #include "perigee/base/error.h"
 #include "perigee/flight/dynamics.h"
 #include "perigee/model/reasontext.h"
+#include "perigee/model/targettext.h"
 #include "perigee/widgets/plotstyle.h"
 
 #include <qcustomplot.h>
@@ -15,8 +16,8 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QScrollArea>
 #include <QSlider>
-#include <QSpinBox>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -63,6 +64,19 @@ void addPoints(QCustomPlot* plot, const QString& name, const QVector<double>& ra
     g->setData(ra, dec, true);
 }
 
+QString symbolsToolTip()
+{
+    return DeparturePanel::tr(
+        "<p>RLA, DLA: right ascension and declination of the outgoing asymptote (the direction the escape "
+        "leaves in, body equatorial frame).<br>i: inclination of the parking plane; RAAN: right ascension of "
+        "its ascending node.<br>u: argument of latitude of burn 1's ignition, from the ascending node along "
+        "the motion.<br>Ascending / descending: the two planes through the asymptote, reached moving north or "
+        "south.<br>T: burn 1's ignition to the end of the last burn.<br>Ignition: a burn's start after burn 1's "
+        "ignition; Tb: its duration; RAAN and i after it: the osculating plane.<br>Gravity loss: Δv less the "
+        "one impulse that reaches the same C3; Δv: the sum of c ln(m_start/m_end) over the burns.<br>No J2: the "
+        "point-mass answer; miss if J2 ignored: where that answer goes when flown with J2.</p>");
+}
+
 } // namespace
 
 DeparturePanel::DeparturePanel(QWidget* parent) : PlotBase(parent)
@@ -77,8 +91,25 @@ DeparturePanel::DeparturePanel(QWidget* parent) : PlotBase(parent)
     m_status->setWordWrap(true);
     m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_status->setMinimumWidth(260);
-    left->addWidget(m_status);
-    left->addStretch(1);
+    m_status->setToolTip(symbolsToolTip());
+    m_branches = new QLabel;
+    m_branches->setObjectName(QStringLiteral("departureBranches"));
+    m_branches->setTextFormat(Qt::RichText);
+    m_branches->setWordWrap(true);
+    m_branches->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_branches->setToolTip(symbolsToolTip());
+    // The answer grows with N: it scrolls under the form, so the tab keeps the window's height.
+    auto* answer = new QWidget;
+    auto* answerLayout = new QVBoxLayout(answer);
+    answerLayout->setContentsMargins(0, 0, 0, 0);
+    answerLayout->addWidget(m_status);
+    answerLayout->addWidget(m_branches);
+    answerLayout->addStretch(1);
+    auto* scroll = new QScrollArea;
+    scroll->setWidget(answer);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    left->addWidget(scroll, 1);
 
     buildPlots();
     // Sky map and zoom side by side: the tab must not raise the window's minimum height.
@@ -104,27 +135,23 @@ QWidget* DeparturePanel::buildControls()
     incRow->addWidget(m_inclinationSlider, 1);
     incRow->addWidget(m_inclination);
     form->addRow(tr("Inclination i:"), incRow);
+    m_inclination->setToolTip(tr("i: the parking orbit's inclination to the body's equator"));
+    m_inclinationSlider->setToolTip(m_inclination->toolTip());
     m_rla = angleSpin(0.0, 360.0);
     m_rla->setWrapping(true);
     m_rla->setObjectName(QStringLiteral("departureRla"));
     form->addRow(tr("RLA:"), m_rla);
+    m_rla->setToolTip(tr("RLA: right ascension of the outgoing asymptote (body equatorial frame)"));
     m_dla = angleSpin(-90.0, 90.0);
     m_dla->setObjectName(QStringLiteral("departureDla"));
     form->addRow(tr("DLA:"), m_dla);
-    m_c3 = new QDoubleSpinBox;
-    m_c3->setDecimals(4);
-    m_c3->setRange(0.0001, 1.0e9);
-    m_c3->setSingleStep(0.5);
-    m_c3->setObjectName(QStringLiteral("departureC3"));
-    m_c3Unit = new QLabel;
-    auto* c3Row = new QHBoxLayout;
-    c3Row->addWidget(m_c3, 1);
-    c3Row->addWidget(m_c3Unit);
-    form->addRow(tr("C3:"), c3Row);
-    m_burns = new QSpinBox;
-    m_burns->setRange(1, 20);
-    m_burns->setObjectName(QStringLiteral("departureBurns"));
-    form->addRow(tr("Burns N:"), m_burns);
+    m_dla->setToolTip(tr("DLA: declination of the outgoing asymptote; reachable when |DLA| <= min(i, 180° - i)"));
+    m_target = new QLabel;
+    m_target->setObjectName(QStringLiteral("departureTarget"));
+    m_target->setWordWrap(true);
+    m_target->setToolTip(tr("The workbench's target and Burns N, set with the Target and Burns N controls: the departure "
+                            "flies the same escape. C3 = V∞², the energy left on the asymptote."));
+    form->addRow(tr("Target:"), m_target);
     m_schedule = new QComboBox;
     m_schedule->setObjectName(QStringLiteral("departureSchedule"));
     m_schedule->addItem(tr("Singleton (short burns)"), static_cast<int>(DepartureSchedule::Singleton));
@@ -148,7 +175,7 @@ void DeparturePanel::buildPlots()
     m_plot->setObjectName(QStringLiteral("departureSkyPlot"));
     m_plot->setMinimumSize(360, 180);
     plotstyle::applyBaseStyle(m_plot);
-    plotstyle::setTitle(m_plot, tr("Sky map of the departure (body equatorial frame)"));
+    plotstyle::setTitle(m_plot, tr("Sky map (body equatorial frame)"));
     m_plot->xAxis->setLabel(tr("right ascension (deg)"));
     m_plot->yAxis->setLabel(tr("declination (deg)"));
     m_plot->xAxis->setRange(0.0, 360.0);
@@ -172,12 +199,12 @@ void DeparturePanel::buildPlots()
 
 void DeparturePanel::connectControls()
 {
-    auto edited = [this] {
+    auto edited = [this](int field) {
         if (m_updating)
             return;
         readControls();
-        emit settingsEdited();
         launch();
+        emit settingsEdited(m_settings, field);
     };
     connect(m_inclinationSlider, &QSlider::valueChanged, this, [this, edited](int value) {
         if (m_updating)
@@ -185,7 +212,7 @@ void DeparturePanel::connectControls()
         m_updating = true;
         m_inclination->setValue(value / 10.0);
         m_updating = false;
-        edited();
+        edited(InclinationField);
     });
     connect(m_inclination, &QDoubleSpinBox::valueChanged, this, [this, edited](double value) {
         if (m_updating)
@@ -193,31 +220,44 @@ void DeparturePanel::connectControls()
         m_updating = true;
         m_inclinationSlider->setValue(static_cast<int>(std::lround(value * 10.0)));
         m_updating = false;
-        edited();
+        edited(InclinationField);
     });
-    for (QDoubleSpinBox* s : {m_rla, m_dla, m_c3})
-        connect(s, &QDoubleSpinBox::valueChanged, this, edited);
-    connect(m_burns, &QSpinBox::valueChanged, this, edited);
-    connect(m_j2, &QCheckBox::toggled, this, edited);
-    connect(m_schedule, &QComboBox::currentIndexChanged, this, edited);
+    connect(m_rla, &QDoubleSpinBox::valueChanged, this, [edited] { edited(RightAscensionField); });
+    connect(m_dla, &QDoubleSpinBox::valueChanged, this, [edited] { edited(DeclinationField); });
+    connect(m_j2, &QCheckBox::toggled, this, [edited] { edited(J2Field); });
+    connect(m_schedule, &QComboBox::currentIndexChanged, this, [edited] { edited(ScheduleField); });
 }
 
 DeparturePanel::~DeparturePanel() = default;
 
-void DeparturePanel::setVehicle(const EscapeProblem& problem, const std::string& bodyKey, UnitSystem units)
+void DeparturePanel::setWorkbench(const EscapeProblem& problem, const io::WorkbenchSettings& workbench)
 {
-    const bool same = m_hasVehicle && problem == m_problem && bodyKey == m_bodyKey;
+    // An edit of this panel comes back with the aim already launched for it.
+    const bool same = m_hasVehicle && problem == m_problem && workbench.bodyKey == m_workbench.bodyKey &&
+                      workbench.target().c3() == m_workbench.target().c3() && workbench.burns == m_workbench.burns &&
+                      workbench.departure == m_settings;
     m_problem = problem;
-    m_bodyKey = bodyKey;
+    m_workbench = workbench;
+    m_settings = workbench.departure;
     m_hasVehicle = true;
-    if (units != m_units) {
-        m_units = units;
-        writeControls();
-    }
+    m_units = workbench.units;
+    writeControls();
     if (!same)
         launch();
     else
         refresh();
+}
+
+QString DeparturePanel::targetText() const
+{
+    if (!m_hasVehicle)
+        return tr("none yet");
+    const Target target = m_workbench.target();
+    const io::TargetKind other = target.c3() > 0.0 ? io::TargetKind::Vinf : io::TargetKind::Apogee;
+    return tr("%1 (%2), N = %3")
+        .arg(model::targetDescription(m_problem, target, io::TargetKind::C3, m_units),
+             model::targetDescription(m_problem, target, other, m_units))
+        .arg(m_workbench.burns);
 }
 
 void DeparturePanel::setSettings(const DepartureSettings& settings)
@@ -234,8 +274,6 @@ void DeparturePanel::readControls()
     m_settings.inclination = m_inclination->value() * kDegree;
     m_settings.rightAscension = m_rla->value() * kDegree;
     m_settings.declination = m_dla->value() * kDegree;
-    m_settings.c3 = fromDisplay(m_units, Quantity::C3, m_c3->value());
-    m_settings.burns = m_burns->value();
     m_settings.j2 = m_j2->isChecked();
     m_settings.schedule = static_cast<DepartureSchedule>(m_schedule->currentData().toInt());
 }
@@ -247,9 +285,7 @@ void DeparturePanel::writeControls()
     m_inclinationSlider->setValue(static_cast<int>(std::lround(m_settings.inclination / kDegree * 10.0)));
     m_rla->setValue(raDeg(m_settings.rightAscension));
     m_dla->setValue(m_settings.declination / kDegree);
-    m_c3->setValue(toDisplay(m_units, Quantity::C3, m_settings.c3));
-    m_c3Unit->setText(QString::fromLatin1(unitName(m_units, Quantity::C3)));
-    m_burns->setValue(m_settings.burns);
+    m_target->setText(targetText());
     m_j2->setChecked(m_settings.j2);
     m_schedule->setCurrentIndex(std::max(0, m_schedule->findData(static_cast<int>(m_settings.schedule))));
     m_updating = false;
@@ -259,13 +295,24 @@ void DeparturePanel::launch()
 {
     if (!m_hasVehicle)
         return;
-    m_job.run([problem = m_problem, bodyKey = m_bodyKey, settings = m_settings](QPromise<model::DepartureAnswer>& promise) {
-        promise.addResult(model::aimForSettings(problem, bodyKey, settings));
+    if (refusesBoundTarget()) {
+        // Nothing to aim: an earlier aim no longer answers this target.
+        m_job.cancel();
+        m_hasResult = false;
+        refresh();
+        emit resultsChanged();
+        return;
+    }
+    m_job.run([problem = m_problem, bodyKey = m_workbench.bodyKey, target = m_workbench.target(), burns = m_workbench.burns,
+               settings = m_settings](QPromise<model::DepartureAnswer>& promise) {
+        promise.addResult(model::aimForSettings(problem, bodyKey, target, burns, settings));
     });
 }
 
 void DeparturePanel::onAnswer(const model::DepartureAnswer& answer)
 {
+    if (refusesBoundTarget())
+        return; // aimed before the target became bound
     m_aim = answer.aim;
     m_answer = answer;
     m_error = model::reasonText(answer.error, m_units);
@@ -279,6 +326,10 @@ QString DeparturePanel::statusText() const
 {
     if (!m_hasVehicle)
         return tr("Waiting for a valid parking orbit and vehicle.");
+    if (refusesBoundTarget())
+        return tr("Aiming an asymptote needs an escape (C3 > 0): the workbench's target is bound (%1). Set the Target "
+                  "control to an escape to aim a departure.")
+            .arg(targetText());
     if (!m_hasResult)
         return tr("Aiming…");
     if (!m_error.isEmpty())
@@ -311,9 +362,41 @@ QString DeparturePanel::statusText() const
     return lines.join(QLatin1Char('\n'));
 }
 
+QString DeparturePanel::branchesText() const
+{
+    if (!m_hasResult || !m_error.isEmpty() || refusesBoundTarget())
+        return {};
+    const QString speedUnit = QString::fromLatin1(unitName(m_units, Quantity::Speed));
+    auto speed = [&](double v) { return QStringLiteral("%1 %2").arg(toDisplay(m_units, Quantity::Speed, v), 0, 'f', 2).arg(speedUnit); };
+    QString html;
+    for (const AimedDeparture& s : m_aim.solutions) {
+        if (!s.ok())
+            continue;
+        html += tr("<p><b>%1</b>: gravity loss %2, Δv %3, T %4 h; after each burn:</p>")
+                    .arg(branchName(s.branch), speed(s.flight.integratedLoss), speed(model::departureDeltaV(s.flight)))
+                    .arg(s.flight.totalTime / constants::hour, 0, 'f', 2);
+        html += tr("<table cellspacing=\"0\" cellpadding=\"2\"><tr><th>k</th><th>ignition (s)</th><th>Tb (s)</th>"
+                   "<th>RAAN (°)</th><th>i (°)</th></tr>");
+        for (const DepartureBurn& b : s.flight.burns)
+            html += QStringLiteral("<tr><td>%1</td><td align=\"right\">%2</td><td align=\"right\">%3</td><td align=\"right\">%4</td>"
+                                   "<td align=\"right\">%5</td></tr>")
+                        .arg(b.index)
+                        .arg(b.startTime, 0, 'f', 1)
+                        .arg(b.burnTime, 0, 'f', 1)
+                        .arg(raDeg(b.raan), 0, 'f', 3)
+                        .arg(b.inclination / kDegree, 0, 'f', 3);
+        html += QStringLiteral("</table>");
+    }
+    if (const std::optional<model::BranchSaving> saving = model::branchSaving(m_aim))
+        html += tr("<p>The %1 branch costs less: %2 less gravity loss than the %3.</p>")
+                    .arg(branchName(saving->cheaper), speed(saving->lossSaved), branchName(saving->dearer));
+    return html;
+}
+
 void DeparturePanel::rebuild()
 {
     m_status->setText(statusText());
+    m_branches->setText(branchesText());
     m_plot->clearGraphs();
     m_plot->clearItems();
     m_zoom->clearGraphs();
