@@ -8,6 +8,7 @@ add_library(perigee_model
   include/perigee/model/departurejob.h src/departurejob.cpp
   include/perigee/model/designsweep.h src/designsweep.cpp
   include/perigee/model/designtradeoff.h src/designtradeoff.cpp
+  include/perigee/model/designwithin.h src/designwithin.cpp
   include/perigee/model/orbitgeometry.h src/orbitgeometry.cpp
   include/perigee/model/reasontext.h src/reasontext.cpp
   include/perigee/model/settingsrules.h src/settingsrules.cpp

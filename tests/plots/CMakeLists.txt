@@ -15,3 +15,5 @@ foreach(t
     test_design_time_chart)
     perigee_add_test(${t} SOURCES ${t}.cpp plot_fixtures.h LIBS perigee::widgets perigee::test_support)
 endforeach()
+# The design offer is checked against perigee-cli design, run in-process.
+target_link_libraries(test_design_chart PRIVATE perigee::cli)

@@ -3,13 +3,16 @@
 // value must be what core's designDeparture returns for the same problem and N, the shaded
 // short-burn region what core's short-burn check of Singleton's schedule says, a change of case
 // must never leave the previous case's points on screen, and the banner of a schedule that
-// breaks the short-burn limit must offer the design.
+// breaks the short-burn limit must offer the design: time-open, or in required-T_s mode the
+// design perigee-cli design --max-total-time T_s gives (run in-process).
 #include "plot_fixtures.h"
+#include "../cli/cli_harness.h"
 
 #include "perigee/base/limits.h"
 #include "perigee/design/design.h"
 #include "perigee/io/session.h"
 #include "perigee/model/designsweep.h"
+#include "perigee/model/designwithin.h"
 #include "perigee/singleton/solver.h"
 #include "perigee/widgets/designchart.h"
 #include "perigee/widgets/mainwindow.h"
@@ -246,6 +249,52 @@ private slots:
         s.burns = 5;
         w->applySettings(s, -1, QStringLiteral("test"));
         QVERIFY(!w->designOfferButton()->isVisibleTo(w.get()));
+    }
+
+    // N = 3 at a required T_s of 5 h: Singleton's schedule fires burn 3 for 1420 s, over
+    // Tb_max = 837.6 s. The time-open design takes 8.6 h; within 5 h it loses more.
+    void bannerOffersADesignWithinTheRequiredTime()
+    {
+        const QJsonObject cli = clitest::json(clitest::run(QStringLiteral("--units thesis --format json design --vinf 5000 --burns 3 --max-total-time 5")));
+        const QJsonObject cliDesign = cli[QStringLiteral("designs")].toArray().at(0).toObject();
+        QCOMPARE(cliDesign[QStringLiteral("status")].toString(), QStringLiteral("ok"));
+        const double cliLoss = cliDesign[QStringLiteral("gravity_loss")].toDouble() * clitest::kFoot; // m/s
+        const double cliHours = cliDesign[QStringLiteral("total_time_h")].toDouble();
+        QVERIFY2(cliHours <= 5.0 * (1.0 + 1e-9), qPrintable(QString::number(cliHours)));
+
+        auto w = makeWindow();
+        WorkbenchSettings s = w->model()->settings();
+        s.burns = 3;
+        s.mode = io::ScheduleMode::FixedTransferTime;
+        s.transferTime = 5.0 * 3600.0;
+        w->applySettings(s, -1, QStringLiteral("test"));
+        QVERIFY(w->problemLabel()->text().contains(QStringLiteral("short-burn")));
+        QVERIFY(w->designOfferButton()->isVisibleTo(w.get()));
+        QVERIFY2(w->designOfferButton()->text().startsWith(QStringLiteral("Designing N = 3 to meet T_s = 5.0 h")),
+                 qPrintable(w->designOfferButton()->text()));
+        QVERIFY(w->designWithin()->waitForFinished(60000));
+        QCoreApplication::processEvents();
+        const auto& answer = w->designWithin()->answer();
+        QVERIFY(answer && answer->design.ok());
+        // The workbench's R is the body's radius plus the parking altitude, an ulp off the CLI's
+        // preset R; SLSQP stops at a relative change of 1e-9, so the two optima agree to 1e-8.
+        CLI_VERIFY_NEAR(answer->design.gravityLoss, cliLoss, 1e-8 * cliLoss);
+        CLI_VERIFY_NEAR(answer->design.totalTime / 3600.0, cliHours, 1e-8 * cliHours);
+        QVERIFY(answer->design.totalTime <= 5.0 * 3600.0 * (1.0 + 1e-9));
+        const QString loss = plotstyle::quantity(cliLoss, s.units, Quantity::Speed, 1);
+        const QString hours = plotstyle::quantity(cliHours * 3600.0, s.units, Quantity::Hours, 1);
+        QCOMPARE(w->designOfferButton()->text(), QStringLiteral("Designed instead: N = 3 loses %1 in %2 (open)").arg(loss, hours));
+
+        // Time-open: the loss-against-N sweep's design, as before.
+        s.mode = io::ScheduleMode::TimeOpen;
+        w->applySettings(s, -1, QStringLiteral("test"));
+        QVERIFY(w->designOfferButton()->isVisibleTo(w.get()));
+        QVERIFY(w->designChart()->waitForSweep());
+        QCoreApplication::processEvents();
+        const DesignResult open = designDeparture(s.problem(), Target::fromC3(s.target().c3()), 3, sweepOptions(3));
+        QVERIFY2(open.ok(), open.reason.text().c_str());
+        QCOMPARE(w->designOfferButton()->text(),
+                 QStringLiteral("Designed instead: N = 3 loses %1 (open)").arg(plotstyle::quantity(open.gravityLoss, s.units, Quantity::Speed, 1)));
     }
 
     void tooManyBurnsAreNamed()

@@ -1,6 +1,7 @@
 #include "perigee/widgets/mainwindow.h"
 
 #include "perigee/base/limits.h"
+#include "perigee/model/designwithin.h"
 #include "perigee/model/reasontext.h"
 #include "perigee/widgets/coppspanel.h"
 #include "perigee/widgets/departurepanel.h"
@@ -194,6 +195,8 @@ void MainWindow::buildBanner(QWidget* views)
     m_designOffer->setObjectName(QStringLiteral("designOfferButton"));
     m_designOffer->setVisible(false);
     connect(m_designOffer, &QPushButton::clicked, this, [this] { openDesign(m_model->settings().burns); });
+    m_designWithin = new model::DesignWithin(this);
+    connect(m_designWithin, &model::DesignWithin::finished, this, &MainWindow::updateDesignOffer);
 
     auto* central = new QWidget;
     auto* layout = new QVBoxLayout(central);
@@ -377,6 +380,9 @@ void MainWindow::updateDesignOffer()
     const int n = r.settings.burns;
     const bool longBurns = r.inputsValid && !r.scheduleOk && r.schedule.schedule && !r.schedule.schedule->shortBurnOk &&
                            n >= 1 && n <= limits::maxDesignBurns;
+    const bool timed = r.settings.mode == io::ScheduleMode::FixedTransferTime;
+    if (!longBurns || !timed)
+        m_designWithin->cancel();
     m_designOffer->setVisible(longBurns);
     if (!longBurns) {
         m_designOffer->setText({});
@@ -385,16 +391,42 @@ void MainWindow::updateDesignOffer()
     const UnitSystem u = r.settings.units;
     const model::DesignSweepPoint* point = m_designChart->currentPoint(n);
     QString text;
-    if (!point)
+    if (timed)
+        text = designWithinOffer(r);
+    else if (!point)
         text = tr("Designing N = %1 on the integrated trajectory… (open)").arg(n);
     else if (point->design.ok())
         text = tr("Designed instead: N = %1 loses %2 (open)").arg(n).arg(plotstyle::quantity(point->design.gravityLoss, u, Quantity::Speed, 1));
     else
         text = tr("No N = %1 design: %2 (open)").arg(n).arg(model::reasonText(point->error.empty() ? point->design.reason : point->error, u));
     m_designOffer->setText(text);
+    const QString within = timed ? tr(", here within a total time (burns included) of the required T_s") : QString();
     m_designOffer->setToolTip(tr("Robbins' loss needs burns shorter than Tb_max; the finite-burn design optimises the integrated "
-                                 "trajectory for any burn length. Opens the loss-against-N view on N = %1.")
-                                  .arg(n));
+                                 "trajectory for any burn length%2. Opens the loss-against-N view on N = %1.")
+                                  .arg(n)
+                                  .arg(within));
+}
+
+// Required-T_s mode: N burns designed within a total time of T_s, on a background job. The
+// design's total time runs from burn 1's ignition to the end of burn N, so it holds the burns
+// as well as the coasts Singleton's T_s sums: a design within it meets the required coast time.
+QString MainWindow::designWithinOffer(const model::WorkbenchResults& r)
+{
+    const int n = r.settings.burns;
+    const UnitSystem u = r.settings.units;
+    m_designWithin->start({r.problem, r.settings.target().c3(), n, r.settings.transferTime});
+    const QString required = plotstyle::quantity(r.settings.transferTime, u, Quantity::Hours, 1);
+    const std::optional<model::DesignWithinAnswer>& answer = m_designWithin->answer();
+    if (!answer)
+        return tr("Designing N = %1 to meet T_s = %2… (open)").arg(n).arg(required);
+    const DesignResult& d = answer->design;
+    if (answer->error.empty() && d.ok())
+        return tr("Designed instead: N = %1 loses %2 in %3 (open)")
+            .arg(n)
+            .arg(plotstyle::quantity(d.gravityLoss, u, Quantity::Speed, 1), plotstyle::quantity(d.totalTime, u, Quantity::Hours, 1));
+    return tr("No N = %1 design within T_s = %2: %3 (open)")
+        .arg(n)
+        .arg(required, model::reasonText(answer->error.empty() ? d.reason : answer->error, u));
 }
 
 bool MainWindow::switchToBestBurns()

@@ -22,6 +22,10 @@ class QCustomPlot;
 
 class QKeyEvent;
 
+namespace perigee::model {
+class DesignWithin;
+}
+
 namespace perigee::widgets {
 
 class ParameterPanel;
@@ -83,6 +87,8 @@ public:
     // In the banner of a schedule that breaks the short-burn limit: opens the finite-burn
     // design of that N (hidden otherwise).
     QPushButton* designOfferButton() const { return m_designOffer; }
+    // The design the offer names in required-T_s mode.
+    model::DesignWithin* designWithin() const { return m_designWithin; }
     // Shows the loss-against-N tab with N selected.
     void openDesign(int burns);
     QList<PlotBase*> plotWidgets() const;
@@ -152,6 +158,7 @@ private:
     void showPlan(const ViewPlan& plan);   // every plot as the presenter decided
     void onBusy(bool busy);
     void updateDesignOffer();
+    QString designWithinOffer(const model::WorkbenchResults& r);
     void updateTable();
     void updateTitle();
     void addRecent(const QString& path);
@@ -191,6 +198,7 @@ private:
     WhichNPanel* m_whichN = nullptr;
     bool m_whichNDirty = false;   // the case changed while the Which N tab was hidden
     QPushButton* m_designOffer = nullptr;
+    model::DesignWithin* m_designWithin = nullptr;
     QTabWidget* m_tabs = nullptr;
     ScheduleTable* m_table = nullptr;
     QLabel* m_headline = nullptr;
