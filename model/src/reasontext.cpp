@@ -46,4 +46,14 @@ QString reasonText(const Reason& reason, UnitSystem units)
     return QString::fromStdString(reason.text(units, settingName, symbolText));
 }
 
+QString reasonTextWithinTransferTime(const Reason& reason, UnitSystem units)
+{
+    const auto name = [](Setting setting) {
+        if (setting == Setting::MaxTotalTime)
+            return QCoreApplication::translate("perigee::widgets::ParameterPanel", "Required transfer time T_s").toStdString();
+        return settingName(setting);
+    };
+    return QString::fromStdString(reason.text(units, name, symbolText));
+}
+
 } // namespace perigee::model

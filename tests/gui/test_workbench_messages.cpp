@@ -149,6 +149,11 @@ private slots:
                  qPrintable(labels.join(QStringLiteral(" | "))));
         QCOMPARE(perigee::model::reasonText(perigee::Reason(perigee::Setting::MaxEvaluations), perigee::UnitSystem::SI),
                  QStringLiteral("--max-evaluations"));
+        // A design asked within the required T_s: its time cap is that control.
+        const perigee::Reason timeCap = "the time cap (" + perigee::Reason(perigee::Setting::MaxTotalTime) + ")";
+        QCOMPARE(perigee::model::reasonTextWithinTransferTime(timeCap, perigee::UnitSystem::SI),
+                 QStringLiteral("the time cap (Required transfer time T_s)"));
+        QVERIFY(labels.contains(QStringLiteral("Required transfer time T_s")));
     }
 
     // The C3 control's label gives the orbit the value means, since C3 in ft²/s² is a nine-digit

@@ -1,5 +1,6 @@
 #include "perigee/widgets/application.h"
 
+#include "perigee/model/designwithin.h"
 #include "perigee/widgets/coppspanel.h"
 #include "perigee/widgets/departurepanel.h"
 #include "perigee/widgets/designchart.h"
@@ -39,6 +40,7 @@ QString renderScreenshot(MainWindow& window, const QString& path, const QSize& s
     QApplication::processEvents();
     window.model()->waitForBackground();
     window.designChart()->waitForSweep();
+    window.designWithin()->waitForFinished(60000);
     if (window.designChart()->timeChart()->isVisible())
         window.designChart()->timeChart()->waitForTradeoff();
     window.coppsPanel()->waitForResults();

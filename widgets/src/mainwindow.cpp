@@ -426,7 +426,7 @@ QString MainWindow::designWithinOffer(const model::WorkbenchResults& r)
             .arg(plotstyle::quantity(d.gravityLoss, u, Quantity::Speed, 1), plotstyle::quantity(d.totalTime, u, Quantity::Hours, 1));
     return tr("No N = %1 design within T_s = %2: %3 (open)")
         .arg(n)
-        .arg(required, model::reasonText(answer->error.empty() ? d.reason : answer->error, u));
+        .arg(required, model::reasonTextWithinTransferTime(answer->error.empty() ? d.reason : answer->error, u));
 }
 
 bool MainWindow::switchToBestBurns()

@@ -12,5 +12,8 @@ namespace perigee::model {
 // (the evaluation budget, the design's steering order) keeps its CLI option name, which is where
 // the user can set it.
 QString reasonText(const Reason& reason, UnitSystem units);
+// The same, with the design's total-time cap named as the Required transfer time T_s control:
+// for a design the workbench asks within T_s.
+QString reasonTextWithinTransferTime(const Reason& reason, UnitSystem units);
 
 } // namespace perigee::model
