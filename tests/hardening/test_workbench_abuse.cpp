@@ -8,6 +8,7 @@
 // not a performance target (the 16 ms target is bench/'s to measure); the test reports the
 // median and maximum it measured.
 
+#include "perigee/model/designwithin.h"
 #include "perigee/io/session.h"
 #include "perigee/widgets/designchart.h"
 #include "perigee/widgets/figureexport.h"
@@ -182,6 +183,9 @@ void TestWorkbenchAbuse::slidersDraggedAtRandom()
     // (a point of a superseded case would show as a difference).
     QVERIFY(window->designChart()->waitForSweep());
     QVERIFY(reference->designChart()->waitForSweep());
+    // And the offer's design within T_s (a superseded one's answer would show as a difference).
+    QVERIFY(window->designWithin()->waitForFinished(60000));
+    QVERIFY(reference->designWithin()->waitForFinished(60000));
     QCoreApplication::processEvents();
     QCOMPARE(window->designOfferButton()->text(), reference->designOfferButton()->text());
     const QList<QImage> abused = pictures(*window), fresh = pictures(*reference);
