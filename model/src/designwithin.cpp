@@ -11,7 +11,7 @@ DesignWithinAnswer designWithin(const DesignWithinRequest& request)
     options.maxTotalTime = request.maxTotalTime;
     DesignWithinAnswer answer;
     try {
-        answer.design = designDeparture(request.problem, Target::fromC3(request.c3), request.burns, options);
+        answer.design = designDeparture(request.problem, request.target, request.burns, options);
     } catch (const Error& e) {
         answer.error = e.message();
     }

@@ -421,7 +421,7 @@ QString MainWindow::designWithinOffer(const model::WorkbenchResults& r)
 {
     const int n = r.settings.burns;
     const UnitSystem u = r.settings.units;
-    m_designWithin->start({r.problem, r.settings.target().c3(), n, r.settings.transferTime});
+    m_designWithin->start({r.problem, r.settings.target(), n, r.settings.transferTime});
     const QString required = plotstyle::quantity(r.settings.transferTime, u, Quantity::Hours, 1);
     const std::optional<model::DesignWithinAnswer>& answer = m_designWithin->answer();
     if (!answer)

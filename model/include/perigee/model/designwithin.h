@@ -14,10 +14,10 @@ namespace perigee::model {
 // The finite-burn design of N burns within a total time, the question
 // `perigee-cli design --burns N --max-total-time H` asks (core's designDeparture with the CLI's
 // default options and maxTotalTime = H). The workbench asks it with H = the required T_s, where
-// Singleton's schedule of N breaks the short-burn limit. SI: s, m^2/s^2.
+// Singleton's schedule of N breaks the short-burn limit. SI: s.
 struct DesignWithinRequest {
     EscapeProblem problem;
-    double c3 = 0.0;
+    Target target = Target::fromC3(0.0);
     int burns = 1;
     double maxTotalTime = 0.0;  // s, from burn 1's ignition to the end of burn N
 
