@@ -9,8 +9,8 @@
 // - the best N within a total time of 24 h of the loss-against-total-time view against
 //   `design --max-total-time 24 --best`;
 // - the Which N table's rows for N = 7 to 9 at a required T_s of 48 h against `schedule`
-//   (Singleton's time-open schedule), `design` (each N with the sweep's budget) and `best`.
-//   `design --max-total-time 24 --best`.
+//   (Singleton's time-open schedule), `design` (each N with the sweep's budget) and `best`;
+// - a 400 000 km apogee target in one burn against `design --apogee-altitude`, flown to it.
 // And the Mars Orbiter Mission's elliptic start (248.4 x 23 550 km, F/W = 440 N / (1337 kg g0),
 // Isp 314 s) to an apogee of 192 874 km in 6 burns: the model's schedule against `schedule
 // --parking-apogee` and against core's solver on the problem the CLI builds (written out here);
@@ -151,6 +151,45 @@ private slots:
         CLI_VERIFY_SAME(best.totalTime / 3600.0, cliBest[QStringLiteral("total_time_h")].toDouble());
         QVERIFY(best.next);
         QCOMPARE(best.next->burnCount, cliBest[QStringLiteral("next_n")].toInt());
+    }
+
+    // An apogee target of 400 000 km altitude in one burn: the workbench stores its C3
+    // (-2 mu/(R + r_a), vis-viva with the perigee at R) and its target carries the apogee radius
+    // back (r_a = -2 mu/C3 - R), so the sweep's design cuts its burn off on the osculating
+    // apogee, as `design --apogee-altitude 400000` does: the flown apogee is the target to 1 km
+    // (an energy cut-off falls hundreds of km short at F/W 0.15, the burns raising the perigee).
+    void anApogeeTargetIsFlownToItsApogee()
+    {
+        WorkbenchSettings s = marsSettings();
+        s.targetKind = TargetKind::Apogee;
+        const double apogeeRadius = s.bodyRadius + 400000.0e3;
+        s.c3 = -2.0 * s.gravitationalParameter / (s.parkingRadius() + apogeeRadius);
+        const Target target = s.target();
+        QVERIFY(target.apogeeRadius());
+        CLI_VERIFY_NEAR(*target.apogeeRadius(), apogeeRadius, 1e-9 * apogeeRadius);
+
+        DesignSweep sweep;
+        QSignalSpy finished(&sweep, &DesignSweep::finished);
+        DesignSweepRequest request;
+        request.problem = s.problem();
+        request.target = target;
+        request.minBurns = 1;
+        request.maxBurns = 1;
+        request.options = sweepOptions(1);
+        sweep.start(request);
+        QVERIFY(finished.wait(120000));
+        const DesignSweepPoint* point = sweep.point(1);
+        QVERIFY(point && point->error.empty());
+        QVERIFY2(point->design.ok() && point->design.finalOrbit, point->design.reason.text().c_str());
+        QVERIFY2(std::abs(point->design.finalOrbit->apogeeRadius - apogeeRadius) < 1.0e3,
+                 qPrintable(QString::number(point->design.finalOrbit->apogeeRadius - apogeeRadius)));
+
+        const QJsonObject cli = json(run(marsCase + QStringLiteral("design --apogee-altitude 400000 --burns 1 --max-evaluations %1")
+                                                        .arg(sweepOptions(1).maxFunctionEvaluations)));
+        const QJsonObject d = cli[QStringLiteral("designs")].toArray().at(0).toObject();
+        CLI_VERIFY_NEAR(point->design.gravityLoss, d[QStringLiteral("gravity_loss")].toDouble(), 1e-6 * point->design.gravityLoss);
+        const double cliApogee = d[QStringLiteral("final_orbit")].toObject()[QStringLiteral("apogee_altitude")].toDouble(); // km
+        QVERIFY2(std::abs(cliApogee - 400000.0) < 1.0, qPrintable(QString::number(cliApogee)));
     }
 
     // N = 7 to 9: Singleton's apogee above Earth's 200 000 km design cap (N = 7, 8) and beyond
