@@ -102,14 +102,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         options.maxTotalTime = in.number(1.0, 1e7);
     if (op & 0x80)
         options.maxBurnTime = in.number(1.0, 1e6);
-    fuzz::context() = "design op mu R F/W Isp bodyR C3 N: " +
+    // A bound C3 given as its apogee (r_a = -2 mu/C3 - R), which the last burn cuts off on.
+    const bool asApogee = c3 < 0.0 && in.integer(0, 1) == 1;
+    fuzz::context() = "design op mu R F/W Isp bodyR C3 N apogee: " +
                       fuzz::describe(op, p.gravitationalParameter, p.parkingRadius, p.thrustToWeight, p.specificImpulse,
-                                     p.bodyRadius, c3, burns);
+                                     p.bodyRadius, c3, burns, asApogee ? 1 : 0);
     try {
-        const DesignResult r = designDeparture(p, Target::fromC3(c3), burns, options);
+        const Target target = asApogee ? Target::fromApogeeRadius(p, -2.0 * p.gravitationalParameter / c3 - p.parkingRadius)
+                                       : Target::fromC3(c3);
+        const DesignResult r = designDeparture(p, target, burns, options);
         checkDesign(p, burns, !options.totalTime, r);
         if (r.ok())
             checkCaps(options, r);
+        // The flown apogee is the target's, to the cut-off event's precision.
+        if (r.ok() && target.apogeeRadius() &&
+            !(r.finalOrbit && std::abs(r.finalOrbit->apogeeRadius - *target.apogeeRadius()) <= 1e-5 * *target.apogeeRadius()))
+            fail("design: Ok with an apogee target, but the flown apogee is not the target's");
     } catch (const perigee::Error&) {
     }
     return 0;
