@@ -219,12 +219,9 @@ Target WorkbenchSettings::target() const
     const Target energy = Target::fromC3(c3);
     if (targetKind != TargetKind::Apogee || !(c3 < 0.0) || !(gravitationalParameter > 0.0))
         return energy;
-    const double apogeeRadius = -2.0 * gravitationalParameter / c3 - parkingRadius();
     // Out of range (an edit not yet validated), it stays an energy target and validate() says why.
-    if (!(apogeeRadius >= parkingRadius() && apogeeRadius <= limits::maxApogeeRadius))
-        return energy;
     try {
-        return Target::fromApogeeRadius(problem(), apogeeRadius);
+        return Target::fromApogeeRadius(problem(), -2.0 * gravitationalParameter / c3 - parkingRadius());
     } catch (const Error&) {
         return energy;
     }
